@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.20)
+project(gfx3d_vp VERSION 0.1.0 LANGUAGES C CXX)
+
+# Debian's SystemC 2.3.4 is built for C++17; C++20 fails to link
+# (sc_api_version_2_3_4_cxx202002L). Firmware is C99.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+add_compile_options(-Wall -Wextra)
+option(GFX_WERROR "Treat warnings as errors" OFF)
+if(GFX_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
+find_package(glm REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(PNG REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark QUIET)
+pkg_check_modules(MPFR IMPORTED_TARGET mpfr)
+
+enable_testing()
+include(GoogleTest)
+
+# gfx_add_test(NAME src... LIBS lib...): one GoogleTest executable, its cases
+# registered with CTest.
+function(gfx_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE GFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "GFX_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+
+# One folder per hardware block (algorithm core + SystemC module + tests).
+set(GFX_IP_BLOCKS numeric matrix_transform clipper float_to_int rasterizer
+    frame_buffer input_converter zbt dvi register_bank)
+foreach(block ${GFX_IP_BLOCKS})
+  if(EXISTS ${PROJECT_SOURCE_DIR}/ip/${block}/CMakeLists.txt)
+    add_subdirectory(ip/${block})
+  endif()
+endforeach()
+
+foreach(dir firmware_stubs platform tests)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
