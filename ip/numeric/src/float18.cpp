@@ -21,7 +21,7 @@ namespace gfx::numeric {
 
 namespace {
 
-constexpr std::uint64_t kDoubleQuietBit = 1ull << 51;
+constexpr std::uint32_t kQuietBit = 0x800;  // top fraction bit, as in IEEE
 
 Float18 make(bool sign, std::uint32_t exponent, std::uint32_t fraction) {
   return Float18::from_bits((sign ? Float18::kSignBit : 0u) | (exponent << Float18::kFractionBits) | fraction);
@@ -50,10 +50,14 @@ double Float18::to_double() const {
 Float18 Float18::from_double(double v, FloatFlags& flags) {
   const bool neg = std::signbit(v);
   if (std::isnan(v)) {
+    // The payload is the top 12 bits of the double's fraction (the inverse
+    // of to_double), so every float18 NaN survives the round trip. Only when
+    // those bits are all zero (they would spell infinity) does the result
+    // fall back to the quiet bit.
     std::uint64_t u;
     std::memcpy(&u, &v, sizeof u);
     std::uint32_t payload = static_cast<std::uint32_t>((u >> 40) & kFractionMask);
-    if ((u & kDoubleQuietBit) == 0 || payload == 0) payload |= 0x800;  // keep it a (quiet) NaN
+    if (payload == 0) payload = kQuietBit;
     return make(neg, 31, payload);
   }
   if (std::isinf(v)) return make(neg, 31, 0);
@@ -81,6 +85,15 @@ Float18 Float18::from_double(double v, FloatFlags& flags) {
 }
 
 Float18 Float18::from_float(float v, FloatFlags& flags) {
+  if (std::isnan(v)) {
+    // Read the payload from the bits: float -> double would set the quiet
+    // bit of a signalling NaN and change the payload.
+    std::uint32_t u;
+    std::memcpy(&u, &v, sizeof u);
+    std::uint32_t payload = (u >> 11) & kFractionMask;  // top 12 of 23 fraction bits
+    if (payload == 0) payload = kQuietBit;
+    return make(std::signbit(v), 31, payload);
+  }
   return from_double(static_cast<double>(v), flags);  // float -> double is exact
 }
 

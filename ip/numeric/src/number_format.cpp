@@ -1,6 +1,31 @@
 #include "gfx/numeric/number_format.h"
 
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
 namespace gfx::numeric {
+
+namespace detail {
+
+std::int32_t floor_to_int32(double v, FloatFlags& flags) {
+  if (std::isnan(v)) {
+    ++flags.invalid;
+    return 0;
+  }
+  const double fl = std::floor(v);
+  if (fl < -2147483648.0) {
+    ++flags.invalid;
+    return std::numeric_limits<std::int32_t>::min();
+  }
+  if (fl > 2147483647.0) {
+    ++flags.invalid;
+    return std::numeric_limits<std::int32_t>::max();
+  }
+  return static_cast<std::int32_t>(fl);
+}
+
+}  // namespace detail
 
 std::string_view format_name(Format f) {
   switch (f) {

@@ -57,7 +57,10 @@ class Float18 {
   // fraction as the top bits of the double's payload).
   double to_double() const;
 
-  // Correctly rounded conversions (round to nearest even) with flags.
+  // Correctly rounded conversions (round to nearest even) with flags. A NaN
+  // stays a NaN of the same sign without a flag, its payload the top 12
+  // fraction bits of the input (0x800 if those are all zero), so
+  // from_double(x.to_double()) == x for every NaN encoding x.
   static Float18 from_double(double v, FloatFlags& flags);
   static Float18 from_float(float v, FloatFlags& flags);
 

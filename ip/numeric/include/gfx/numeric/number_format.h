@@ -11,6 +11,12 @@
 // result below the smallest normal, or zero from non-zero product/quotient;
 // invalid = NaN from non-NaN operands (and ordered compares with NaN);
 // div_by_zero = finite non-zero / zero.
+//
+// to_int_floor(v, flags) is the conversion to integer (the float-to-fixed
+// operator, rounding toward minus infinity as the float-to-integer stage
+// needs): floor(v) as int32; NaN gives 0, and a value whose floor lies
+// outside int32 (including +-inf) saturates to INT32_MAX / INT32_MIN; these
+// three raise `invalid`. Every float18 finite value is in range.
 #pragma once
 
 #include <cmath>
@@ -26,6 +32,12 @@ namespace gfx::numeric {
 template <class T>
 struct NumberFormat;
 
+namespace detail {
+// floor(v) as int32, saturating, `invalid` on NaN or out of range (exact:
+// floor of a double is exact and int32 bounds are doubles).
+std::int32_t floor_to_int32(double v, FloatFlags& flags);
+}  // namespace detail
+
 template <>
 struct NumberFormat<Float18> {
   using value_type = Float18;
@@ -38,6 +50,7 @@ struct NumberFormat<Float18> {
   static Float18 mul(Float18 a, Float18 b, FloatFlags& f) { return numeric::mul(a, b, f); }
   static Float18 div(Float18 a, Float18 b, FloatFlags& f) { return numeric::div(a, b, f); }
   static Float18 neg(Float18 a) { return numeric::neg(a); }
+  static std::int32_t to_int_floor(Float18 a, FloatFlags& f) { return detail::floor_to_int32(a.to_double(), f); }
   static bool lt(Float18 a, Float18 b, FloatFlags& f) { return less(a, b, f); }
   static bool le(Float18 a, Float18 b, FloatFlags& f) { return less_equal(a, b, f); }
   static bool gt(Float18 a, Float18 b, FloatFlags& f) { return less(b, a, f); }
@@ -81,6 +94,7 @@ struct IeeeFormat {
     return r;
   }
   static F neg(F a) { return -a; }
+  static std::int32_t to_int_floor(F a, FloatFlags& f) { return floor_to_int32(static_cast<double>(a), f); }
   static bool lt(F a, F b, FloatFlags& f) { return ordered(a, b, f) && a < b; }
   static bool le(F a, F b, FloatFlags& f) { return ordered(a, b, f) && a <= b; }
   static bool gt(F a, F b, FloatFlags& f) { return ordered(a, b, f) && a > b; }
