@@ -1,0 +1,125 @@
+// Float to integer: the pipeline stage between screen translation and the
+// rasterizer. It turns a screen-space vertex (x, y in the configured number
+// format) into the integer pixel the rasterizer's ports take (x: 9 bits,
+// y: 8 bits for 320 x 240).
+//
+// Convention (foundation issue): screen origin top left, y grows downwards;
+// pixel (i, j) covers [i, i+1) x [j, j+1). So
+//
+//   pixel = floor(coordinate), saturated to [0, width-1] x [0, height-1].
+//
+// Counted saturations (SaturationCounts), per axis:
+//   coordinate < 0            -> 0,         x_low / y_low   (also -0.5: it is
+//                                                            left of pixel 0)
+//   coordinate == width       -> width - 1, NOT counted: the closed right edge
+//                                           of the viewport, where a clipped
+//                                           endpoint at NDC x = +1 lands
+//   coordinate > width        -> width - 1, x_high / y_high
+//   NaN                       -> 0,         non_finite
+//   +inf / -inf               -> width-1/0, non_finite
+// (the same for y with height). -0 is not below 0: it maps to 0 uncounted.
+//
+// Float exceptions: NaN and +-inf also raise `invalid` in the stage's
+// FloatFlags, as IEEE 754's convertToInteger does for operands that have no
+// integer value; finite coordinates outside the viewport are saturations,
+// not float exceptions.
+//
+// Exactness: the floor is taken on NumberFormat<T>::to_double(v). That
+// conversion is exact for all three formats: float18 has 13 significant bits
+// and exponents in [-14, 15], float32 has 24 bits and exponents in
+// [-149, 127], both inside double's 53 bits and [-1074, 1023]; double is the
+// identity. std::floor of a double is exact, and comparing a double with an
+// int below 2^53 is exact, so the pixel is the true floor of the value the
+// format holds, bit for bit the same on every machine.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+#include "gfx/numeric/float_flags.h"
+#include "gfx/numeric/number_format.h"
+
+namespace gfx::float_to_int {
+
+using numeric::FloatFlags;
+using numeric::NumberFormat;
+
+// Screen size and the widths of the rasterizer's coordinate ports.
+struct Resolution {
+  int width = 320;
+  int height = 240;
+  int x_bits = 9;
+  int y_bits = 8;
+};
+
+// True when the size is positive and every pixel coordinate (0 .. width-1,
+// 0 .. height-1) fits the unsigned x_bits / y_bits ports.
+inline bool fits_ports(const Resolution& r) {
+  if (r.width < 1 || r.height < 1) return false;
+  if (r.x_bits < 1 || r.x_bits > 30 || r.y_bits < 1 || r.y_bits > 30) return false;
+  return r.width - 1 < (1 << r.x_bits) && r.height - 1 < (1 << r.y_bits);
+}
+
+struct ScreenPoint {
+  int x;
+  int y;
+  friend bool operator==(ScreenPoint a, ScreenPoint b) { return a.x == b.x && a.y == b.y; }
+  friend bool operator!=(ScreenPoint a, ScreenPoint b) { return !(a == b); }
+};
+
+// How many coordinates needed saturation, by cause (one count per axis value).
+struct SaturationCounts {
+  std::uint64_t x_low = 0, x_high = 0, y_low = 0, y_high = 0, non_finite = 0;
+
+  std::uint64_t total() const { return x_low + x_high + y_low + y_high + non_finite; }
+  SaturationCounts& operator+=(const SaturationCounts& o) {
+    x_low += o.x_low;
+    x_high += o.x_high;
+    y_low += o.y_low;
+    y_high += o.y_high;
+    non_finite += o.non_finite;
+    return *this;
+  }
+};
+
+namespace detail {
+
+// One axis: v in the format's exact double value, size = width or height.
+inline int axis_to_pixel(double v, int size, std::uint64_t& low, std::uint64_t& high,
+                         std::uint64_t& non_finite, FloatFlags& flags) {
+  if (std::isnan(v)) {
+    ++non_finite;
+    ++flags.invalid;
+    return 0;
+  }
+  if (std::isinf(v)) {
+    ++non_finite;
+    ++flags.invalid;
+    return v > 0 ? size - 1 : 0;
+  }
+  if (v < 0.0) {
+    ++low;
+    return 0;
+  }
+  if (v >= static_cast<double>(size)) {
+    if (v > static_cast<double>(size)) ++high;  // == size: closed edge, uncounted
+    return size - 1;
+  }
+  return static_cast<int>(std::floor(v));  // 0 <= v < size: exact
+}
+
+}  // namespace detail
+
+// Screen coordinates (x right, y down) to the pixel that contains them.
+template <class T>
+ScreenPoint to_pixel(T x, T y, const Resolution& r, SaturationCounts& sat, FloatFlags& flags) {
+  using N = NumberFormat<T>;
+  ScreenPoint p{};
+  p.x = detail::axis_to_pixel(N::to_double(x), r.width, sat.x_low, sat.x_high, sat.non_finite,
+                              flags);
+  p.y = detail::axis_to_pixel(N::to_double(y), r.height, sat.y_low, sat.y_high, sat.non_finite,
+                              flags);
+  return p;
+}
+
+}  // namespace gfx::float_to_int

@@ -1,0 +1,1 @@
+gfx_add_test(float_to_int_test SOURCES float_to_int_test.cpp LIBS gfx_float_to_int)
