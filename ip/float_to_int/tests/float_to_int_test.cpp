@@ -131,6 +131,22 @@ TYPED_TEST(FloatToIntTest, InfinitiesSaturateToTheirSideAndCountNonFinite) {
   EXPECT_EQ(this->flags.invalid, 4u);
 }
 
+// Beyond int32 (float32 and double only: float18 tops out at 65528) the
+// float-to-integer operator itself flags `invalid`; the pixel still saturates.
+TEST(FloatToIntWide, FloorOutsideInt32SaturatesAndRaisesInvalid) {
+  Resolution res;
+  SaturationCounts sat;
+  FloatFlags flags;
+  EXPECT_EQ(to_pixel(1e20f, -1e20f, res, sat, flags), (ScreenPoint{319, 0}));
+  EXPECT_EQ(to_pixel(-3e9, 5e9, res, sat, flags), (ScreenPoint{0, 239}));
+  EXPECT_EQ(sat.x_high, 1u);
+  EXPECT_EQ(sat.y_low, 1u);
+  EXPECT_EQ(sat.x_low, 1u);
+  EXPECT_EQ(sat.y_high, 1u);
+  EXPECT_EQ(sat.non_finite, 0u);
+  EXPECT_EQ(flags.invalid, 4u);
+}
+
 TYPED_TEST(FloatToIntTest, OtherResolutionsUseTheirOwnEdges) {
   this->res = Resolution{640, 480, 10, 9};
   ASSERT_TRUE(fits_ports(this->res));

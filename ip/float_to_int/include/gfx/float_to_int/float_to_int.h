@@ -19,21 +19,23 @@
 //   +inf / -inf               -> width-1/0, non_finite
 // (the same for y with height). -0 is not below 0: it maps to 0 uncounted.
 //
-// Float exceptions: NaN and +-inf also raise `invalid` in the stage's
-// FloatFlags, as IEEE 754's convertToInteger does for operands that have no
-// integer value; finite coordinates outside the viewport are saturations,
-// not float exceptions.
+// Float exceptions: the floor is NumberFormat<T>::to_int_floor, the
+// float-to-integer operator of the number layer, so the stage's FloatFlags
+// get what that operator raises: `invalid` for NaN, +-inf and (float32,
+// double only) finite values whose floor lies outside int32. Finite
+// coordinates outside the viewport are otherwise saturations, not float
+// exceptions.
 //
-// Exactness: the floor is taken on NumberFormat<T>::to_double(v). That
-// conversion is exact for all three formats: float18 has 13 significant bits
-// and exponents in [-14, 15], float32 has 24 bits and exponents in
-// [-149, 127], both inside double's 53 bits and [-1074, 1023]; double is the
-// identity. std::floor of a double is exact, and comparing a double with an
-// int below 2^53 is exact, so the pixel is the true floor of the value the
-// format holds, bit for bit the same on every machine.
+// Exactness: to_int_floor floors the exact double value of v, and the one
+// extra test (is v exactly width?) compares NumberFormat<T>::to_double(v)
+// with an int. to_double is exact for all three formats: float18 has 13
+// significant bits and exponents in [-14, 15], float32 24 bits and
+// exponents in [-149, 127], both inside double's 53 bits and [-1074, 1023];
+// double is the identity. std::floor of a double and comparing a double with
+// an int below 2^53 are exact too, so the pixel is the true floor of the
+// value the format holds, bit for bit the same on every machine.
 #pragma once
 
-#include <cmath>
 #include <cstdint>
 
 #include "gfx/numeric/float_flags.h"
@@ -84,28 +86,26 @@ struct SaturationCounts {
 
 namespace detail {
 
-// One axis: v in the format's exact double value, size = width or height.
-inline int axis_to_pixel(double v, int size, std::uint64_t& low, std::uint64_t& high,
-                         std::uint64_t& non_finite, FloatFlags& flags) {
-  if (std::isnan(v)) {
+// One axis: size = width or height; low/high/non_finite are that axis's counts.
+template <class T>
+int axis_to_pixel(T v, int size, std::uint64_t& low, std::uint64_t& high,
+                  std::uint64_t& non_finite, FloatFlags& flags) {
+  using N = NumberFormat<T>;
+  const std::int32_t f = N::to_int_floor(v, flags);  // NaN -> 0, +-inf -> INT32_MAX/MIN
+  if (!N::is_finite(v)) {
     ++non_finite;
-    ++flags.invalid;
-    return 0;
+    return (N::is_nan(v) || f < 0) ? 0 : size - 1;
   }
-  if (std::isinf(v)) {
-    ++non_finite;
-    ++flags.invalid;
-    return v > 0 ? size - 1 : 0;
-  }
-  if (v < 0.0) {
+  if (f < 0) {  // v < 0 (-0 floors to 0)
     ++low;
     return 0;
   }
-  if (v >= static_cast<double>(size)) {
-    if (v > static_cast<double>(size)) ++high;  // == size: closed edge, uncounted
+  if (f >= size) {
+    const bool closed_edge = f == size && N::to_double(v) == static_cast<double>(size);
+    if (!closed_edge) ++high;
     return size - 1;
   }
-  return static_cast<int>(std::floor(v));  // 0 <= v < size: exact
+  return static_cast<int>(f);
 }
 
 }  // namespace detail
@@ -113,12 +113,9 @@ inline int axis_to_pixel(double v, int size, std::uint64_t& low, std::uint64_t& 
 // Screen coordinates (x right, y down) to the pixel that contains them.
 template <class T>
 ScreenPoint to_pixel(T x, T y, const Resolution& r, SaturationCounts& sat, FloatFlags& flags) {
-  using N = NumberFormat<T>;
   ScreenPoint p{};
-  p.x = detail::axis_to_pixel(N::to_double(x), r.width, sat.x_low, sat.x_high, sat.non_finite,
-                              flags);
-  p.y = detail::axis_to_pixel(N::to_double(y), r.height, sat.y_low, sat.y_high, sat.non_finite,
-                              flags);
+  p.x = detail::axis_to_pixel(x, r.width, sat.x_low, sat.x_high, sat.non_finite, flags);
+  p.y = detail::axis_to_pixel(y, r.height, sat.y_low, sat.y_high, sat.non_finite, flags);
   return p;
 }
 
