@@ -1,0 +1,1 @@
+gfx_add_test(matrix_unit_test SOURCES matrix_unit_test.cpp LIBS gfx_matrix_transform)
