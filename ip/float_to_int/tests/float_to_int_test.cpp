@@ -24,12 +24,12 @@ using gfx::numeric::NumberFormat;
 template <class T>
 class FloatToIntTest : public ::testing::Test {
  protected:
-  using N = NumberFormat<T>;
+  using Fmt = NumberFormat<T>;
   // v must be exactly representable in T (checked).
   static T make(double v) {
     FloatFlags f;
-    T t = N::from_double(v, f);
-    EXPECT_TRUE(std::isnan(v) || N::to_double(t) == v) << v << " not exact in " << N::name;
+    T t = Fmt::from_double(v, f);
+    EXPECT_TRUE(std::isnan(v) || Fmt::to_double(t) == v) << v << " not exact in " << Fmt::name;
     return t;
   }
   ScreenPoint px(double x, double y) { return to_pixel(make(x), make(y), res, sat, flags); }
