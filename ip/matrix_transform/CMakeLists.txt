@@ -1,8 +1,9 @@
 # Matrix transformation unit (world, view, projection, screen): the 4x4 by
-# 4x1 multiplier with optional divide by w (header-only template core).
-add_library(gfx_matrix_transform INTERFACE)
-target_include_directories(gfx_matrix_transform INTERFACE include)
-target_link_libraries(gfx_matrix_transform INTERFACE gfx_numeric)
+# 4x1 multiplier with optional divide by w (header-only template core), and
+# the host-side matrix builders on GLM.
+add_library(gfx_matrix_transform src/matrices.cpp)
+target_include_directories(gfx_matrix_transform PUBLIC include)
+target_link_libraries(gfx_matrix_transform PUBLIC gfx_numeric glm::glm)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
   add_subdirectory(tests)

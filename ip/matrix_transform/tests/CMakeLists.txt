@@ -1,1 +1,2 @@
 gfx_add_test(matrix_unit_test SOURCES matrix_unit_test.cpp LIBS gfx_matrix_transform)
+gfx_add_test(matrices_test SOURCES matrices_test.cpp LIBS gfx_matrix_transform)
