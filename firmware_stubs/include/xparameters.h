@@ -1,0 +1,34 @@
+/* xparameters.h: base addresses, sizes, clocks and interrupt numbers of the
+ * gfx3d system, in the shape the Xilinx standalone BSP generates.
+ *
+ * One MicroBlaze-like CPU, one gfx3d accelerator (register bank plus its
+ * window onto the ZBT frame buffer, see gfx3d_regs.h) and one interrupt line
+ * from the accelerator to the CPU. The virtual platform's defaults match
+ * these values; a platform built with another base address passes it to the
+ * driver (gfx3d_init) instead of relying on XPAR_GFX3D_0_BASEADDR. */
+#ifndef XPARAMETERS_H
+#define XPARAMETERS_H
+
+/* CPU */
+#define XPAR_CPU_CORE_CLOCK_FREQ_HZ 100000000U
+
+/* gfx3d accelerator: a 4 KiB register bank. The ZBT is reached through the
+ * bank's ZBT window registers (GFX3D_REG_ZBT_*), not mapped directly. */
+#define XPAR_GFX3D_NUM_INSTANCES 1U
+#define XPAR_GFX3D_0_DEVICE_ID 0U
+#ifndef XPAR_GFX3D_0_BASEADDR
+#define XPAR_GFX3D_0_BASEADDR 0x80000000U
+#endif
+#define XPAR_GFX3D_0_HIGHADDR (XPAR_GFX3D_0_BASEADDR + 0x00000FFFU)
+#define XPAR_GFX3D_0_ZBT_WORDS 262144U /* 256 K words of 36 bits */
+#define XPAR_GFX3D_0_WIDTH 320U
+#define XPAR_GFX3D_0_HEIGHT 240U
+
+/* Interrupts. The accelerator has one level-sensitive interrupt output,
+ * wired to input 0 of the CPU's interrupt controller; its two sources are
+ * bits of the accelerator's IRQ_STATUS register. */
+#define XPAR_INTC_0_GFX3D_0_VEC_ID 0U
+#define XPAR_GFX3D_0_IRQ_FRAME_DONE 0U /* IRQ_STATUS bit: frame drawn */
+#define XPAR_GFX3D_0_IRQ_ERROR 1U      /* IRQ_STATUS bit: ERROR set */
+
+#endif /* XPARAMETERS_H */
