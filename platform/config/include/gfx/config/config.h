@@ -1,0 +1,195 @@
+// The platform configuration: every key of a YAML platform config as a typed
+// member, with the defaults of the thesis's microarchitecture (DESIGN.md
+// section 1; issue 3 "Configs"). A default-constructed Config is the default
+// configuration; configs/default.yaml spells out the same values.
+//
+// Keys and their types, ranges and one-line descriptions live in one table
+// (gfx/config/schema.h); load_config() validates a file and --set overrides
+// against it. Dotted key paths mirror the members:
+//   platform.clocks.sys_mhz            -> Config::platform.clocks.sys_mhz
+//   ip.clipper.ii_cycles               -> Config::ip.stages.at("clipper").ii_cycles
+//   scene.camera.eye                   -> Config::scene.camera.eye
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "gfx/config/input_error.h"
+#include "gfx/numeric/number_format.h"
+
+namespace gfx::config {
+
+enum class Fidelity { reference, lt, at, cycle };
+enum class DisplayMode { frame, timed, off };
+
+// Clock domains a stage can run in: "sys", "zbt", "vga", "cpu", and the
+// thesis's per-unit clocks "matrix" (309 MHz), "clipper" (176), "raster" (170).
+struct Clocks {
+  double sys_mhz = 169.578;
+  double zbt_mhz = 169.578;
+  double vga_mhz = 25.175;
+  double cpu_mhz = 100.0;
+  double matrix_mhz = 309.0;
+  double clipper_mhz = 176.0;
+  double raster_mhz = 170.0;
+
+  // Frequency of a named domain; throws std::out_of_range for another name.
+  double mhz(const std::string& domain) const;
+};
+
+struct Resolution {
+  int width = 320;   // <= 512: the rasterizer's x port is 9 bits
+  int height = 240;  // <= 256: y is 8 bits
+};
+
+struct Cpu {
+  int bus_cycles_per_access = 2;  // CPU clock cycles per register access
+};
+
+struct Platform {
+  Fidelity fidelity = Fidelity::reference;
+  numeric::Format number_format = numeric::Format::float18;
+  Clocks clocks;
+  double quantum_ns = 1000.0;  // lt: temporal-decoupling quantum
+  Resolution resolution;
+  std::uint32_t register_base = 0x80000000u;
+  Cpu cpu;
+};
+
+// Timing of one pipeline stage (DESIGN.md section 3). Keys that a stage does
+// not have in the schema keep these values: divide_latency_cycles exists for
+// the four matrix transformation units (world, view, projection, screen),
+// cycles_per_pixel for the rasterizer only.
+struct StageTiming {
+  std::string clock = "sys";       // clock domain, see Clocks
+  int latency_cycles = 1;          // cycles from input to output
+  int ii_cycles = 1;               // initiation interval (1 = fully pipelined)
+  int fifo_depth = 16;             // the stage's input FIFO
+  int almost_full = 14;            // pix_ready = not almost_full (level >= this)
+  int divide_latency_cycles = 0;   // normalisation by w (x/w, y/w, z/w)
+  int cycles_per_pixel = 0;        // rasterizer: cycles per pixel after set-up
+};
+
+// The stage names in pipeline order (also the order in stats.json).
+const std::vector<std::string>& stage_names();
+
+// The thesis's timings: input 1/1; world, view, screen 26/26 (multiplier 23
+// + FIFO 3) with divide 16; projection the same; clipper 30/30; float_to_int
+// 1/1; rasterizer 10/10 set-up + 1 cycle per pixel.
+std::map<std::string, StageTiming> default_stages();
+
+struct Zbt {
+  std::uint32_t words = 262144;  // 256 K words of 36 bits (zbt_addr is 18 bits)
+};
+
+struct Ip {
+  std::map<std::string, StageTiming> stages = default_stages();
+  Zbt zbt;
+
+  // The stage of that name; throws std::out_of_range for another name.
+  StageTiming& stage(const std::string& name);
+  const StageTiming& stage(const std::string& name) const;
+};
+
+struct Display {
+  DisplayMode mode = DisplayMode::frame;
+  bool double_buffer = true;
+};
+
+// RGB, each channel 0-255 (the frame buffer keeps 6 bits: c >> 2).
+struct Rgb {
+  int r = 0, g = 0, b = 0;
+  friend bool operator==(const Rgb& a, const Rgb& c) { return a.r == c.r && a.g == c.g && a.b == c.b; }
+  friend bool operator!=(const Rgb& a, const Rgb& c) { return !(a == c); }
+};
+
+// Model matrix = T(translate) * Rz * Ry * Rx * S(scale) (issue 2 conventions).
+struct Transform {
+  glm::dvec3 translate{0.0, 0.0, 0.0};
+  glm::dvec3 rotate_deg{0.0, 0.0, 0.0};
+  glm::dvec3 scale{1.0, 1.0, 1.0};  // `scale: 2` in YAML means {2, 2, 2}
+};
+
+// gluPerspective conventions, right-handed; eye looks at target.
+struct Camera {
+  glm::dvec3 eye{0.0, 0.0, 4.0};
+  glm::dvec3 target{0.0, 0.0, 0.0};
+  glm::dvec3 up{0.0, 1.0, 0.0};
+  double fov_y_deg = 45.0;
+  double near = 1.0;
+  double far = 10.0;
+};
+
+struct ModelParams {
+  int sphere_triangles = 2000;  // scene.model_params.sphere.triangles
+  int grid_cells = 10;          // scene.model_params.grid.cells
+};
+
+struct Animation {
+  glm::dvec3 rotate_deg_per_frame{0.0, 0.0, 0.0};  // frame k adds k * this to rotate_deg
+};
+
+struct Scene {
+  std::string model = "cube";  // built-in (cube, grid, sphere) or OBJ path relative to the config
+  ModelParams model_params;
+  Transform transform;
+  Camera camera;
+  Rgb color{255, 255, 255};
+  Rgb background{0, 0, 0};
+  int frames = 1;
+  Animation animation;
+};
+
+// Where a key's value came from: a config file and line, or a --set override
+// (file "--set KEY=VALUE", line 0).
+struct Origin {
+  std::string file;
+  int line = 0;
+};
+
+struct Config {
+  Platform platform;
+  Ip ip;
+  Display display;
+  Scene scene;
+
+  std::string path;  // the config file as given ("" for defaults only)
+  std::string dir;   // its folder ("." if none), for relative paths in it
+  // Every key set by the file or an override (dotted path -> where); keys
+  // left at their defaults are absent.
+  std::map<std::string, Origin> origins;
+
+  // p if absolute, otherwise dir / p.
+  std::string resolve_path(const std::string& p) const;
+  // An InputError located where `key` was set (the config file and line, or
+  // the --set override; the config file without a line for a default).
+  InputError error_at(const std::string& key, const std::string& message) const;
+};
+
+// Loads a YAML platform config, applies "dotted.key=value" overrides in
+// order (the value is YAML: --set scene.camera.eye=[0,0,5]), then checks the
+// rules between keys (almost_full <= fifo_depth, near < far, ...). Throws
+// InputError on any bad input.
+Config load_config(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The same from YAML text; `path` names it in errors and gives `dir`.
+Config parse_config(const std::string& text, const std::string& path,
+                    const std::vector<std::string>& overrides = {});
+
+// Applies overrides to an existing config (e.g. the defaults), then the rules.
+void apply_overrides(Config& c, const std::vector<std::string>& overrides);
+
+// The effective config as YAML (every key, in schema order), optionally with
+// each key's one-line description as a comment. to_json: gfx/config/json.h.
+std::string dump_yaml(const Config& c, bool with_docs = false);
+
+// Names used in YAML for the enums ("reference", "float18", "double", ...).
+std::string fidelity_name(Fidelity f);
+std::string display_mode_name(DisplayMode m);
+// (number formats: numeric::format_name / numeric::parse_format)
+
+}  // namespace gfx::config

@@ -1,0 +1,56 @@
+// The config schema: one table with every key of a platform config (dotted
+// path, type, range or choices, one-line description) and how it maps onto
+// Config. The loader, the defaults check, the YAML/JSON dumps and the docs
+// all walk this table; no key is handled by code of its own.
+#pragma once
+
+#include <functional>
+#include <limits>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "gfx/config/config.h"
+
+namespace gfx::config {
+
+enum class KeyType {
+  boolean,  // true / false
+  integer,  // decimal or 0x hex
+  real,     // any number
+  choice,   // one of `choices`
+  string,   // any scalar
+  vec3,     // [x, y, z]
+  scale,    // a number s (= [s, s, s]) or [x, y, z]
+  rgb,      // [r, g, b], integers 0-255
+};
+
+// A key's value once validated.
+using Value = std::variant<bool, long long, double, std::string, glm::dvec3, Rgb>;
+
+struct KeySpec {
+  std::string path;  // "platform.clocks.sys_mhz"
+  KeyType type = KeyType::real;
+  std::string doc;   // one line, for configs/default.yaml and the docs
+  // integer, real (and each component of vec3 / scale): value range.
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  bool min_exclusive = false;
+  bool max_exclusive = false;
+  std::string range_note;            // why, e.g. "the rasterizer's x port is 9 bits"
+  std::vector<std::string> choices;  // choice
+  long long multiple_of = 0;         // integer: must be a multiple of this (0: any)
+  bool hex = false;                  // integer: dump as 0x...
+  std::function<Value(const Config&)> get;
+  std::function<void(Config&, const Value&)> set;
+};
+
+// Every key, in the order of configs/default.yaml.
+const std::vector<KeySpec>& schema();
+
+// The key with this dotted path, or nullptr.
+const KeySpec* find_key(const std::string& path);
+
+}  // namespace gfx::config

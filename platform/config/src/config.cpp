@@ -1,0 +1,90 @@
+#include "gfx/config/config.h"
+
+#include <filesystem>
+#include <stdexcept>
+
+namespace gfx::config {
+
+double Clocks::mhz(const std::string& domain) const {
+  if (domain == "sys") return sys_mhz;
+  if (domain == "zbt") return zbt_mhz;
+  if (domain == "vga") return vga_mhz;
+  if (domain == "cpu") return cpu_mhz;
+  if (domain == "matrix") return matrix_mhz;
+  if (domain == "clipper") return clipper_mhz;
+  if (domain == "raster") return raster_mhz;
+  throw std::out_of_range("no clock domain named \"" + domain + "\"");
+}
+
+const std::vector<std::string>& stage_names() {
+  static const std::vector<std::string> names = {"input",      "world",  "view",         "clipper",
+                                                 "projection", "screen", "float_to_int", "rasterizer"};
+  return names;
+}
+
+std::map<std::string, StageTiming> default_stages() {
+  // A matrix transformation unit: multiplier 23 cycles + input FIFO 3 = 26,
+  // plus 16 for the optional divide by w; not pipelined (ii = latency).
+  StageTiming matrix;
+  matrix.latency_cycles = 26;
+  matrix.ii_cycles = 26;
+  matrix.divide_latency_cycles = 16;
+
+  StageTiming clipper;
+  clipper.latency_cycles = 30;
+  clipper.ii_cycles = 30;
+
+  StageTiming rasterizer;  // 10 cycles of line set-up, then one pixel a cycle
+  rasterizer.latency_cycles = 10;
+  rasterizer.ii_cycles = 10;
+  rasterizer.cycles_per_pixel = 1;
+
+  return {{"input", StageTiming{}},     {"world", matrix},  {"view", matrix},
+          {"clipper", clipper},         {"projection", matrix}, {"screen", matrix},
+          {"float_to_int", StageTiming{}}, {"rasterizer", rasterizer}};
+}
+
+StageTiming& Ip::stage(const std::string& name) {
+  auto it = stages.find(name);
+  if (it == stages.end()) throw std::out_of_range("no pipeline stage named \"" + name + "\"");
+  return it->second;
+}
+
+const StageTiming& Ip::stage(const std::string& name) const {
+  auto it = stages.find(name);
+  if (it == stages.end()) throw std::out_of_range("no pipeline stage named \"" + name + "\"");
+  return it->second;
+}
+
+std::string Config::resolve_path(const std::string& p) const {
+  std::filesystem::path fp(p);
+  if (fp.is_absolute()) return p;
+  return (std::filesystem::path(dir.empty() ? "." : dir) / fp).lexically_normal().string();
+}
+
+InputError Config::error_at(const std::string& key, const std::string& message) const {
+  auto it = origins.find(key);
+  if (it != origins.end()) return InputError(it->second.file, it->second.line, key, message);
+  return InputError(path.empty() ? "(defaults)" : path, 0, key, message);
+}
+
+std::string fidelity_name(Fidelity f) {
+  switch (f) {
+    case Fidelity::reference: return "reference";
+    case Fidelity::lt: return "lt";
+    case Fidelity::at: return "at";
+    case Fidelity::cycle: break;
+  }
+  return "cycle";
+}
+
+std::string display_mode_name(DisplayMode m) {
+  switch (m) {
+    case DisplayMode::frame: return "frame";
+    case DisplayMode::timed: return "timed";
+    case DisplayMode::off: break;
+  }
+  return "off";
+}
+
+}  // namespace gfx::config

@@ -1,0 +1,95 @@
+// The effective config written back out, walking the schema in order.
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "gfx/config/json.h"
+#include "gfx/config/schema.h"
+
+namespace gfx::config {
+
+namespace {
+
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (;;) {
+    std::size_t dot = path.find('.', start);
+    parts.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+    if (dot == std::string::npos) return parts;
+    start = dot + 1;
+  }
+}
+
+// Numbers as their shortest round-trip text (169.578, not 169.57800000000001).
+std::string number(double v) { return fmt::format("{}", v); }
+
+void emit_value(YAML::Emitter& out, const KeySpec& k, const Value& v) {
+  if (auto b = std::get_if<bool>(&v)) {
+    out << (*b ? "true" : "false");
+  } else if (auto i = std::get_if<long long>(&v)) {
+    out << (k.hex ? fmt::format("{:#x}", *i) : fmt::format("{}", *i));
+  } else if (auto d = std::get_if<double>(&v)) {
+    out << number(*d);
+  } else if (auto s = std::get_if<std::string>(&v)) {
+    out << *s;
+  } else if (auto v3 = std::get_if<glm::dvec3>(&v)) {
+    if (k.type == KeyType::scale && v3->x == v3->y && v3->y == v3->z) {
+      out << number(v3->x);
+    } else {
+      out << YAML::Flow << YAML::BeginSeq << number(v3->x) << number(v3->y) << number(v3->z) << YAML::EndSeq;
+    }
+  } else if (auto c = std::get_if<Rgb>(&v)) {
+    out << YAML::Flow << YAML::BeginSeq << c->r << c->g << c->b << YAML::EndSeq;
+  }
+}
+
+}  // namespace
+
+std::string dump_yaml(const Config& c, bool with_docs) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  std::vector<std::string> open;  // the sections currently open
+  for (const KeySpec& k : schema()) {
+    std::vector<std::string> parts = split_path(k.path);
+    const std::string leaf = parts.back();
+    parts.pop_back();
+    std::size_t common = 0;
+    while (common < open.size() && common < parts.size() && open[common] == parts[common]) ++common;
+    while (open.size() > common) {
+      out << YAML::EndMap;
+      open.pop_back();
+    }
+    while (open.size() < parts.size()) {
+      out << YAML::Key << parts[open.size()] << YAML::Value << YAML::BeginMap;
+      open.push_back(parts[open.size()]);
+    }
+    out << YAML::Key << leaf << YAML::Value;
+    emit_value(out, k, k.get(c));
+    if (with_docs) out << YAML::Comment(k.doc);
+  }
+  while (!open.empty()) {
+    out << YAML::EndMap;
+    open.pop_back();
+  }
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+nlohmann::json to_json(const Config& c) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const KeySpec& k : schema()) {
+    nlohmann::json* node = &j;
+    for (const std::string& part : split_path(k.path)) node = &(*node)[part];
+    const Value v = k.get(c);
+    if (auto b = std::get_if<bool>(&v)) *node = *b;
+    else if (auto i = std::get_if<long long>(&v)) *node = *i;
+    else if (auto d = std::get_if<double>(&v)) *node = *d;
+    else if (auto s = std::get_if<std::string>(&v)) *node = *s;
+    else if (auto v3 = std::get_if<glm::dvec3>(&v)) *node = {v3->x, v3->y, v3->z};
+    else if (auto rgb = std::get_if<Rgb>(&v)) *node = {rgb->r, rgb->g, rgb->b};
+  }
+  return j;
+}
+
+}  // namespace gfx::config

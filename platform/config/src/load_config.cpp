@@ -1,0 +1,478 @@
+// Loading a config: YAML text -> schema-checked values -> Config, then
+// --set overrides, then the rules between keys. Every error is an InputError
+// naming the file (or the override), the line and the dotted key.
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "gfx/config/config.h"
+#include "gfx/config/schema.h"
+
+namespace gfx::config {
+
+namespace {
+
+// --- the shape of the key tree --------------------------------------------
+
+// Every proper prefix of a schema path ("platform", "platform.clocks", ...)
+// with its children in schema order.
+const std::map<std::string, std::vector<std::string>>& sections() {
+  static const std::map<std::string, std::vector<std::string>> m = [] {
+    std::map<std::string, std::vector<std::string>> out;
+    auto add_child = [&](const std::string& parent, const std::string& child) {
+      auto& v = out[parent];
+      if (std::find(v.begin(), v.end(), child) == v.end()) v.push_back(child);
+    };
+    for (const KeySpec& k : schema()) {
+      std::string parent;
+      std::size_t start = 0;
+      for (;;) {
+        std::size_t dot = k.path.find('.', start);
+        std::string name = k.path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+        add_child(parent, name);
+        if (dot == std::string::npos) break;
+        parent = k.path.substr(0, dot);
+        start = dot + 1;
+      }
+    }
+    return out;
+  }();
+  return m;
+}
+
+bool is_section(const std::string& path) { return sections().count(path) != 0; }
+
+std::string join(const std::vector<std::string>& v, const char* sep = ", ") {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? sep : "") + v[i];
+  return s;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string unknown_key_message(const std::string& path) {
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  auto consider = [&](const std::string& candidate) {
+    std::size_t d = edit_distance(path, candidate);
+    if (d < best_d) best_d = d, best = candidate;
+  };
+  for (const KeySpec& k : schema()) consider(k.path);
+  for (const auto& s : sections())
+    if (!s.first.empty()) consider(s.first);
+  std::size_t dot = path.rfind('.');
+  const std::size_t leaf_size = path.size() - (dot == std::string::npos ? 0 : dot + 1);
+  if (best_d <= std::clamp<std::size_t>(leaf_size / 3, 1, 3)) return "unknown key (did you mean " + best + "?)";
+
+  std::string parent = dot == std::string::npos ? "" : path.substr(0, dot);
+  auto it = sections().find(parent);
+  if (it == sections().end()) return "unknown key";
+  return "unknown key (expected one of " + join(it->second) + (parent.empty() ? "" : " under " + parent) + ")";
+}
+
+// --- scalars ----------------------------------------------------------------
+
+bool is_quoted(const YAML::Node& n) { return n.Tag() == "!"; }
+
+std::string shorten(const std::string& s) { return s.size() <= 40 ? s : s.substr(0, 37) + "..."; }
+
+bool parse_integer(const std::string& text, long long& out) {
+  std::string s = text;
+  bool neg = false;
+  if (!s.empty() && (s[0] == '+' || s[0] == '-')) {
+    neg = s[0] == '-';
+    s.erase(0, 1);
+  }
+  int base = 10;
+  if (s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) base = 16;
+  if (s.size() > 2 && s[0] == '0' && (s[1] == 'o' || s[1] == 'O')) base = 8;
+  if (s.size() > 2 && s[0] == '0' && (s[1] == 'b' || s[1] == 'B')) base = 2;
+  if (base != 10) s.erase(0, 2);
+  if (s.empty()) return false;
+  for (char ch : s) {
+    int d = std::isdigit(static_cast<unsigned char>(ch)) ? ch - '0'
+            : std::isxdigit(static_cast<unsigned char>(ch)) ? std::tolower(ch) - 'a' + 10
+                                                            : 99;
+    if (d >= base) return false;
+  }
+  errno = 0;
+  char* end = nullptr;
+  unsigned long long v = std::strtoull(s.c_str(), &end, base);
+  if (errno == ERANGE || *end != '\0' || v > 9223372036854775807ull) return false;
+  out = neg ? -static_cast<long long>(v) : static_cast<long long>(v);
+  return true;
+}
+
+// false: not a number; nullopt-like non-finite results are reported apart.
+bool parse_real(const std::string& text, double& out) {
+  long long i = 0;
+  if (parse_integer(text, i)) {
+    out = static_cast<double>(i);
+    return true;
+  }
+  static const std::set<std::string> specials = {".inf", "+.inf", "-.inf", ".Inf", "+.Inf", "-.Inf",
+                                                 ".INF", "+.INF", "-.INF", ".nan", ".NaN", ".NAN"};
+  if (specials.count(text)) {
+    out = text.find("nan") != std::string::npos || text.find("NaN") != std::string::npos ||
+                  text.find("NAN") != std::string::npos
+              ? std::nan("")
+              : (text[0] == '-' ? -HUGE_VAL : HUGE_VAL);
+    return true;
+  }
+  // Decimal numbers only ([+-]digits[.digits][e[+-]digits]); strtod would
+  // also take "nan", "infinity" and hex floats.
+  for (char ch : text)
+    if (!(std::isdigit(static_cast<unsigned char>(ch)) || ch == '.' || ch == 'e' || ch == 'E' || ch == '+' ||
+          ch == '-'))
+      return false;
+  if (text.empty()) return false;
+  errno = 0;
+  char* end = nullptr;
+  out = std::strtod(text.c_str(), &end);
+  return *end == '\0' && end != text.c_str();
+}
+
+// "got ..." part of a message.
+std::string describe(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined: return "no value";
+    case YAML::NodeType::Sequence: return fmt::format("a sequence of {}", n.size());
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Scalar: break;
+  }
+  double d = 0;
+  if (!is_quoted(n) && parse_real(n.Scalar(), d)) return n.Scalar();
+  return "\"" + shorten(n.Scalar()) + "\"";
+}
+
+std::string number_text(double v, bool integer, bool hex) {
+  if (integer && hex) return fmt::format("{:#x}", static_cast<long long>(v));
+  if (integer) return fmt::format("{}", static_cast<long long>(v));
+  return fmt::format("{}", v);
+}
+
+// "an integer in [1, 512] (the rasterizer's x port is 9 bits)", "a number > 0"
+std::string expectation(const KeySpec& k, bool integer) {
+  std::string what = integer ? "an integer" : "a number";
+  if (!integer) what = "a finite number";
+  const bool lo = std::isfinite(k.min), hi = std::isfinite(k.max);
+  auto num = [&](double v) { return number_text(v, integer, k.hex); };
+  if (lo && hi)
+    what += fmt::format(" in {}{}, {}{}", k.min_exclusive ? "(" : "[", num(k.min), num(k.max),
+                        k.max_exclusive ? ")" : "]");
+  else if (lo)
+    what += fmt::format(" {} {}", k.min_exclusive ? ">" : ">=", num(k.min));
+  else if (hi)
+    what += fmt::format(" {} {}", k.max_exclusive ? "<" : "<=", num(k.max));
+  if (k.multiple_of > 1) what += fmt::format(", a multiple of {}", k.multiple_of);
+  if (!k.range_note.empty()) what += " (" + k.range_note + ")";
+  return what;
+}
+
+bool in_range(const KeySpec& k, double v) {
+  if (k.min_exclusive ? !(v > k.min) : !(v >= k.min)) return false;
+  if (k.max_exclusive ? !(v < k.max) : !(v <= k.max)) return false;
+  return true;
+}
+
+// --- the loader -------------------------------------------------------------
+
+// Where values come from: a file with lines, or one --set override.
+struct Source {
+  std::string file;
+  bool has_lines = true;
+};
+
+class Loader {
+ public:
+  Loader(Config& c, Source src) : c_(c), src_(std::move(src)) {}
+
+  // Applies a mapping found at `prefix` ("" for the document).
+  void apply_section(const YAML::Node& map, const std::string& prefix, int line) {
+    if (map.IsNull()) return;  // "display:" with nothing under it
+    if (!map.IsMap())
+      fail(line_of(map, line), prefix,
+           prefix.empty() ? "expected a mapping of keys (" + join(sections().at("")) + ") at the top level, got " +
+                                describe(map)
+                          : "expected a mapping (keys " + join(sections().at(prefix)) + "), got " + describe(map));
+    std::map<std::string, int> seen;
+    for (const auto& kv : map) {
+      const int key_line = line_of(kv.first, line);
+      if (!kv.first.IsScalar() || kv.first.Scalar().empty())
+        fail(key_line, prefix, "a key must be a plain name, got " + describe(kv.first));
+      const std::string name = kv.first.Scalar();
+      const std::string path = prefix.empty() ? name : prefix + "." + name;
+      auto [it, fresh] = seen.emplace(name, key_line);
+      if (!fresh) fail(key_line, path, fmt::format("duplicate key (first set at line {})", it->second));
+      apply(path, kv.second, key_line);
+    }
+  }
+
+  // Applies `value` to the key or section at `path`.
+  void apply(const std::string& path, const YAML::Node& value, int key_line) {
+    if (const KeySpec* k = find_key(path)) {
+      const int line = value.IsNull() ? key_line : line_of(value, key_line);
+      k->set(c_, parse_value(*k, value, line));
+      c_.origins[path] = Origin{src_.file, line};
+    } else if (is_section(path)) {
+      apply_section(value, path, key_line);
+    } else {
+      fail(key_line, path, unknown_key_message(path));
+    }
+  }
+
+  [[noreturn]] void fail(int line, const std::string& key, const std::string& message) const {
+    throw InputError(src_.file, src_.has_lines ? line : 0, key, message);
+  }
+
+ private:
+  int line_of(const YAML::Node& n, int fallback) const {
+    if (!src_.has_lines) return 0;
+    return n.Mark().line >= 0 ? n.Mark().line + 1 : fallback;
+  }
+
+  double real_component(const KeySpec& k, const YAML::Node& n, int line, const std::string& what) {
+    double v = 0;
+    if (!n.IsScalar() || is_quoted(n) || !parse_real(n.Scalar(), v))
+      fail(line, k.path, what + "expected a number, got " + describe(n));
+    if (!std::isfinite(v)) fail(line, k.path, what + "expected a finite number, got " + describe(n));
+    if (!in_range(k, v)) fail(line, k.path, what + "expected " + expectation(k, false) + ", got " + describe(n));
+    return v;
+  }
+
+  glm::dvec3 vec3(const KeySpec& k, const YAML::Node& n, int line) {
+    if (!n.IsSequence() || n.size() != 3)
+      fail(line, k.path, "expected [x, y, z] (3 numbers), got " + describe(n));
+    glm::dvec3 v;
+    for (int i = 0; i < 3; ++i)
+      v[i] = real_component(k, n[i], line_of(n[i], line), fmt::format("{} (element {}): ", "xyz"[i], i + 1));
+    return v;
+  }
+
+  Value parse_value(const KeySpec& k, const YAML::Node& n, int line) {
+    switch (k.type) {
+      case KeyType::boolean: {
+        static const std::set<std::string> yes = {"true", "True", "TRUE", "yes", "Yes", "YES", "on", "On", "ON"};
+        static const std::set<std::string> no = {"false", "False", "FALSE", "no", "No", "NO", "off", "Off", "OFF"};
+        if (n.IsScalar() && !is_quoted(n) && yes.count(n.Scalar())) return true;
+        if (n.IsScalar() && !is_quoted(n) && no.count(n.Scalar())) return false;
+        fail(line, k.path, "expected true or false, got " + describe(n));
+      }
+      case KeyType::integer: {
+        long long v = 0;
+        double d = 0;
+        if (!n.IsScalar() || is_quoted(n) || !parse_integer(n.Scalar(), v)) {
+          const bool fractional = n.IsScalar() && !is_quoted(n) && parse_real(n.Scalar(), d);
+          fail(line, k.path,
+               (fractional ? "expected " + expectation(k, true) : std::string("expected an integer")) +
+                   ", got " + describe(n));
+        }
+        if (!in_range(k, static_cast<double>(v)) || (k.multiple_of > 1 && v % k.multiple_of != 0))
+          fail(line, k.path, "expected " + expectation(k, true) + ", got " + describe(n));
+        return v;
+      }
+      case KeyType::real: return real_component(k, n, line, "");
+      case KeyType::choice: {
+        if (!n.IsScalar() || std::find(k.choices.begin(), k.choices.end(), n.Scalar()) == k.choices.end())
+          fail(line, k.path, "expected one of " + join(k.choices) + ", got " + describe(n));
+        return n.Scalar();
+      }
+      case KeyType::string: {
+        if (!n.IsScalar()) fail(line, k.path, "expected a string, got " + describe(n));
+        if (n.Scalar().empty()) fail(line, k.path, "expected a non-empty string");
+        return n.Scalar();
+      }
+      case KeyType::vec3: return vec3(k, n, line);
+      case KeyType::scale: {
+        if (n.IsScalar()) {
+          double s = real_component(k, n, line, "");
+          return glm::dvec3(s, s, s);
+        }
+        if (!n.IsSequence() || n.size() != 3)
+          fail(line, k.path, "expected a number or [x, y, z] (3 numbers), got " + describe(n));
+        return vec3(k, n, line);
+      }
+      case KeyType::rgb: {
+        if (!n.IsSequence() || n.size() != 3)
+          fail(line, k.path, "expected [r, g, b] (3 integers 0-255), got " + describe(n));
+        Rgb c;
+        int* channel[3] = {&c.r, &c.g, &c.b};
+        for (int i = 0; i < 3; ++i) {
+          long long v = 0;
+          const YAML::Node e = n[i];
+          if (!e.IsScalar() || is_quoted(e) || !parse_integer(e.Scalar(), v) || v < 0 || v > 255)
+            fail(line_of(e, line), k.path,
+                 fmt::format("{} (element {}): expected an integer in [0, 255], got {}", "rgb"[i], i + 1,
+                             describe(e)));
+          *channel[i] = static_cast<int>(v);
+        }
+        return c;
+      }
+    }
+    fail(line, k.path, "unsupported key type");
+  }
+
+  Config& c_;
+  Source src_;
+};
+
+// --- rules between keys -----------------------------------------------------
+
+struct Rule {
+  std::vector<std::string> keys;  // the error is reported at the first one that was set
+  std::function<std::optional<std::string>(const Config&)> violated;
+};
+
+std::string vec_text(const glm::dvec3& v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); }
+
+std::vector<Rule> rules() {
+  std::vector<Rule> r;
+  for (const std::string& s : stage_names()) {
+    const std::string af = "ip." + s + ".almost_full", depth = "ip." + s + ".fifo_depth";
+    r.push_back({{af, depth}, [s, af, depth](const Config& c) -> std::optional<std::string> {
+                   const StageTiming& t = c.ip.stage(s);
+                   if (t.almost_full <= t.fifo_depth) return std::nullopt;
+                   return fmt::format("{} ({}) must not exceed {} ({})", af, t.almost_full, depth, t.fifo_depth);
+                 }});
+  }
+  r.push_back({{"scene.camera.far", "scene.camera.near"}, [](const Config& c) -> std::optional<std::string> {
+                 const Camera& cam = c.scene.camera;
+                 if (cam.far > cam.near) return std::nullopt;
+                 return fmt::format("scene.camera.far ({}) must be greater than scene.camera.near ({})", cam.far,
+                                    cam.near);
+               }});
+  r.push_back({{"scene.camera.eye", "scene.camera.target"}, [](const Config& c) -> std::optional<std::string> {
+                 const Camera& cam = c.scene.camera;
+                 if (cam.eye != cam.target) return std::nullopt;
+                 return "scene.camera.eye and scene.camera.target are the same point " + vec_text(cam.eye) +
+                        ": the view has no direction";
+               }});
+  r.push_back({{"scene.camera.up", "scene.camera.eye", "scene.camera.target"},
+               [](const Config& c) -> std::optional<std::string> {
+                 const Camera& cam = c.scene.camera;
+                 const glm::dvec3 dir = cam.target - cam.eye;
+                 const double sin_angle = glm::length(glm::cross(dir, cam.up)) / (glm::length(dir) * glm::length(cam.up));
+                 if (glm::length(cam.up) > 0 && sin_angle > 1e-9) return std::nullopt;
+                 return "scene.camera.up " + vec_text(cam.up) + " must not be zero or along the view direction " +
+                        vec_text(dir);
+               }});
+  return r;
+}
+
+void check_rules(const Config& c) {
+  for (const Rule& rule : rules()) {
+    std::optional<std::string> message = rule.violated(c);
+    if (!message) continue;
+    std::string at = rule.keys.front();
+    for (const std::string& k : rule.keys)
+      if (c.origins.count(k)) {
+        at = k;
+        break;
+      }
+    throw c.error_at(at, *message);
+  }
+}
+
+// --- entry points -----------------------------------------------------------
+
+void reject_binary(const std::string& text, const std::string& file) {
+  int line = 1, column = 1;
+  for (unsigned char ch : text) {
+    if (ch == '\n') {
+      ++line;
+      column = 1;
+      continue;
+    }
+    if (ch < 0x20 && ch != '\t' && ch != '\r')
+      throw InputError(file, line, "", fmt::format("not a text file (byte {:#04x} at column {})", ch, column));
+    ++column;
+  }
+}
+
+void apply_override(Config& c, const std::string& text) {
+  const std::string where = "--set " + text;
+  const std::size_t eq = text.find('=');
+  std::string key = eq == std::string::npos ? "" : text.substr(0, eq);
+  while (!key.empty() && std::isspace(static_cast<unsigned char>(key.back()))) key.pop_back();
+  while (!key.empty() && std::isspace(static_cast<unsigned char>(key.front()))) key.erase(0, 1);
+  if (key.empty()) throw InputError(where, 0, "", "expected KEY=VALUE (for example platform.fidelity=at)");
+  if (!find_key(key) && !is_section(key)) throw InputError(where, 0, key, unknown_key_message(key));
+  YAML::Node value;
+  try {
+    value = YAML::Load(text.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw InputError(where, 0, key, "value is not valid YAML: " + e.msg);
+  }
+  Loader(c, Source{where, false}).apply(key, value, 0);
+}
+
+}  // namespace
+
+Config parse_config(const std::string& text, const std::string& path, const std::vector<std::string>& overrides) {
+  Config c;
+  c.path = path;
+  std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  c.dir = parent.empty() ? "." : parent.string();
+
+  reject_binary(text, path);
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
+                     e.mark.column >= 0 ? fmt::format("not valid YAML: {} (column {})", e.msg, e.mark.column + 1)
+                                        : "not valid YAML: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, 0, "", "not valid YAML: " + e.msg);
+  }
+  if (docs.size() > 1)
+    throw InputError(path, docs[1].Mark().line >= 0 ? docs[1].Mark().line + 1 : 0, "",
+                     "expected one YAML document, found " + std::to_string(docs.size()));
+  if (!docs.empty()) Loader(c, Source{path, true}).apply_section(docs[0], "", 1);
+  apply_overrides(c, overrides);
+  return c;
+}
+
+Config load_config(const std::string& path, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "", "cannot read config: is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "", std::string("cannot open config: ") + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_config(text.str(), path, overrides);
+}
+
+void apply_overrides(Config& c, const std::vector<std::string>& overrides) {
+  for (const std::string& o : overrides) apply_override(c, o);
+  check_rules(c);
+}
+
+}  // namespace gfx::config

@@ -1,0 +1,231 @@
+// The key table. Defaults are not written here: they are what a
+// default-constructed Config holds (config.h), read back through `get`.
+#include "gfx/config/schema.h"
+
+#include <map>
+#include <utility>
+
+namespace gfx::config {
+
+namespace {
+
+// Value <-> member conversions, one overload per member type.
+Value to_value(bool v) { return v; }
+Value to_value(int v) { return static_cast<long long>(v); }
+Value to_value(std::uint32_t v) { return static_cast<long long>(v); }
+Value to_value(double v) { return v; }
+Value to_value(const std::string& v) { return v; }
+Value to_value(const glm::dvec3& v) { return v; }
+Value to_value(const Rgb& v) { return v; }
+Value to_value(Fidelity v) { return fidelity_name(v); }
+Value to_value(DisplayMode v) { return display_mode_name(v); }
+Value to_value(numeric::Format v) { return std::string(numeric::format_name(v)); }
+
+void from_value(const Value& v, bool& out) { out = std::get<bool>(v); }
+void from_value(const Value& v, int& out) { out = static_cast<int>(std::get<long long>(v)); }
+void from_value(const Value& v, std::uint32_t& out) {
+  out = static_cast<std::uint32_t>(std::get<long long>(v));
+}
+void from_value(const Value& v, double& out) { out = std::get<double>(v); }
+void from_value(const Value& v, std::string& out) { out = std::get<std::string>(v); }
+void from_value(const Value& v, glm::dvec3& out) { out = std::get<glm::dvec3>(v); }
+void from_value(const Value& v, Rgb& out) { out = std::get<Rgb>(v); }
+void from_value(const Value& v, Fidelity& out) {
+  const std::string& s = std::get<std::string>(v);
+  for (Fidelity f : {Fidelity::reference, Fidelity::lt, Fidelity::at, Fidelity::cycle})
+    if (fidelity_name(f) == s) out = f;
+}
+void from_value(const Value& v, DisplayMode& out) {
+  const std::string& s = std::get<std::string>(v);
+  for (DisplayMode m : {DisplayMode::frame, DisplayMode::timed, DisplayMode::off})
+    if (display_mode_name(m) == s) out = m;
+}
+void from_value(const Value& v, numeric::Format& out) {
+  numeric::parse_format(std::get<std::string>(v), out);
+}
+
+struct Table {
+  std::vector<KeySpec> keys;
+
+  // `ref` is a generic lambda returning the member for a (const) Config&.
+  template <class Ref>
+  KeySpec& add(std::string path, KeyType type, std::string doc, Ref ref) {
+    KeySpec k;
+    k.path = std::move(path);
+    k.type = type;
+    k.doc = std::move(doc);
+    k.get = [ref](const Config& c) { return to_value(ref(c)); };
+    k.set = [ref](Config& c, const Value& v) { from_value(v, ref(c)); };
+    keys.push_back(std::move(k));
+    return keys.back();
+  }
+};
+
+KeySpec& positive(KeySpec& k) {
+  k.min = 0.0;
+  k.min_exclusive = true;
+  return k;
+}
+
+KeySpec& between(KeySpec& k, double lo, double hi, std::string note = {}) {
+  k.min = lo;
+  k.max = hi;
+  k.range_note = std::move(note);
+  return k;
+}
+
+KeySpec& choices(KeySpec& k, std::vector<std::string> names) {
+  k.choices = std::move(names);
+  return k;
+}
+
+const std::vector<std::string> kClockDomains = {"sys", "zbt", "vga", "cpu", "matrix", "clipper", "raster"};
+
+bool is_matrix_unit(const std::string& s) {
+  return s == "world" || s == "view" || s == "projection" || s == "screen";
+}
+
+std::vector<KeySpec> build() {
+  Table t;
+  constexpr double kMaxCycles = 1e6;
+
+  choices(t.add("platform.fidelity", KeyType::choice, "how time is modelled (DESIGN.md section 3)",
+                [](auto& c) -> auto& { return c.platform.fidelity; }),
+          {"reference", "lt", "at", "cycle"});
+  choices(t.add("platform.number_format", KeyType::choice, "arithmetic of the pipeline",
+                [](auto& c) -> auto& { return c.platform.number_format; }),
+          {"float18", "float32", "double"});
+  positive(t.add("platform.clocks.sys_mhz", KeyType::real, "sys_clk: the top module (5.897 ns)",
+                 [](auto& c) -> auto& { return c.platform.clocks.sys_mhz; }));
+  positive(t.add("platform.clocks.zbt_mhz", KeyType::real, "zbt_clk: the ZBT SRAM and its controller",
+                 [](auto& c) -> auto& { return c.platform.clocks.zbt_mhz; }));
+  positive(t.add("platform.clocks.vga_mhz", KeyType::real, "vga_clk: the DVI pixel clock (640 x 480 at 60 Hz)",
+                 [](auto& c) -> auto& { return c.platform.clocks.vga_mhz; }));
+  positive(t.add("platform.clocks.cpu_mhz", KeyType::real, "the MicroBlaze and its bus",
+                 [](auto& c) -> auto& { return c.platform.clocks.cpu_mhz; }));
+  positive(t.add("platform.clocks.matrix_mhz", KeyType::real,
+                 "clock: matrix -- the matrix transformation units alone (thesis: 309 MHz)",
+                 [](auto& c) -> auto& { return c.platform.clocks.matrix_mhz; }));
+  positive(t.add("platform.clocks.clipper_mhz", KeyType::real, "clock: clipper -- the clipper alone (thesis: 176 MHz)",
+                 [](auto& c) -> auto& { return c.platform.clocks.clipper_mhz; }));
+  positive(t.add("platform.clocks.raster_mhz", KeyType::real,
+                 "clock: raster -- the rasterizer alone (thesis: 170 MHz)",
+                 [](auto& c) -> auto& { return c.platform.clocks.raster_mhz; }));
+  positive(t.add("platform.quantum_ns", KeyType::real, "lt: temporal-decoupling quantum of the CPU",
+                 [](auto& c) -> auto& { return c.platform.quantum_ns; }));
+  between(t.add("platform.resolution.width", KeyType::integer, "frame width in pixels",
+                [](auto& c) -> auto& { return c.platform.resolution.width; }),
+          1, 512, "the rasterizer's x port is 9 bits");
+  between(t.add("platform.resolution.height", KeyType::integer, "frame height in pixels",
+                [](auto& c) -> auto& { return c.platform.resolution.height; }),
+          1, 256, "the rasterizer's y port is 8 bits");
+  {
+    KeySpec& k = t.add("platform.register_base", KeyType::integer, "bus address of the register bank",
+                       [](auto& c) -> auto& { return c.platform.register_base; });
+    between(k, 0, 4294967292.0, "a 32-bit bus address");
+    k.multiple_of = 4;
+    k.hex = true;
+  }
+  between(t.add("platform.cpu.bus_cycles_per_access", KeyType::integer, "CPU clock cycles per bus access",
+                [](auto& c) -> auto& { return c.platform.cpu.bus_cycles_per_access; }),
+          1, kMaxCycles);
+
+  for (const std::string& s : stage_names()) {
+    const std::string p = "ip." + s + ".";
+    choices(t.add(p + "clock", KeyType::choice, "clock domain (platform.clocks.<name>_mhz)",
+                  [s](auto& c) -> auto& { return c.ip.stage(s).clock; }),
+            kClockDomains);
+    between(t.add(p + "latency_cycles", KeyType::integer, "cycles from an item in to its result out",
+                  [s](auto& c) -> auto& { return c.ip.stage(s).latency_cycles; }),
+            1, kMaxCycles);
+    between(t.add(p + "ii_cycles", KeyType::integer, "initiation interval: 1 = pipelined, = latency = not",
+                  [s](auto& c) -> auto& { return c.ip.stage(s).ii_cycles; }),
+            1, kMaxCycles);
+    if (is_matrix_unit(s))
+      between(t.add(p + "divide_latency_cycles", KeyType::integer,
+                    "normalisation x/w, y/w, z/w (the VHDL LATENCY generic)",
+                    [s](auto& c) -> auto& { return c.ip.stage(s).divide_latency_cycles; }),
+              1, kMaxCycles);
+    if (s == "rasterizer")
+      between(t.add(p + "cycles_per_pixel", KeyType::integer, "cycles per pixel after the set-up",
+                    [s](auto& c) -> auto& { return c.ip.stage(s).cycles_per_pixel; }),
+              1, kMaxCycles);
+    between(t.add(p + "fifo_depth", KeyType::integer, "entries in the stage's input FIFO",
+                  [s](auto& c) -> auto& { return c.ip.stage(s).fifo_depth; }),
+            1, 65536);
+    between(t.add(p + "almost_full", KeyType::integer, "FIFO level that drops pix_ready (<= fifo_depth)",
+                  [s](auto& c) -> auto& { return c.ip.stage(s).almost_full; }),
+            1, 65536);
+  }
+  between(t.add("ip.zbt.words", KeyType::integer, "ZBT SRAM size in 36-bit words",
+                [](auto& c) -> auto& { return c.ip.zbt.words; }),
+          1, 262144, "zbt_addr is 18 bits");
+
+  choices(t.add("display.mode", KeyType::choice,
+                "frame: capture each frame; timed: scan out at pixel timing; off",
+                [](auto& c) -> auto& { return c.display.mode; }),
+          {"frame", "timed", "off"});
+  t.add("display.double_buffer", KeyType::boolean, "draw into one buffer while the other is shown",
+        [](auto& c) -> auto& { return c.display.double_buffer; });
+
+  t.add("scene.model", KeyType::string, "cube, grid, sphere, or an OBJ file relative to this config",
+        [](auto& c) -> auto& { return c.scene.model; });
+  between(t.add("scene.model_params.sphere.triangles", KeyType::integer,
+                "triangles of the built-in UV sphere (exact when even)",
+                [](auto& c) -> auto& { return c.scene.model_params.sphere_triangles; }),
+          6, 10000000);
+  between(t.add("scene.model_params.grid.cells", KeyType::integer, "cells per side of the built-in grid",
+                [](auto& c) -> auto& { return c.scene.model_params.grid_cells; }),
+          1, 1000);
+  t.add("scene.transform.translate", KeyType::vec3, "[x, y, z], applied last",
+        [](auto& c) -> auto& { return c.scene.transform.translate; });
+  t.add("scene.transform.rotate_deg", KeyType::vec3, "[x, y, z] degrees: Rz * Ry * Rx, right-handed",
+        [](auto& c) -> auto& { return c.scene.transform.rotate_deg; });
+  t.add("scene.transform.scale", KeyType::scale, "a number, or [x, y, z]; applied first",
+        [](auto& c) -> auto& { return c.scene.transform.scale; });
+  t.add("scene.camera.eye", KeyType::vec3, "camera position (right-handed world space)",
+        [](auto& c) -> auto& { return c.scene.camera.eye; });
+  t.add("scene.camera.target", KeyType::vec3, "the point the camera looks at",
+        [](auto& c) -> auto& { return c.scene.camera.target; });
+  t.add("scene.camera.up", KeyType::vec3, "up direction (not along eye -> target)",
+        [](auto& c) -> auto& { return c.scene.camera.up; });
+  {
+    KeySpec& k = t.add("scene.camera.fov_y_deg", KeyType::real, "vertical field of view, as gluPerspective",
+                       [](auto& c) -> auto& { return c.scene.camera.fov_y_deg; });
+    between(k, 0, 180);
+    k.min_exclusive = k.max_exclusive = true;
+  }
+  positive(t.add("scene.camera.near", KeyType::real, "near plane distance (> 0)",
+                 [](auto& c) -> auto& { return c.scene.camera.near; }));
+  positive(t.add("scene.camera.far", KeyType::real, "far plane distance (> near)",
+                 [](auto& c) -> auto& { return c.scene.camera.far; }));
+  t.add("scene.color", KeyType::rgb, "line colour [r, g, b], 0-255",
+        [](auto& c) -> auto& { return c.scene.color; });
+  t.add("scene.background", KeyType::rgb, "background colour [r, g, b], 0-255",
+        [](auto& c) -> auto& { return c.scene.background; });
+  between(t.add("scene.frames", KeyType::integer, "frames to draw",
+                [](auto& c) -> auto& { return c.scene.frames; }),
+          1, 1000000);
+  t.add("scene.animation.rotate_deg_per_frame", KeyType::vec3, "frame k adds k * this to rotate_deg",
+        [](auto& c) -> auto& { return c.scene.animation.rotate_deg_per_frame; });
+  return std::move(t.keys);
+}
+
+}  // namespace
+
+const std::vector<KeySpec>& schema() {
+  static const std::vector<KeySpec> table = build();
+  return table;
+}
+
+const KeySpec* find_key(const std::string& path) {
+  static const std::map<std::string, const KeySpec*> index = [] {
+    std::map<std::string, const KeySpec*> m;
+    for (const KeySpec& k : schema()) m[k.path] = &k;
+    return m;
+  }();
+  auto it = index.find(path);
+  return it == index.end() ? nullptr : it->second;
+}
+
+}  // namespace gfx::config

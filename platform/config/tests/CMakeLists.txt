@@ -1,0 +1,3 @@
+gfx_add_test(config_test
+  SOURCES errors_test.cpp loader_test.cpp configs_test.cpp
+  LIBS gfx_config yaml-cpp)

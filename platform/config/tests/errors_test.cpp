@@ -1,0 +1,258 @@
+// Every error path of the config loader: one line naming file, line and key.
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "gfx/config/config.h"
+
+namespace gfx::config {
+namespace {
+
+// The what() of the InputError that loading `yaml` (named cfg.yaml) throws.
+std::string error_of(const std::string& yaml, const std::vector<std::string>& overrides = {}) {
+  try {
+    parse_config(yaml, "configs/cfg.yaml", overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+struct Case {
+  const char* name;
+  const char* yaml;
+  const char* what;
+};
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
+class FileErrors : public ::testing::TestWithParam<Case> {};
+
+TEST_P(FileErrors, OneLineNamingFileLineAndKey) {
+  const std::string what = error_of(GetParam().yaml);
+  EXPECT_EQ(what, GetParam().what);
+  EXPECT_EQ(what.find('\n'), std::string::npos);
+}
+
+const Case kFileCases[] = {
+    // unknown keys
+    {"unknown_top", "platfrom:\n  fidelity: at\n",
+     "configs/cfg.yaml:1: platfrom: unknown key (did you mean platform?)"},
+    {"unknown_nested", "platform:\n  fidelty: at\n",
+     "configs/cfg.yaml:2: platform.fidelty: unknown key (did you mean platform.fidelity?)"},
+    {"unknown_far_off", "ip:\n  clipper:\n    pipelined: true\n",
+     "configs/cfg.yaml:3: ip.clipper.pipelined: unknown key (expected one of clock, latency_cycles, ii_cycles, "
+     "fifo_depth, almost_full under ip.clipper)"},
+    {"unknown_stage", "ip:\n  divider:\n    ii_cycles: 1\n",
+     "configs/cfg.yaml:2: ip.divider: unknown key (expected one of input, world, view, clipper, projection, "
+     "screen, float_to_int, rasterizer, zbt under ip)"},
+    {"key_of_other_stage", "ip:\n  world:\n    cycles_per_pixel: 2\n",
+     "configs/cfg.yaml:3: ip.world.cycles_per_pixel: unknown key (expected one of clock, latency_cycles, "
+     "ii_cycles, divide_latency_cycles, fifo_depth, almost_full under ip.world)"},
+    {"duplicate", "platform:\n  fidelity: at\n  fidelity: lt\n",
+     "configs/cfg.yaml:3: platform.fidelity: duplicate key (first set at line 2)"},
+    // wrong types
+    {"choice", "platform:\n  fidelity: fast\n",
+     "configs/cfg.yaml:2: platform.fidelity: expected one of reference, lt, at, cycle, got \"fast\""},
+    {"number_format", "platform:\n  number_format: float16\n",
+     "configs/cfg.yaml:2: platform.number_format: expected one of float18, float32, double, got \"float16\""},
+    {"stage_clock", "ip:\n  clipper:\n    clock: fast\n",
+     "configs/cfg.yaml:3: ip.clipper.clock: expected one of sys, zbt, vga, cpu, matrix, clipper, raster, got "
+     "\"fast\""},
+    {"real_as_string", "platform:\n  clocks:\n    sys_mhz: fast\n",
+     "configs/cfg.yaml:3: platform.clocks.sys_mhz: expected a number, got \"fast\""},
+    {"integer_fractional", "ip:\n  input:\n    fifo_depth: 16.5\n",
+     "configs/cfg.yaml:3: ip.input.fifo_depth: expected an integer in [1, 65536], got 16.5"},
+    {"integer_quoted", "ip:\n  input:\n    fifo_depth: \"16\"\n",
+     "configs/cfg.yaml:3: ip.input.fifo_depth: expected an integer, got \"16\""},
+    {"integer_as_list", "scene:\n  frames: [1, 2]\n",
+     "configs/cfg.yaml:2: scene.frames: expected an integer, got a sequence of 2"},
+    {"bool", "display:\n  double_buffer: maybe\n",
+     "configs/cfg.yaml:2: display.double_buffer: expected true or false, got \"maybe\""},
+    {"no_value", "scene:\n  model:\n",
+     "configs/cfg.yaml:2: scene.model: expected a string, got no value"},
+    {"section_as_scalar", "platform:\n  clocks: 100\n",
+     "configs/cfg.yaml:2: platform.clocks: expected a mapping (keys sys_mhz, zbt_mhz, vga_mhz, cpu_mhz, "
+     "matrix_mhz, clipper_mhz, raster_mhz), got 100"},
+    {"vec3_short", "scene:\n  camera:\n    eye: [0, 0]\n",
+     "configs/cfg.yaml:3: scene.camera.eye: expected [x, y, z] (3 numbers), got a sequence of 2"},
+    {"vec3_element", "scene:\n  camera:\n    eye:\n      - 0\n      - up\n      - 4\n",
+     "configs/cfg.yaml:5: scene.camera.eye: y (element 2): expected a number, got \"up\""},
+    {"vec3_nan", "scene:\n  transform:\n    translate: [0, .nan, 0]\n",
+     "configs/cfg.yaml:3: scene.transform.translate: y (element 2): expected a finite number, got .nan"},
+    {"scale_mapping", "scene:\n  transform:\n    scale: {x: 1}\n",
+     "configs/cfg.yaml:3: scene.transform.scale: expected a number or [x, y, z] (3 numbers), got a mapping"},
+    {"rgb_range", "scene:\n  color: [255, 128, 256]\n",
+     "configs/cfg.yaml:2: scene.color: b (element 3): expected an integer in [0, 255], got 256"},
+    {"rgb_float", "scene:\n  background: [0.5, 0, 0]\n",
+     "configs/cfg.yaml:2: scene.background: r (element 1): expected an integer in [0, 255], got 0.5"},
+    // out of range
+    {"clock_zero", "platform:\n  clocks:\n    vga_mhz: 0\n",
+     "configs/cfg.yaml:3: platform.clocks.vga_mhz: expected a finite number > 0, got 0"},
+    {"clock_negative", "platform:\n  clocks:\n    sys_mhz: -169.578\n",
+     "configs/cfg.yaml:3: platform.clocks.sys_mhz: expected a finite number > 0, got -169.578"},
+    {"quantum_zero", "platform:\n  quantum_ns: 0\n",
+     "configs/cfg.yaml:2: platform.quantum_ns: expected a finite number > 0, got 0"},
+    {"fifo_depth_zero", "ip:\n  view:\n    fifo_depth: 0\n",
+     "configs/cfg.yaml:3: ip.view.fifo_depth: expected an integer in [1, 65536], got 0"},
+    {"almost_full_over_depth", "ip:\n  clipper:\n    fifo_depth: 8\n    almost_full: 9\n",
+     "configs/cfg.yaml:4: ip.clipper.almost_full: ip.clipper.almost_full (9) must not exceed "
+     "ip.clipper.fifo_depth (8)"},
+    {"depth_under_default_almost_full", "ip:\n  clipper:\n    fifo_depth: 4\n",
+     "configs/cfg.yaml:3: ip.clipper.fifo_depth: ip.clipper.almost_full (14) must not exceed "
+     "ip.clipper.fifo_depth (4)"},
+    {"ii_zero", "ip:\n  clipper:\n    ii_cycles: 0\n",
+     "configs/cfg.yaml:3: ip.clipper.ii_cycles: expected an integer in [1, 1000000], got 0"},
+    {"width_beyond_port", "platform:\n  resolution: {width: 640, height: 480}\n",
+     "configs/cfg.yaml:2: platform.resolution.width: expected an integer in [1, 512] (the rasterizer's x port "
+     "is 9 bits), got 640"},
+    {"height_beyond_port", "platform:\n  resolution:\n    height: 257\n",
+     "configs/cfg.yaml:3: platform.resolution.height: expected an integer in [1, 256] (the rasterizer's y port "
+     "is 8 bits), got 257"},
+    {"register_base_misaligned", "platform:\n  register_base: 0x80000002\n",
+     "configs/cfg.yaml:2: platform.register_base: expected an integer in [0x0, 0xfffffffc], a multiple of 4 "
+     "(a 32-bit bus address), got 0x80000002"},
+    {"register_base_too_big", "platform:\n  register_base: 0x100000000\n",
+     "configs/cfg.yaml:2: platform.register_base: expected an integer in [0x0, 0xfffffffc], a multiple of 4 "
+     "(a 32-bit bus address), got 0x100000000"},
+    {"zbt_words", "ip:\n  zbt:\n    words: 524288\n",
+     "configs/cfg.yaml:3: ip.zbt.words: expected an integer in [1, 262144] (zbt_addr is 18 bits), got 524288"},
+    {"frames_zero", "scene:\n  frames: 0\n",
+     "configs/cfg.yaml:2: scene.frames: expected an integer in [1, 1000000], got 0"},
+    {"near_zero", "scene:\n  camera:\n    near: 0\n",
+     "configs/cfg.yaml:3: scene.camera.near: expected a finite number > 0, got 0"},
+    {"far_not_beyond_near", "scene:\n  camera:\n    near: 2\n    far: 2\n",
+     "configs/cfg.yaml:4: scene.camera.far: scene.camera.far (2) must be greater than scene.camera.near (2)"},
+    {"near_beyond_default_far", "scene:\n  camera:\n    near: 20\n",
+     "configs/cfg.yaml:3: scene.camera.near: scene.camera.far (10) must be greater than scene.camera.near (20)"},
+    {"fov", "scene:\n  camera:\n    fov_y_deg: 180\n",
+     "configs/cfg.yaml:3: scene.camera.fov_y_deg: expected a finite number in (0, 180), got 180"},
+    {"eye_is_target", "scene:\n  camera:\n    eye: [0, 0, 0]\n",
+     "configs/cfg.yaml:3: scene.camera.eye: scene.camera.eye and scene.camera.target are the same point "
+     "[0, 0, 0]: the view has no direction"},
+    {"up_along_view", "scene:\n  camera:\n    up: [0, 0, -2]\n",
+     "configs/cfg.yaml:3: scene.camera.up: scene.camera.up [0, 0, -2] must not be zero or along the view "
+     "direction [0, 0, -4]"},
+    {"sphere_triangles", "scene:\n  model_params:\n    sphere:\n      triangles: 4\n",
+     "configs/cfg.yaml:4: scene.model_params.sphere.triangles: expected an integer in [6, 10000000], got 4"},
+    // not YAML, not a mapping, not text
+    {"not_yaml", "platform:\n  fidelity: [at\nscene:\n  frames: 1\n",
+     "configs/cfg.yaml:3: not valid YAML: end of sequence flow not found (column 6)"},
+    {"not_yaml_indent", "platform:\n  fidelity: at\n clocks: 1\n",
+     "configs/cfg.yaml:3: not valid YAML: end of map not found (column 2)"},
+    {"top_sequence", "- platform\n- ip\n",
+     "configs/cfg.yaml:1: expected a mapping of keys (platform, ip, display, scene) at the top level, got a "
+     "sequence of 2"},
+    {"top_scalar", "just some words\n",
+     "configs/cfg.yaml:1: expected a mapping of keys (platform, ip, display, scene) at the top level, got "
+     "\"just some words\""},
+    {"two_documents", "platform: {}\n---\nscene: {}\n",
+     "configs/cfg.yaml:3: expected one YAML document, found 2"},
+    {"binary", "platform:\n  fid\x01lity: at\n", "configs/cfg.yaml:2: not a text file (byte 0x01 at column 6)"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Loader, FileErrors, ::testing::ValuesIn(kFileCases),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(FileErrors, MembersCarryTheParts) {
+  try {
+    parse_config("platform:\n  fidelity: fast\n", "x.yaml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file, "x.yaml");
+    EXPECT_EQ(e.line, 2);
+    EXPECT_EQ(e.key, "platform.fidelity");
+    EXPECT_EQ(e.message, "expected one of reference, lt, at, cycle, got \"fast\"");
+  }
+}
+
+TEST(FileErrors, BinaryWithNulByte) {
+  const std::string text("scene:\n  frames: 1\n\x7f" "ELF\0\0\x02", 26);
+  EXPECT_EQ(error_of(text), "configs/cfg.yaml:3: not a text file (byte 0x00 at column 5)");
+}
+
+TEST(FileErrors, MissingFileAndDirectory) {
+  try {
+    load_config("/nonexistent/gfx3d.yaml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/gfx3d.yaml: cannot open config: No such file or directory");
+  }
+  const std::string dir = ::testing::TempDir();
+  try {
+    load_config(dir);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), dir + ": cannot read config: is a directory");
+  }
+}
+
+// --- --set overrides -------------------------------------------------------
+
+struct SetCase {
+  const char* name;
+  const char* override_text;
+  const char* what;
+};
+void PrintTo(const SetCase& c, std::ostream* os) { *os << c.name; }
+
+class SetErrors : public ::testing::TestWithParam<SetCase> {};
+
+TEST_P(SetErrors, NameTheOverride) {
+  EXPECT_EQ(error_of("platform:\n  fidelity: at\n", {"platform.fidelity=lt", GetParam().override_text}),
+            GetParam().what);
+}
+
+const SetCase kSetCases[] = {
+    {"bad_value", "platform.fidelity=fast",
+     "--set platform.fidelity=fast: platform.fidelity: expected one of reference, lt, at, cycle, got \"fast\""},
+    {"unknown_key", "platform.fidelty=at",
+     "--set platform.fidelty=at: platform.fidelty: unknown key (did you mean platform.fidelity?)"},
+    {"unknown_deep_key", "ip.clipper.pipelined=true",
+     "--set ip.clipper.pipelined=true: ip.clipper.pipelined: unknown key (expected one of clock, latency_cycles, "
+     "ii_cycles, fifo_depth, almost_full under ip.clipper)"},
+    {"no_equals", "platform.fidelity",
+     "--set platform.fidelity: expected KEY=VALUE (for example platform.fidelity=at)"},
+    {"no_key", "=at", "--set =at: expected KEY=VALUE (for example platform.fidelity=at)"},
+    {"not_yaml", "scene.camera.eye=[0, 0",
+     "--set scene.camera.eye=[0, 0: scene.camera.eye: value is not valid YAML: end of sequence flow not found"},
+    {"empty_value", "scene.frames=", "--set scene.frames=: scene.frames: expected an integer, got no value"},
+    {"out_of_range", "ip.clipper.fifo_depth=0",
+     "--set ip.clipper.fifo_depth=0: ip.clipper.fifo_depth: expected an integer in [1, 65536], got 0"},
+    {"rule", "ip.clipper.almost_full=17",
+     "--set ip.clipper.almost_full=17: ip.clipper.almost_full: ip.clipper.almost_full (17) must not exceed "
+     "ip.clipper.fifo_depth (16)"},
+    {"section_needs_mapping", "scene.camera=5",
+     "--set scene.camera=5: scene.camera: expected a mapping (keys eye, target, up, fov_y_deg, near, far), got 5"},
+    {"inside_section_value", "scene.camera={eye: [0, 0, 5], fov: 30}",
+     "--set scene.camera={eye: [0, 0, 5], fov: 30}: scene.camera.fov: unknown key (expected one of eye, target, "
+     "up, fov_y_deg, near, far under scene.camera)"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Loader, SetErrors, ::testing::ValuesIn(kSetCases),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(SetErrors, MembersHaveNoLine) {
+  try {
+    parse_config("", "x.yaml", {"scene.frames=0"});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file, "--set scene.frames=0");
+    EXPECT_EQ(e.line, 0);
+    EXPECT_EQ(e.key, "scene.frames");
+  }
+}
+
+TEST(SetErrors, RuleBrokenByTheFileIsReportedAtTheFileEvenAfterOverrides) {
+  // The file sets far below the default near; an override of another key
+  // does not move the blame.
+  EXPECT_EQ(error_of("scene:\n  camera:\n    far: 0.5\n", {"platform.fidelity=at"}),
+            "configs/cfg.yaml:3: scene.camera.far: scene.camera.far (0.5) must be greater than "
+            "scene.camera.near (1)");
+}
+
+}  // namespace
+}  // namespace gfx::config
