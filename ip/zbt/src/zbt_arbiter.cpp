@@ -1,0 +1,225 @@
+// ZBT port arbiter on a sliding-window calendar of booked cycles (see
+// zbt_arbiter.h for the priority rule and out-of-order behaviour).
+#include "gfx/zbt/zbt_arbiter.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace gfx::zbt {
+
+namespace {
+
+int popcount(std::uint64_t x) { return __builtin_popcountll(x); }
+int lowest_bit(std::uint64_t x) { return __builtin_ctzll(x); }
+int highest_bit(std::uint64_t x) { return 63 - __builtin_clzll(x); }
+
+// The lowest n set bits of x (n < popcount(x)).
+std::uint64_t lowest_bits(std::uint64_t x, std::uint64_t n) {
+  std::uint64_t picked = 0;
+  for (std::uint64_t k = 0; k < n; ++k) {
+    const std::uint64_t low = x & (~x + 1);
+    picked |= low;
+    x ^= low;
+  }
+  return picked;
+}
+
+}  // namespace
+
+const char* to_string(Port p) {
+  switch (p) {
+    case Port::dvi: return "dvi";
+    case Port::cpu: return "cpu";
+    case Port::rasterizer: return "rasterizer";
+    case Port::clear: return "clear";
+  }
+  return "?";
+}
+
+ZbtArbiter::ZbtArbiter(const ArbiterConfig& config) : config_(config) {
+  if (config_.history_cycles < 64) throw std::invalid_argument("ZBT arbiter history must be >= 64 cycles");
+  rank_.fill(-1);
+  for (std::size_t r = 0; r < kPortCount; ++r) {
+    const auto p = static_cast<std::size_t>(config_.priority[r]);
+    if (p >= kPortCount || rank_[p] != -1) {
+      throw std::invalid_argument("ZBT arbiter priority must name each port once");
+    }
+    rank_[p] = static_cast<int>(r);
+  }
+}
+
+bool ZbtArbiter::booked(std::uint64_t cycle) const {
+  if (cycle < window_begin()) return true;
+  const std::uint64_t w = cycle / 64 - base_word_;
+  if (w >= bits_.size()) return false;
+  return (bits_[w] >> (cycle % 64)) & 1u;
+}
+
+std::uint64_t ZbtArbiter::first_free(std::uint64_t cycle) const {
+  cycle = std::max(cycle, window_begin());
+  std::uint64_t w = cycle / 64 - base_word_;
+  if (w >= bits_.size()) return cycle;
+  std::uint64_t word = bits_[w] | ((std::uint64_t{1} << (cycle % 64)) - 1);
+  while (word == ~std::uint64_t{0}) {
+    if (++w >= bits_.size()) return (base_word_ + w) * 64;
+    word = bits_[w];
+  }
+  return (base_word_ + w) * 64 + static_cast<std::uint64_t>(lowest_bit(~word));
+}
+
+void ZbtArbiter::make_room(std::uint64_t cycle) {
+  const std::uint64_t h = config_.history_cycles;
+  if (cycle >= window_begin() + 2 * h + 64) {
+    // Slide: keep h cycles behind the new latest booking; older ones are
+    // forgotten (and count as booked from now on).
+    const std::uint64_t new_base = (cycle - h) / 64;
+    const std::uint64_t drop = new_base - base_word_;
+    if (drop >= bits_.size()) {
+      bits_.clear();
+    } else {
+      bits_.erase(bits_.begin(), bits_.begin() + static_cast<std::ptrdiff_t>(drop));
+    }
+    base_word_ = new_base;
+  }
+  const std::uint64_t w = cycle / 64 - base_word_;
+  if (w >= bits_.size()) bits_.resize(w + 1, 0);
+}
+
+// Books the first n free cycles >= cycle, in order; returns the last.
+std::uint64_t ZbtArbiter::take(std::uint64_t cycle, std::uint64_t n, std::uint64_t* cycles) {
+  std::uint64_t last = cycle;
+  while (n > 0) {
+    cycle = first_free(cycle);
+    make_room(cycle);
+    const std::uint64_t w = cycle / 64 - base_word_;
+    const std::uint64_t free = ~bits_[w] & (~std::uint64_t{0} << (cycle % 64));
+    const std::uint64_t picked =
+        static_cast<std::uint64_t>(popcount(free)) > n ? lowest_bits(free, n) : free;
+    bits_[w] |= picked;
+    const std::uint64_t word_cycle = (base_word_ + w) * 64;
+    if (cycles) {
+      for (std::uint64_t x = picked; x != 0; x &= x - 1) {
+        *cycles++ = word_cycle + static_cast<std::uint64_t>(lowest_bit(x));
+      }
+    }
+    n -= static_cast<std::uint64_t>(popcount(picked));
+    last = word_cycle + static_cast<std::uint64_t>(highest_bit(picked));
+    cycle = last + 1;
+  }
+  horizon_ = std::max(horizon_, last + 1);
+  return last;
+}
+
+void ZbtArbiter::count(Port p, Access a, std::uint64_t n, std::uint64_t conflict, bool late) {
+  PortStats& s = stats_[static_cast<std::size_t>(p)];
+  (a == Access::read ? s.reads : s.writes) += n;
+  s.conflict_cycles += conflict;
+  if (late) ++s.late_requests;
+}
+
+std::uint64_t ZbtArbiter::grant(Port p, std::uint64_t requested_cycle, Access a) {
+  const bool late = requested_cycle < window_begin();
+  const std::uint64_t granted = take(requested_cycle, 1, nullptr);
+  count(p, a, 1, granted - requested_cycle, late);
+  return granted;
+}
+
+std::uint64_t ZbtArbiter::grant_burst(Port p, std::uint64_t requested_cycle, std::uint64_t n,
+                                      Access a, std::uint64_t* cycles) {
+  if (n == 0) return requested_cycle;
+  const bool late = requested_cycle < window_begin();
+  const std::uint64_t last = take(requested_cycle, n, cycles);
+  count(p, a, n, last - requested_cycle - (n - 1), late);
+  return last;
+}
+
+std::vector<ArbiterGrant> ZbtArbiter::arbitrate(const std::vector<ArbiterRequest>& requests) {
+  std::vector<ArbiterGrant> grants(requests.size());
+  // Per port: its requests in the order given, the one being served, how
+  // many of its accesses remain, and the cycle from which it may go.
+  struct PortQueue {
+    std::vector<std::size_t> items;
+    std::size_t head = 0;
+    std::uint64_t remaining = 0;
+    std::uint64_t ready = 0;   // earliest cycle the head access may take
+    std::uint64_t asked = 0;   // the cycle it asked for (conflicts count from here)
+    std::uint64_t previous = 0;
+    bool served_before = false;
+  };
+  std::array<PortQueue, kPortCount> q;
+  for (std::size_t i = 0; i < requests.size(); ++i) {
+    q[static_cast<std::size_t>(requests[i].port)].items.push_back(i);
+  }
+  // Moves a port to its next request with accesses to make; zero-count
+  // requests are granted at their requested cycle and book nothing.
+  auto load = [&](PortQueue& pq) {
+    while (pq.head < pq.items.size()) {
+      const ArbiterRequest& r = requests[pq.items[pq.head]];
+      if (r.count > 0) {
+        pq.remaining = r.count;
+        pq.asked = r.cycle;
+        pq.ready = pq.served_before ? std::max(r.cycle, pq.previous + 1) : r.cycle;
+        if (r.cycle < window_begin()) ++stats_[static_cast<std::size_t>(r.port)].late_requests;
+        return;
+      }
+      grants[pq.items[pq.head]] = ArbiterGrant{r.cycle, r.cycle};
+      ++pq.head;
+    }
+    pq.remaining = 0;
+  };
+  for (auto& pq : q) load(pq);
+
+  auto active = [&](const PortQueue& pq) { return pq.remaining > 0; };
+  std::uint64_t cycle = ~std::uint64_t{0};
+  for (const auto& pq : q) {
+    if (active(pq)) cycle = std::min(cycle, pq.ready);
+  }
+  for (;;) {
+    bool any = false;
+    std::uint64_t next_ready = ~std::uint64_t{0};
+    for (const auto& pq : q) {
+      if (active(pq)) {
+        any = true;
+        next_ready = std::min(next_ready, pq.ready);
+      }
+    }
+    if (!any) break;
+    cycle = first_free(std::max(cycle, next_ready));
+    PortQueue* winner = nullptr;
+    for (Port p : config_.priority) {
+      PortQueue& pq = q[static_cast<std::size_t>(p)];
+      if (active(pq) && pq.ready <= cycle) {
+        winner = &pq;
+        break;
+      }
+    }
+    if (!winner) continue;  // cannot happen: next_ready <= cycle
+    make_room(cycle);
+    bits_[cycle / 64 - base_word_] |= std::uint64_t{1} << (cycle % 64);
+    horizon_ = std::max(horizon_, cycle + 1);
+
+    const std::size_t index = winner->items[winner->head];
+    const ArbiterRequest& r = requests[index];
+    count(r.port, r.access, 1, cycle - winner->asked, false);
+    if (winner->remaining == r.count) grants[index].first = cycle;
+    winner->previous = cycle;
+    winner->served_before = true;
+    if (--winner->remaining == 0) {
+      grants[index].last = cycle;
+      ++winner->head;
+      load(*winner);
+    } else {
+      winner->ready = winner->asked = cycle + 1;
+    }
+    ++cycle;
+  }
+  return grants;
+}
+
+PortStats ZbtArbiter::total() const {
+  PortStats t;
+  for (const auto& s : stats_) t += s;
+  return t;
+}
+
+}  // namespace gfx::zbt
