@@ -27,20 +27,6 @@ void FrameBuffer::clear(Rgb666 background) {
   std::fill(words_.begin(), words_.end(), background_word(background));
 }
 
-void FrameBuffer::write_pixel(int x, int y, Rgb666 c) {
-  if (!inside(x, y, width_, height_)) {
-    ++out_of_range_writes_;
-    return;
-  }
-  const std::size_t i = static_cast<std::size_t>(y) * width_ + x;
-  const std::uint64_t p = c & kRgb666Mask;
-  if (i % 2 == 0)
-    write_word(i / 2, p << 18, kEvenPixelLanes);
-  else
-    write_word(i / 2, p, kOddPixelLanes);
-  ++pixels_written_;
-}
-
 Rgb666 FrameBuffer::read_pixel(int x, int y) const {
   if (!inside(x, y, width_, height_))
     throw std::out_of_range("frame buffer read at (" + std::to_string(x) + ", " +

@@ -52,8 +52,21 @@ class FrameBuffer {
   // Every word := background_word(background).
   void clear(Rgb666 background);
 
-  // One pixel through its two lanes; c is masked to 18 bits.
-  void write_pixel(int x, int y, Rgb666 c);
+  // One pixel through its two lanes; c is masked to 18 bits. (Inline: the
+  // rasterizer's hot path.)
+  void write_pixel(int x, int y, Rgb666 c) {
+    if (x < 0 || y < 0 || x >= width_ || y >= height_) {
+      ++out_of_range_writes_;
+      return;
+    }
+    const std::size_t i = static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
+                          static_cast<std::size_t>(x);
+    const std::uint64_t p = c & kRgb666Mask;
+    std::uint64_t& w = words_[i / 2];
+    w = (i % 2 == 0) ? (w & ~lane_bits(kEvenPixelLanes)) | (p << 18)
+                     : (w & ~lane_bits(kOddPixelLanes)) | p;
+    ++pixels_written_;
+  }
   Rgb666 read_pixel(int x, int y) const;
 
   std::size_t word_count() const { return words_.size(); }
