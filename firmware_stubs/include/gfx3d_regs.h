@@ -174,7 +174,7 @@
 
 /* ---- IRQ_ENABLE / IRQ_STATUS ------------------------------------------- */
 #define GFX3D_IRQ_FRAME_DONE (1U << 0) /* a frame is completely drawn (eof) */
-#define GFX3D_IRQ_ERROR (1U << 1)      /* an ERROR bit went from 0 to 1 */
+#define GFX3D_IRQ_ERROR (1U << 1)      /* an error was recorded in ERROR */
 #define GFX3D_IRQ_MASK 0x3U
 
 /* ---- MATRIX_SEL ---------------------------------------------------------- */

@@ -1,0 +1,86 @@
+// One 32-bit register of the register bank (in the style of VCML's reg<u32>):
+// name, offset, access type, reset value and write mask, its stored value,
+// and optional read/write callbacks that give it behaviour. Counts its
+// accesses. The bank decodes the bus access and enforces the access type.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <utility>
+
+#include <systemc>
+
+namespace gfx::register_bank {
+
+enum class Access {
+  rw,   // read/write storage
+  ro,   // read-only (a write is refused by the bank)
+  wo,   // write-only command; reads return 0
+  w1c,  // write one to clear
+};
+
+const char* to_string(Access access);
+
+class Register {
+ public:
+  // A read callback returns the value to read; a write callback gets the
+  // value as written and stores what it keeps (write_mask() says which bits
+  // are storage). Both may wait() or add to delay.
+  using ReadHook = std::function<std::uint32_t(sc_core::sc_time& delay)>;
+  using WriteHook = std::function<void(std::uint32_t value, sc_core::sc_time& delay)>;
+
+  Register(const char* name, std::uint32_t offset, Access access, std::uint32_t reset_value = 0,
+           std::uint32_t write_mask = 0xFFFFFFFFu)
+      : name_(name), offset_(offset), access_(access), reset_value_(reset_value),
+        write_mask_(write_mask), value(reset_value) {}
+
+  Register(const Register&) = delete;
+  Register& operator=(const Register&) = delete;
+
+  const char* name() const { return name_; }
+  std::uint32_t offset() const { return offset_; }
+  Access access() const { return access_; }
+  std::uint32_t reset_value() const { return reset_value_; }
+  std::uint32_t write_mask() const { return write_mask_; }
+
+  // The read callback replaces the plain read of `value`. side_effects: the
+  // read changes state (e.g. a ZBT access), so a debug read (peek) returns
+  // `value`, the last value read, instead of calling it.
+  void on_read(ReadHook hook, bool side_effects = false) {
+    read_hook_ = std::move(hook);
+    read_has_side_effects_ = side_effects;
+  }
+  // The write callback replaces the plain store into `value`.
+  void on_write(WriteHook hook) { write_hook_ = std::move(hook); }
+
+  // A bus read / write (counted).
+  std::uint32_t read(sc_core::sc_time& delay);
+  void write(std::uint32_t data, sc_core::sc_time& delay);
+
+  // Debug access: no callbacks, no side effects, not counted. poke stores
+  // the masked value as is (also into w1c registers).
+  std::uint32_t peek() const;
+  void poke(std::uint32_t data) { value = data & write_mask_; }
+
+  void reset() { value = reset_value_; }
+
+  std::uint64_t reads() const { return reads_; }
+  std::uint64_t writes() const { return writes_; }
+
+ private:
+  const char* name_;
+  std::uint32_t offset_;
+  Access access_;
+  std::uint32_t reset_value_;
+  std::uint32_t write_mask_;
+  ReadHook read_hook_;
+  WriteHook write_hook_;
+  bool read_has_side_effects_ = false;
+  std::uint64_t reads_ = 0;
+  std::uint64_t writes_ = 0;
+
+ public:
+  std::uint32_t value;  // the stored value
+};
+
+}  // namespace gfx::register_bank

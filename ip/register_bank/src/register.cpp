@@ -1,0 +1,42 @@
+// Register: plain storage semantics per access type, or the callbacks.
+#include "gfx/register_bank/register.h"
+
+namespace gfx::register_bank {
+
+const char* to_string(Access access) {
+  switch (access) {
+    case Access::rw: return "read/write";
+    case Access::ro: return "read-only";
+    case Access::wo: return "write-only";
+    case Access::w1c: return "write-one-to-clear";
+  }
+  return "?";
+}
+
+std::uint32_t Register::read(sc_core::sc_time& delay) {
+  ++reads_;
+  if (read_hook_) return read_hook_(delay);
+  return access_ == Access::wo ? 0u : value;
+}
+
+void Register::write(std::uint32_t data, sc_core::sc_time& delay) {
+  ++writes_;
+  const std::uint32_t masked = data & write_mask_;
+  if (write_hook_) {
+    write_hook_(data, delay);
+  } else if (access_ == Access::w1c) {
+    value &= ~masked;
+  } else if (access_ != Access::ro) {
+    value = masked;
+  }
+}
+
+std::uint32_t Register::peek() const {
+  if (read_hook_ && !read_has_side_effects_) {
+    sc_core::sc_time ignored = sc_core::SC_ZERO_TIME;
+    return read_hook_(ignored);
+  }
+  return access_ == Access::wo ? 0u : value;
+}
+
+}  // namespace gfx::register_bank

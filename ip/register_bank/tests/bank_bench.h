@@ -1,0 +1,200 @@
+// Test bench of the register bank: a fake accelerator behind the bank, a
+// scripted TLM initiator in front of it, the interrupt line, the bank's log.
+// One elaboration per process (see sc_gtest_main.cpp); bench() builds it on
+// first use and each test calls bench().fresh() first.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <deque>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_initiator_socket.h>
+
+#include "gfx/register_bank/register_bank.h"
+
+namespace gfx::register_bank::test {
+
+inline std::uint32_t bits(float f) {
+  std::uint32_t u;
+  std::memcpy(&u, &f, 4);
+  return u;
+}
+
+// A fake pipeline: an input FIFO of `depth` vertices that only the test
+// drains, a small ZBT, settable counters, and a record of every call.
+struct FakePort : AcceleratorPort {
+  struct MatrixRow {
+    MatrixSel matrix;
+    unsigned row;
+    std::array<float, 4> values;
+  };
+  unsigned depth = 4;
+  std::deque<HostVertex> fifo;
+  std::vector<HostVertex> drained;
+  std::vector<MatrixRow> rows;
+  std::vector<FrameConfig> frames_started;
+  unsigned frames_ended = 0;
+  unsigned soft_resets = 0;
+  Counters counts;
+  std::vector<std::uint64_t> zbt = std::vector<std::uint64_t>(1024, 0);
+  unsigned zbt_accesses = 0;
+  sc_core::sc_event space;  // notified when the test drains
+
+  void clear() {
+    fifo.clear();
+    drained.clear();
+    rows.clear();
+    frames_started.clear();
+    frames_ended = 0;
+    counts = Counters{};
+    std::fill(zbt.begin(), zbt.end(), 0);
+    zbt_accesses = 0;
+  }
+  void drain(std::size_t n) {
+    for (; n > 0 && !fifo.empty(); --n) {
+      drained.push_back(fifo.front());
+      fifo.pop_front();
+    }
+    space.notify();
+  }
+
+  void soft_reset() override { ++soft_resets; }
+  void load_matrix_row(MatrixSel m, unsigned row, const std::array<float, 4>& v) override {
+    rows.push_back({m, row, v});
+  }
+  void frame_start(const FrameConfig& c) override { frames_started.push_back(c); }
+  void push_vertex(const HostVertex& v, sc_core::sc_time&) override {
+    while (fifo.size() >= depth) sc_core::wait(space);  // the bus access stalls
+    fifo.push_back(v);
+  }
+  void frame_end(sc_core::sc_time&) override { ++frames_ended; }
+  Status status() const override {
+    return Status{!fifo.empty(), static_cast<unsigned>(fifo.size()), fifo.size() >= depth};
+  }
+  Counters counters() const override { return counts; }
+  std::uint32_t zbt_words() const override { return static_cast<std::uint32_t>(zbt.size()); }
+  std::uint64_t zbt_read(std::uint32_t addr, sc_core::sc_time&) override {
+    ++zbt_accesses;
+    return zbt.at(addr);
+  }
+  void zbt_write(std::uint32_t addr, std::uint64_t data, unsigned lanes, sc_core::sc_time&) override {
+    ++zbt_accesses;
+    for (unsigned k = 0; k < 4; ++k) {
+      if (lanes & (1u << k)) {
+        const std::uint64_t lane = std::uint64_t{0x1FF} << (9 * k);
+        zbt.at(addr) = (zbt.at(addr) & ~lane) | (data & lane);
+      }
+    }
+  }
+};
+
+// Runs test scripts on an SC_THREAD so they can call b_transport (which may
+// wait). Strictly timed: waits each access's delay.
+struct ScriptInitiator : sc_core::sc_module {
+  tlm_utils::simple_initiator_socket<ScriptInitiator> socket{"socket"};
+  std::function<void()> job;
+  sc_core::sc_event go;
+
+  SC_HAS_PROCESS(ScriptInitiator);
+  explicit ScriptInitiator(const sc_core::sc_module_name& n) : sc_module(n) { SC_THREAD(run); }
+
+  void run() {
+    for (;;) {
+      while (!job) wait(go);
+      job();
+      job = nullptr;
+      sc_core::sc_pause();
+    }
+  }
+
+  // One access; returns the response. data has len bytes.
+  tlm::tlm_response_status access(tlm::tlm_command cmd, std::uint64_t addr, unsigned char* data,
+                                  unsigned len, unsigned char* byte_enables = nullptr,
+                                  unsigned streaming_width = 0) {
+    tlm::tlm_generic_payload tx;
+    tx.set_command(cmd);
+    tx.set_address(addr);
+    tx.set_data_ptr(data);
+    tx.set_data_length(len);
+    tx.set_streaming_width(streaming_width ? streaming_width : len);
+    tx.set_byte_enable_ptr(byte_enables);
+    tx.set_byte_enable_length(byte_enables ? len : 0);
+    tx.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+    socket->b_transport(tx, delay);
+    wait(delay + sc_core::sc_time(10, sc_core::SC_NS));  // 10 ns per access
+    return tx.get_response_status();
+  }
+  unsigned debug(tlm::tlm_command cmd, std::uint64_t addr, unsigned char* data, unsigned len) {
+    tlm::tlm_generic_payload tx;
+    tx.set_command(cmd);
+    tx.set_address(addr);
+    tx.set_data_ptr(data);
+    tx.set_data_length(len);
+    return socket->transport_dbg(tx);
+  }
+};
+
+struct Bench {
+  static constexpr std::uint64_t base = 0x80000000u;
+  FakePort port;
+  sc_core::sc_signal<bool> irq{"irq"};
+  RegisterBank bank{"bank", port, BankOptions{base, sc_core::SC_ZERO_TIME, false}};
+  ScriptInitiator cpu{"cpu"};
+  std::vector<std::string> log;
+  std::vector<AccessRecord> accesses;
+
+  Bench() {
+    cpu.socket.bind(bank.bus);
+    bank.irq(irq);
+    bank.set_log_sink([this](const std::string& line) { log.push_back(line); });
+    bank.set_access_observer([this](const AccessRecord& r) { accesses.push_back(r); });
+  }
+
+  // Runs script in the simulation until it returns.
+  void run(std::function<void()> script) {
+    cpu.job = std::move(script);
+    cpu.go.notify(sc_core::SC_ZERO_TIME);
+    sc_core::sc_start();
+  }
+
+  // Soft reset through the bus, then forget what the port and log saw.
+  void fresh() {
+    bank.set_log_registers(false);
+    port.depth = 4;
+    run([this] { write(GFX3D_REG_CONTROL, GFX3D_CONTROL_SOFT_RESET); });
+    port.clear();
+    log.clear();
+    accesses.clear();
+  }
+
+  // Script helpers (call inside run()).
+  tlm::tlm_response_status write_status(std::uint32_t offset, std::uint32_t v) {
+    return cpu.access(tlm::TLM_WRITE_COMMAND, base + offset, reinterpret_cast<unsigned char*>(&v), 4);
+  }
+  void write(std::uint32_t offset, std::uint32_t v) {
+    EXPECT_EQ(write_status(offset, v), tlm::TLM_OK_RESPONSE) << "write at offset " << offset;
+  }
+  std::uint32_t read(std::uint32_t offset) {
+    std::uint32_t v = 0xDEADBEEF;
+    EXPECT_EQ(cpu.access(tlm::TLM_READ_COMMAND, base + offset, reinterpret_cast<unsigned char*>(&v), 4),
+              tlm::TLM_OK_RESPONSE)
+        << "read at offset " << offset;
+    return v;
+  }
+  void settle() { sc_core::wait(sc_core::SC_ZERO_TIME); }
+};
+
+inline Bench& bench() {
+  static Bench* b = new Bench;  // lives until the process ends
+  return *b;
+}
+
+}  // namespace gfx::register_bank::test
