@@ -67,6 +67,26 @@ std::uint64_t ZbtArbiter::first_free(std::uint64_t cycle) const {
   return (base_word_ + w) * 64 + static_cast<std::uint64_t>(lowest_bit(~word));
 }
 
+std::uint64_t ZbtArbiter::booked_count(std::uint64_t begin, std::uint64_t end) const {
+  if (end <= begin) return 0;
+  std::uint64_t n = 0;
+  if (begin < window_begin()) {
+    n += std::min(end, window_begin()) - begin;
+    begin = window_begin();
+  }
+  const std::uint64_t stored_end = std::min(end, (base_word_ + bits_.size()) * 64);
+  for (std::uint64_t c = begin; c < stored_end;) {
+    const std::uint64_t w = c / 64 - base_word_;
+    const unsigned lo = c % 64;
+    const std::uint64_t hi = std::min<std::uint64_t>(64, stored_end - (c - lo));
+    std::uint64_t mask = ~std::uint64_t{0} << lo;
+    if (hi < 64) mask &= (std::uint64_t{1} << hi) - 1;
+    n += static_cast<std::uint64_t>(popcount(bits_[w] & mask));
+    c += hi - lo;
+  }
+  return n;
+}
+
 void ZbtArbiter::make_room(std::uint64_t cycle) {
   const std::uint64_t h = config_.history_cycles;
   if (cycle >= window_begin() + 2 * h + 64) {

@@ -29,6 +29,18 @@ TEST(ZbtArbiter, OneAccessPerCycle) {
   for (std::uint64_t c : {3u, 4u, 5u, 6u, 8u}) EXPECT_FALSE(a.booked(c));
 }
 
+TEST(ZbtArbiter, BookedCountMeasuresUtilisation) {
+  ZbtArbiter a;
+  a.grant_burst(Port::clear, 10, 100, Access::write);  // 10..109
+  a.grant(Port::cpu, 300, Access::read);
+  EXPECT_EQ(a.booked_count(0, 1000), 101u);
+  EXPECT_EQ(a.booked_count(0, 10), 0u);
+  EXPECT_EQ(a.booked_count(63, 65), 2u);
+  EXPECT_EQ(a.booked_count(100, 301), 11u);
+  EXPECT_EQ(a.booked_count(300, 300), 0u);
+  EXPECT_EQ(a.booked_count(5000, 6000), 0u);
+}
+
 TEST(ZbtArbiter, ConflictsOfAKnownPattern) {
   // Clear books 0..99; a CPU read at 10 waits to 100 (90 cycles); a
   // rasterizer burst of 4 at 50 gets 101..104 (51 cycles: it asked for

@@ -98,6 +98,9 @@ class ZbtArbiter {
 
   bool booked(std::uint64_t cycle) const;
   std::uint64_t first_free(std::uint64_t cycle) const;
+  // Booked cycles in [begin, end) (utilisation); cycles older than the
+  // window count as booked.
+  std::uint64_t booked_count(std::uint64_t begin, std::uint64_t end) const;
   std::uint64_t window_begin() const { return base_word_ * 64; }  // older cycles count as booked
   std::uint64_t horizon() const { return horizon_; }               // one past the latest booking
 
