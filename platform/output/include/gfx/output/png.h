@@ -1,0 +1,23 @@
+// PNG frames: 8-bit RGB, written and read with libpng.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace gfx::output {
+
+struct RgbImage {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgb;  // row-major, 3 bytes a pixel
+};
+
+// Throws std::runtime_error naming the file on failure.
+void write_png(const std::string& path, const RgbImage& image);
+RgbImage read_png(const std::string& path);
+
+// "frame_0007.png"
+std::string frame_file_name(int frame);
+
+}  // namespace gfx::output

@@ -1,0 +1,90 @@
+// Stage kernels: what each pipeline stage does to one item, in the configured
+// number format, by calling the blocks' algorithm cores. The reference
+// pipeline calls these in a loop; the SystemC stage modules call the same
+// functions and add time, so every fidelity level draws the same pixels.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "gfx/clipper/clip_line.h"
+#include "gfx/float_to_int/float_to_int.h"
+#include "gfx/matrix_transform/matrix_unit.h"
+#include "gfx/numeric/float_flags.h"
+#include "gfx/numeric/number_format.h"
+#include "gfx/pipeline/items.h"
+
+namespace gfx::pipeline {
+
+// Block 10: the 32-bit to 18-bit converters (float32 to T).
+template <class T>
+Vertex<T> convert_input(const HostVertex& h, numeric::FloatFlags& flags) {
+  return {matrix_transform::vertex_from_float<T>(h.x, h.y, h.z, h.w, flags), h.color};
+}
+
+// Blocks 1, 2, 4, 5: a matrix transformation unit (world, view, projection,
+// screen), with or without the normalisation by w.
+template <class T>
+Vertex<T> transform_vertex(const matrix_transform::Mat4<T>& m, bool normalize, const Vertex<T>& in,
+                           numeric::FloatFlags& flags) {
+  return {matrix_transform::transform(m, in.v, normalize, flags), in.color};
+}
+
+// Pairs vertices into lines: line list (v0 v1, v2 v3, ...) or line strip
+// (v0 v1, v1 v2, ...). The clipper's input side.
+template <class T>
+class LineAssembler {
+ public:
+  explicit LineAssembler(bool strip = false) : strip_(strip) {}
+  void reset() { have_ = false; }
+  std::optional<Line<T>> push(const Vertex<T>& v) {
+    if (!have_) {
+      first_ = v;
+      have_ = true;
+      return std::nullopt;
+    }
+    Line<T> l{first_.v, v.v, v.color};
+    if (strip_) first_ = v;
+    else have_ = false;
+    return l;
+  }
+  bool pending() const { return have_ && !strip_; }  // a dangling list vertex
+
+ private:
+  bool strip_;
+  bool have_ = false;
+  Vertex<T> first_{};
+};
+
+// Block 3: the clipper. Returns the accepted (possibly clipped) line, or
+// nothing with the rejection reason set.
+template <class T>
+struct ClipOutcome {
+  std::optional<Line<T>> line;
+  bool clipped = false;
+  std::string_view reject_reason;
+};
+
+template <class T>
+ClipOutcome<T> clip(const clipper::ClipVolume<T>& volume, const Line<T>& in, numeric::FloatFlags& flags) {
+  const auto r = clipper::clip_line(in.p0, in.p1, volume, flags);
+  ClipOutcome<T> out;
+  if (clipper::is_drawn(r.status)) {
+    out.line = Line<T>{r.p0, r.p1, in.color};
+    out.clipped = r.status == clipper::ClipStatus::clipped;
+  } else {
+    out.reject_reason = clipper::reason_name(r.status);
+  }
+  return out;
+}
+
+// Block 6: float to integer (x: 9 bit, y: 8 bit by default).
+template <class T>
+ScreenLine to_screen_line(const float_to_int::Resolution& res, const Line<T>& in,
+                          float_to_int::SaturationCounts& sat, numeric::FloatFlags& flags) {
+  const auto a = float_to_int::to_pixel(in.p0.x, in.p0.y, res, sat, flags);
+  const auto b = float_to_int::to_pixel(in.p1.x, in.p1.y, res, sat, flags);
+  return {a.x, a.y, b.x, b.y, in.color};
+}
+
+}  // namespace gfx::pipeline

@@ -1,0 +1,3 @@
+add_library(gfx_program src/scene_program.cpp)
+target_include_directories(gfx_program PUBLIC include)
+target_link_libraries(gfx_program PUBLIC glm::glm gfx_config gfx_scene gfx_matrix_transform gfx_frame_buffer)

@@ -1,0 +1,71 @@
+// `vp run`: load the config and scene, build the scene program, run it at the
+// configured fidelity, write one PNG per frame and stats.json.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "commands.h"
+#include "gfx/config/config.h"
+#include "gfx/output/png.h"
+#include "gfx/output/stats.h"
+#include "gfx/program/scene_program.h"
+#include "gfx/reference/reference_pipeline.h"
+#include "gfx/scene/mesh.h"
+
+namespace gfx::vp {
+
+namespace {
+
+output::RgbImage to_image(const frame_buffer::FrameBuffer& fb) {
+  return output::RgbImage{fb.width(), fb.height(), fb.to_rgb888()};
+}
+
+}  // namespace
+
+int run_command(const RunOptions& o) {
+  config::Config cfg;
+  scene::Mesh mesh;
+  try {
+    cfg = config::load_config(o.config, o.overrides);
+    mesh = scene::load_scene_mesh(cfg);
+  } catch (const config::InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
+
+  std::error_code ec;
+  std::filesystem::create_directories(o.out_dir, ec);
+  if (ec) {
+    std::fprintf(stderr, "vp: %s: cannot create output directory: %s\n", o.out_dir.c_str(), ec.message().c_str());
+    return 1;
+  }
+
+  const program::SceneProgram prog = program::build_program(cfg, mesh);
+  auto write_frame = [&](int k, const frame_buffer::FrameBuffer& fb) {
+    output::write_png((std::filesystem::path(o.out_dir) / output::frame_file_name(k)).string(), to_image(fb));
+  };
+
+  const auto t0 = std::chrono::steady_clock::now();
+  output::RunStats stats;
+  if (cfg.platform.fidelity == config::Fidelity::reference) {
+    stats = reference::run_reference(prog, cfg.platform.number_format, write_frame);
+  } else {
+    std::fprintf(stderr, "%s: platform.fidelity: this build runs only the reference level so far\n",
+                 o.config.c_str());
+    return 2;
+  }
+  stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const std::string stats_path = (std::filesystem::path(o.out_dir) / "stats.json").string();
+  output::write_stats(stats_path, stats);
+  std::printf("vp: %d frame(s) at %s/%s: %llu lines in, %llu drawn, %llu rejected, %llu pixels; wrote %s/frame_*.png and %s\n",
+              stats.frames, stats.fidelity.c_str(), stats.number_format.c_str(),
+              static_cast<unsigned long long>(stats.lines_in), static_cast<unsigned long long>(stats.lines_drawn),
+              static_cast<unsigned long long>(stats.lines_rejected), static_cast<unsigned long long>(stats.pixels_written),
+              o.out_dir.c_str(), stats_path.c_str());
+  return 0;
+}
+
+}  // namespace gfx::vp

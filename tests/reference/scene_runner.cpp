@@ -1,0 +1,28 @@
+#include "scene_runner.h"
+
+#include <cstdlib>
+
+#include "gfx/config/config.h"
+#include "gfx/reference/reference_pipeline.h"
+#include "gfx/scene/mesh.h"
+
+namespace gfx::test {
+
+std::string source_path(const std::string& relative) {
+  const char* env = std::getenv("GFX_SOURCE_DIR");
+  return std::string(env ? env : GFX_SOURCE_DIR) + "/" + relative;
+}
+
+SceneRun run_scene(const std::string& config_relative, numeric::Format format,
+                   const std::vector<std::string>& overrides) {
+  const config::Config cfg = config::load_config(source_path(config_relative), overrides);
+  const scene::Mesh mesh = scene::load_scene_mesh(cfg);
+  SceneRun run;
+  run.program = program::build_program(cfg, mesh);
+  run.stats = reference::run_reference(run.program, format, [&](int, const frame_buffer::FrameBuffer& fb) {
+    run.frames.push_back(output::RgbImage{fb.width(), fb.height(), fb.to_rgb888()});
+  });
+  return run;
+}
+
+}  // namespace gfx::test

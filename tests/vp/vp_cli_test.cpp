@@ -1,0 +1,125 @@
+// `vp` as a user runs it: outputs, exit statuses, one-line errors.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string source(const std::string& rel) { return std::string(GFX_SOURCE_DIR) + "/" + rel; }
+
+fs::path scratch(const std::string& name) {
+  fs::path p = fs::temp_directory_path() / fmt::format("gfx_vp_cli_{}_{}", name, ::getpid());
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  return std::string(std::istreambuf_iterator<char>(f), {});
+}
+
+Result vp(const std::string& args, const fs::path& dir) {
+  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = fmt::format("'{}' {} >'{}' 2>'{}'", VP_BINARY, args, out.string(), err.string());
+  const int raw = std::system(cmd.c_str());
+  Result r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+TEST(VpCli, RunWritesOnePngPerFrameAndStats) {
+  const fs::path dir = scratch("run");
+  const Result r = vp(fmt::format("run '{}' --set scene.frames=2 --out '{}'", source("configs/scenes/cube.yaml"),
+                                  (dir / "o").string()),
+                      dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "o" / "frame_0000.png"));
+  EXPECT_TRUE(fs::exists(dir / "o" / "frame_0001.png"));
+  EXPECT_FALSE(fs::exists(dir / "o" / "frame_0002.png"));
+  const auto j = nlohmann::json::parse(slurp(dir / "o" / "stats.json"));
+  EXPECT_EQ(j.at("frames"), 2);
+  EXPECT_EQ(j.at("fidelity"), "reference");
+  EXPECT_EQ(j.at("number_format"), "float18");
+  EXPECT_EQ(j.at("lines_in"), 24) << "the cube has 12 edges, two frames";
+  EXPECT_EQ(j.at("vertices_in"), 48);
+  EXPECT_EQ(j.at("lines_in").get<int>(), j.at("lines_drawn").get<int>() + j.at("lines_rejected").get<int>());
+  for (const char* key : {"sim_time_ns", "wall_s", "lines_clipped", "pixels_written", "float_exceptions", "stages"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  for (const char* flag : {"overflow", "underflow", "invalid", "div_by_zero"})
+    EXPECT_TRUE(j.at("float_exceptions").contains(flag)) << flag;
+  EXPECT_EQ(j.at("stages").size(), 8u);
+  EXPECT_NE(r.out.find("stats.json"), std::string::npos) << "says where it wrote";
+}
+
+TEST(VpCli, NumberFormatOverrideReachesStats) {
+  const fs::path dir = scratch("fmt");
+  const Result r = vp(fmt::format("run '{}' --set platform.number_format=double --out '{}'",
+                                  source("configs/scenes/cube.yaml"), (dir / "o").string()),
+                      dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "o" / "stats.json")).at("number_format"), "double");
+}
+
+TEST(VpCli, MissingConfigIsBadInputOnOneLine) {
+  const fs::path dir = scratch("missing");
+  const Result r = vp("run /nonexistent/gfx.yaml", dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("/nonexistent/gfx.yaml"), std::string::npos) << r.err;
+}
+
+TEST(VpCli, UnknownKeyNamesFileLineAndKey) {
+  const fs::path dir = scratch("unknown");
+  const fs::path cfg = dir / "bad.yaml";
+  std::ofstream(cfg) << "platform:\n  fidelity: reference\n  colour_depth: 18\n";
+  const Result r = vp(fmt::format("run '{}' --out '{}'", cfg.string(), (dir / "o").string()), dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(fmt::format("{}:3", cfg.string())), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("platform.colour_depth"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "o" / "stats.json")) << "nothing written on bad input";
+}
+
+TEST(VpCli, BadSetOverrideIsBadInput) {
+  const fs::path dir = scratch("set");
+  const Result r = vp(fmt::format("run '{}' --set platform.fidelity=fast --out '{}'",
+                                  source("configs/scenes/cube.yaml"), (dir / "o").string()),
+                      dir);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("platform.fidelity"), std::string::npos) << r.err;
+}
+
+TEST(VpCli, BadCommandLineIsExitTwo) {
+  const fs::path dir = scratch("cli");
+  EXPECT_EQ(vp("", dir).status, 2);
+  EXPECT_EQ(vp("frobnicate", dir).status, 2);
+  EXPECT_EQ(vp("run", dir).status, 2);
+  EXPECT_EQ(vp("--help", dir).status, 0);
+}
+
+}  // namespace
