@@ -6,13 +6,20 @@ namespace gfx::config {
 
 namespace {
 
+// One line, whatever the parts hold.
+std::string one_line(std::string s) {
+  for (char& ch : s)
+    if (ch == '\n' || ch == '\r') ch = ' ';
+  return s;
+}
+
 std::string format_what(const std::string& file, int line, const std::string& key,
                         const std::string& message) {
   std::string s = file;
   if (line > 0) s += ":" + std::to_string(line);
   if (!key.empty()) s += ": " + key;
   s += ": " + message;
-  return s;
+  return one_line(s);
 }
 
 }  // namespace
