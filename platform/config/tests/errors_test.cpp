@@ -169,6 +169,13 @@ TEST(FileErrors, MembersCarryTheParts) {
   }
 }
 
+TEST(FileErrors, WhatIsOneLineWhateverThePartsHold) {
+  const InputError e("a\nb.yaml", 3, "k", "first\nsecond");
+  EXPECT_STREQ(e.what(), "a b.yaml:3: k: first second");
+  EXPECT_EQ(e.message, "first\nsecond");
+  EXPECT_STREQ(InputError("m.obj", 0, "", "no edges").what(), "m.obj: no edges");
+}
+
 TEST(FileErrors, BinaryWithNulByte) {
   const std::string text("scene:\n  frames: 1\n\x7f" "ELF\0\0\x02", 26);
   EXPECT_EQ(error_of(text), "configs/cfg.yaml:3: not a text file (byte 0x00 at column 5)");
