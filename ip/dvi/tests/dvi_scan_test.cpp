@@ -2,7 +2,8 @@
 // controller scanning a ZBT filled with known patterns captures exactly
 // them, switches buffers at a frame boundary when asked at vsync, never
 // underruns on an idle ZBT, and drives hsync_n / vsync_n / data_en at the
-// 640 x 480 timing.
+// 640 x 480 timing. A second, disabled controller (on its own ZBT) reads
+// nothing until enabled, and then from the first frame not yet booked.
 #include <gtest/gtest.h>
 
 #include <systemc>
@@ -60,9 +61,23 @@ TEST(DviScan, CapturesThePatternAndSwitchesBuffersAtVsync) {
     if (frame == 0) dvi.set_scan_base(bench::kFrameWords);  // show buffer B from frame 1
   });
 
+  zbt::Zbt idle_zbt("idle_zbt", zc);
+  bench::fill(idle_zbt.storage(), 0, bench::pattern_a);
+  DviSink idle_sink;
+  DviConfig off = dc;
+  off.enabled = false;
+  off.drive_signals = false;
+  DviController idle("idle", idle_zbt, off, &idle_sink);
+
   const DviTiming& t = dvi.timing();
   // Phase 1: frame 0 only.
   sc_core::sc_start(dvi.time_of(t.vblank_start(0)) + sc_time(1, SC_NS));
+  EXPECT_EQ(idle.stats().frames, 0u);
+  EXPECT_EQ(idle.stats().frames_skipped, 1u);
+  EXPECT_EQ(idle_zbt.stats().reads, 0u);
+  EXPECT_EQ(idle.hsync_n.read(), true);
+  EXPECT_EQ(idle.data_en.read(), false);
+  idle.set_enabled(true);  // frame 1 was booked (skipped) at time 0: from frame 2 on
   ASSERT_EQ(sink.frames().size(), 1u);
   EXPECT_EQ(bench::differing_words(sink.frames()[0], bench::pattern_a), 0u);
   EXPECT_EQ(sink.frames()[0].base_word, 0u);
@@ -88,6 +103,12 @@ TEST(DviScan, CapturesThePatternAndSwitchesBuffersAtVsync) {
   EXPECT_EQ(zbt.stats().reads, 4u * bench::kFrameWords);
   EXPECT_EQ(zbt.stats().conflict_cycles, 0u);
   EXPECT_EQ(zbt.stats().writes, 0u);
+
+  EXPECT_EQ(idle.stats().frames, 1u);
+  EXPECT_EQ(idle.stats().frames_skipped, 2u);
+  ASSERT_EQ(idle_sink.frames().size(), 1u);
+  EXPECT_EQ(idle_sink.frames()[0].index, 2u);
+  EXPECT_EQ(bench::differing_words(idle_sink.frames()[0], bench::pattern_a), 0u);
 
   // Lines started by the end: 2 * 525 + 481 (the last is frame 2's line
   // 480, whose hsync is still ahead).

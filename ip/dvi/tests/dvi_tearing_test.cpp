@@ -5,6 +5,7 @@
 // swap at once), the swap waits for the next frame and no frame tears.
 #include <gtest/gtest.h>
 
+#include <string>
 #include <systemc>
 #include <vector>
 
@@ -21,8 +22,8 @@ constexpr std::uint32_t kTearRow = 120;
 
 struct Redraw : sc_core::sc_module {
   SC_HAS_PROCESS(Redraw);
-  Redraw(sc_core::sc_module_name n, zbt::Zbt& z, DviController& d, bool double_buffered)
-      : sc_core::sc_module(n), zbt(z), dvi(d), double_buffered(double_buffered) {
+  Redraw(sc_core::sc_module_name n, zbt::Zbt& z, DviController& d, bool twin)
+      : sc_core::sc_module(n), zbt(z), dvi(d), double_buffered(twin) {
     SC_THREAD(run);
   }
   void run() {

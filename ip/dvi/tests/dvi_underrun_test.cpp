@@ -5,6 +5,8 @@
 // DVI books its reads a frame ahead (its priority).
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <string>
 #include <systemc>
 #include <vector>
 
@@ -22,8 +24,8 @@ using sc_core::sc_time;
 // address, not waiting for its data).
 struct Competitor : sc_core::sc_module {
   SC_HAS_PROCESS(Competitor);
-  Competitor(sc_core::sc_module_name n, zbt::Zbt& z, std::size_t burst, sc_time start)
-      : sc_core::sc_module(n), zbt(z), buffer(burst), start(start) {
+  Competitor(sc_core::sc_module_name n, zbt::Zbt& z, std::size_t burst, sc_time from)
+      : sc_core::sc_module(n), zbt(z), buffer(burst), start(from) {
     SC_THREAD(run);
   }
   void run() {

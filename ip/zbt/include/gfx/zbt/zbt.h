@@ -16,6 +16,7 @@
 
 #include <systemc>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 
