@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "gfx/zbt/zbt_storage.h"
 #include "gfx/zbt/zbt_word.h"
 
 namespace gfx::dvi {
@@ -12,6 +13,19 @@ void DviSink::receive(CapturedFrame frame) {
   ++received_;
   if (callback_) callback_(frame);
   if (keep_) frames_.push_back(std::move(frame));
+}
+
+CapturedFrame capture_frame(const zbt::ZbtStorage& storage, std::uint64_t base_word, std::uint32_t width,
+                            std::uint32_t height, std::uint64_t index) {
+  ScanOut scan(width, height);
+  scan.begin_frame(index, base_word);
+  std::vector<std::uint64_t> words(scan.words_per_row());
+  const std::vector<std::uint8_t> on_time(words.size(), 0);
+  for (std::uint32_t row = 0; row < height; ++row) {
+    storage.read_words(base_word + std::uint64_t{row} * words.size(), words.data(), words.size());
+    scan.load_row(row, words.data(), on_time.data());
+  }
+  return scan.finish_frame();
 }
 
 ScanOut::ScanOut(std::uint32_t width, std::uint32_t height)

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "gfx/zbt/zbt_storage.h"
 #include "gfx/zbt/zbt_word.h"
 
 namespace gfx::dvi {
@@ -53,6 +54,18 @@ TEST(ScanOut, MarkLate) {
   std::vector<std::uint8_t> late(4);
   EXPECT_EQ(ScanOut::mark_late(ready.data(), due.data(), 4, late.data()), 2u);
   EXPECT_EQ(late, (std::vector<std::uint8_t>{0, 1, 0, 1})) << "on the deadline is in time";
+}
+
+TEST(ScanOut, CaptureFrameReadsTheBufferAsItIs) {
+  zbt::ZbtStorage z(64, 16);
+  z.write_word(20, pack_pixels(1, 2));
+  z.write_word(21, pack_pixels(3, 4));
+  z.write_word(23, pack_pixels(5, 6));
+  const CapturedFrame f = capture_frame(z, 20, 4, 2, 9);
+  EXPECT_EQ(f.index, 9u);
+  EXPECT_EQ(f.base_word, 20u);
+  EXPECT_EQ(f.pixels, (std::vector<std::uint32_t>{1, 2, 3, 4, 0, 0, 5, 6}));
+  EXPECT_EQ(f.underruns, 0u);
 }
 
 TEST(ScanOut, RejectsOddWidth) { EXPECT_THROW(ScanOut(3, 2), std::invalid_argument); }

@@ -14,6 +14,10 @@
 #include <functional>
 #include <vector>
 
+namespace gfx::zbt {
+class ZbtStorage;
+}
+
 namespace gfx::dvi {
 
 // One scanned-out frame: RGB 6:6:6 per frame-buffer (QVGA) pixel, row-major.
@@ -46,6 +50,11 @@ class DviSink {
   std::vector<CapturedFrame> frames_;
   std::uint64_t received_ = 0;
 };
+
+// The frame buffer at base_word as it is now, without scan-out timing (for
+// `display.mode: frame`, which captures at the end of each frame).
+CapturedFrame capture_frame(const zbt::ZbtStorage& storage, std::uint64_t base_word, std::uint32_t width,
+                            std::uint32_t height, std::uint64_t index = 0);
 
 class ScanOut {
  public:

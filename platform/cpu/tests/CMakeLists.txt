@@ -1,0 +1,15 @@
+# One SystemC elaboration per executable; sc_gtest_main.cpp explains.
+# The firmware programs are C files compiled as C (with -fexceptions, as the
+# firmware library is, so unwinding may cross them).
+add_library(gfx_cpu_test_firmware STATIC hal_test_firmware.c)
+target_link_libraries(gfx_cpu_test_firmware PUBLIC gfx_firmware_vp)
+target_include_directories(gfx_cpu_test_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(gfx_cpu_test_firmware PRIVATE -fexceptions -pedantic)
+
+gfx_add_test(cpu_hal_test
+  SOURCES cpu_hal_test.cpp sc_gtest_main.cpp
+  LIBS gfx_cpu gfx_cpu_test_firmware)
+
+gfx_add_test(draw_scene_test
+  SOURCES draw_scene_test.cpp sc_gtest_main.cpp
+  LIBS gfx_cpu gfx_register_bank)

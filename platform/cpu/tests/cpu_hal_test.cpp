@@ -1,0 +1,273 @@
+// The CPU model with the C HAL: a C firmware program's Xil_Out32 / Xil_In32
+// calls arrive as TLM transactions at a recording target, with the right
+// addresses, values and time per access; loosely-timed and strict CPUs give
+// the same sequence (running side by side, which also checks that two CPUs
+// keep their own HAL binding); wait-for-interrupt blocks until the line
+// rises and returns at once when it is high; bus errors are counted.
+// One elaboration for the whole executable (see sc_gtest_main.cpp).
+#include <cstring>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <systemc>
+#include <tlm>
+#include <tlm_utils/simple_target_socket.h>
+
+#include "gfx/cpu/cpu.h"
+#include "hal_test_firmware.h"
+#include "xil_io.h"
+
+namespace gfx::cpu::test {
+namespace {
+
+using sc_core::sc_time;
+using sc_core::SC_NS;
+using sc_core::SC_US;
+
+constexpr std::uint64_t kBase = 0x80000000u;
+
+struct Access {
+  bool write;
+  std::uint64_t addr;
+  std::uint32_t value;
+  sc_time stamp;      // sc_time_stamp() when the transaction arrived
+  sc_time effective;  // stamp + the annotated delay: when it happens
+};
+
+// Records every transaction; reads return a value derived from the address;
+// annotates a fixed delay of its own; answers one address with an error.
+struct RecordingTarget : sc_core::sc_module {
+  tlm_utils::simple_target_socket<RecordingTarget> socket{"socket"};
+  std::vector<Access> log;
+  sc_time annotate{7, SC_NS};
+  std::uint64_t error_addr = ~std::uint64_t{0};
+
+  explicit RecordingTarget(const sc_core::sc_module_name& n) : sc_module(n) {
+    socket.register_b_transport(this, &RecordingTarget::b_transport);
+  }
+  static std::uint32_t read_value(std::uint64_t addr) {
+    return static_cast<std::uint32_t>(addr * 3 + 1) ^ 0x00A50000u;
+  }
+  void b_transport(tlm::tlm_generic_payload& tx, sc_time& delay) {
+    Access a{tx.is_write(), tx.get_address(), 0, sc_core::sc_time_stamp(),
+             sc_core::sc_time_stamp() + delay};
+    EXPECT_EQ(tx.get_data_length(), 4u);
+    if (a.addr == error_addr) {
+      tx.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE);
+    } else {
+      if (a.write) {
+        std::memcpy(&a.value, tx.get_data_ptr(), 4);
+      } else {
+        a.value = read_value(a.addr);
+        std::memcpy(tx.get_data_ptr(), &a.value, 4);
+      }
+      tx.set_response_status(tlm::TLM_OK_RESPONSE);
+    }
+    delay += annotate;
+    log.push_back(a);
+  }
+};
+
+// Drives both CPUs' interrupt lines: set(level, after) changes them `after`
+// from now.
+struct IrqDriver : sc_core::sc_module {
+  sc_core::sc_signal<bool> line_lt{"irq_lt"};
+  sc_core::sc_signal<bool> line_strict{"irq_strict"};
+  sc_core::sc_event go;
+  sc_time after = sc_core::SC_ZERO_TIME;
+  bool level = false;
+
+  SC_HAS_PROCESS(IrqDriver);
+  explicit IrqDriver(const sc_core::sc_module_name& n) : sc_module(n) { SC_THREAD(run); }
+  void run() {
+    for (;;) {
+      wait(go);
+      wait(after);
+      line_lt.write(level);
+      line_strict.write(level);
+    }
+  }
+  void set(bool l, sc_time a) {
+    level = l;
+    after = a;
+    go.notify(sc_core::SC_ZERO_TIME);
+  }
+};
+
+CpuOptions lt_options() {
+  CpuOptions o;
+  o.clock_mhz = 100.0;
+  o.bus_cycles_per_access = 4;  // 40 ns
+  o.timing = Timing::loosely_timed;
+  o.quantum = sc_time(200, SC_NS);
+  return o;
+}
+CpuOptions strict_options() {
+  CpuOptions o = lt_options();
+  o.timing = Timing::strict;
+  return o;
+}
+
+struct Bench {
+  Cpu lt{"cpu_lt", lt_options()};
+  Cpu strict{"cpu_strict", strict_options()};
+  RecordingTarget target_lt{"target_lt"};
+  RecordingTarget target_strict{"target_strict"};
+  IrqDriver irq{"irq"};
+
+  Bench() {
+    lt.bus.bind(target_lt.socket);
+    strict.bus.bind(target_strict.socket);
+    lt.irq(irq.line_lt);
+    strict.irq(irq.line_strict);
+  }
+  void fresh() {
+    irq.set(false, sc_core::SC_ZERO_TIME);
+    sc_core::sc_start(sc_time(1, SC_US));
+    target_lt.log.clear();
+    target_strict.log.clear();
+    target_lt.error_addr = target_strict.error_addr = ~std::uint64_t{0};
+  }
+  // Runs the simulation until every given CPU's firmware has returned.
+  void run_until_done(std::initializer_list<Cpu*> cpus) {
+    for (int step = 0; step < 10000; ++step) {
+      bool all = true;
+      for (Cpu* c : cpus) all = all && c->exit_code().has_value();
+      if (all) return;
+      sc_core::sc_start(sc_time(1, SC_US));
+    }
+    ADD_FAILURE() << "firmware did not finish";
+  }
+};
+
+Bench& bench() {
+  static Bench* b = [] {
+    auto* made = new Bench;
+    sc_core::sc_start(sc_core::SC_ZERO_TIME);  // end of elaboration
+    return made;
+  }();
+  return *b;
+}
+
+// The program's accesses, without times.
+std::vector<Access> expected_program_accesses() {
+  std::vector<Access> e;
+  for (std::uint32_t i = 0; i < 8; ++i) e.push_back({true, kBase + 4 * i, 0x100 + i, {}, {}});
+  const std::uint32_t v = RecordingTarget::read_value(kBase + 0x40);
+  e.push_back({false, kBase + 0x40, v, {}, {}});
+  e.push_back({true, kBase + 0x44, v + 1, {}, {}});
+  e.push_back({true, kBase + 0x48, 0xD0E, {}, {}});
+  return e;
+}
+
+void expect_same_accesses(const std::vector<Access>& got, const std::vector<Access>& want) {
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].write, want[i].write) << "access " << i;
+    EXPECT_EQ(got[i].addr, want[i].addr) << "access " << i;
+    EXPECT_EQ(got[i].value, want[i].value) << "access " << i;
+  }
+}
+
+TEST(CpuHal, FirmwareAccessesArriveAsTransactionsWithTheConfiguredTimePerAccess) {
+  Bench& b = bench();
+  b.fresh();
+  const sc_time irq_at = sc_core::sc_time_stamp() + sc_time(5, SC_US);
+  b.irq.set(true, sc_time(5, SC_US));
+  b.strict.load_firmware([] { return hal_test_program(kBase); });
+  b.run_until_done({&b.strict});
+
+  EXPECT_EQ(b.strict.access_time(), sc_time(40, SC_NS));
+  const std::vector<Access>& log = b.target_strict.log;
+  expect_same_accesses(log, expected_program_accesses());
+  ASSERT_EQ(log.size(), 11u);
+  // Each access takes 40 ns of CPU time plus the target's 7 ns.
+  const sc_time start = log[0].effective - sc_time(40, SC_NS);
+  for (std::size_t i = 0; i < 10; ++i) {
+    EXPECT_EQ(log[i].effective, start + sc_time(40, SC_NS) + static_cast<double>(i) * sc_time(47, SC_NS))
+        << "access " << i;
+  }
+  // The access after the wait for interrupt: one access time after the line rose.
+  EXPECT_EQ(log[10].effective, irq_at + sc_time(40, SC_NS));
+  EXPECT_EQ(b.strict.exit_code(), static_cast<int>(RecordingTarget::read_value(kBase + 0x40) & 0x7FFF));
+  EXPECT_EQ(b.strict.stats().reads, 1u);
+  EXPECT_EQ(b.strict.stats().writes >= 10, true);
+  EXPECT_EQ(b.target_lt.log.size(), 0u);  // nothing leaked to the other CPU's bus
+}
+
+TEST(CpuHal, LooselyTimedAndStrictGiveTheSameSequenceAtTheSameTimes) {
+  Bench& b = bench();
+  b.fresh();
+  const std::uint64_t syncs_before = b.lt.stats().syncs;
+  b.irq.set(true, sc_time(3, SC_US));
+  // Both CPUs run their firmware at the same time: each must keep its own
+  // HAL binding across the other's waits.
+  b.lt.load_firmware([] { return hal_test_program(kBase); });
+  b.strict.load_firmware([] { return hal_test_program(kBase); });
+  b.run_until_done({&b.lt, &b.strict});
+
+  const std::vector<Access>& lt = b.target_lt.log;
+  const std::vector<Access>& st = b.target_strict.log;
+  expect_same_accesses(lt, expected_program_accesses());
+  expect_same_accesses(st, expected_program_accesses());
+  ASSERT_EQ(lt.size(), st.size());
+  for (std::size_t i = 0; i < lt.size(); ++i) {
+    EXPECT_EQ(lt[i].effective, st[i].effective) << "access " << i;
+  }
+  // Strict: SystemC time is always the access's own (only the 40 ns of the
+  // access itself is annotated). Loosely timed: the CPU ran ahead of SystemC
+  // time, by at most a quantum plus one access.
+  bool ran_ahead = false;
+  for (std::size_t i = 0; i < lt.size(); ++i) {
+    EXPECT_EQ(st[i].effective - st[i].stamp, sc_time(40, SC_NS)) << "access " << i;
+    ran_ahead = ran_ahead || lt[i].effective - lt[i].stamp > sc_time(40, SC_NS);
+    EXPECT_LE(lt[i].effective - lt[i].stamp, b.lt.options().quantum + sc_time(47, SC_NS));
+  }
+  EXPECT_TRUE(ran_ahead);
+  const std::uint64_t syncs = b.lt.stats().syncs - syncs_before;
+  EXPECT_GT(syncs, 0u);
+  EXPECT_LT(syncs, lt.size());  // fewer synchronisations than accesses
+  EXPECT_EQ(b.lt.exit_code(), b.strict.exit_code());
+}
+
+TEST(CpuHal, WaitForInterruptReturnsAtOnceWhenTheLineIsHigh) {
+  Bench& b = bench();
+  b.fresh();
+  b.irq.set(true, sc_core::SC_ZERO_TIME);
+  sc_core::sc_start(sc_time(1, SC_US));
+  for (Cpu* cpu : {&b.lt, &b.strict}) {
+    const std::uint64_t waits_before = cpu->stats().irq_waits;
+    const sc_time started = sc_core::sc_time_stamp();
+    cpu->load_firmware([] { return hal_test_wait_twice(kBase); });
+    b.run_until_done({cpu});
+    RecordingTarget& t = cpu == &b.lt ? b.target_lt : b.target_strict;
+    ASSERT_EQ(t.log.size(), 1u);
+    // No time passed in the two waits: the write is the first thing that costs.
+    EXPECT_EQ(t.log[0].effective, started + sc_time(40, SC_NS));
+    EXPECT_EQ(cpu->stats().irq_waits, waits_before + 2);
+    EXPECT_EQ(cpu->exit_code(), 7);
+  }
+}
+
+TEST(CpuHal, ABusErrorIsCountedAndTheReadReturnsZero) {
+  Bench& b = bench();
+  b.fresh();
+  b.target_lt.error_addr = kBase + 0x40;
+  const std::uint64_t errors_before = b.lt.stats().bus_errors;
+  b.irq.set(true, sc_time(2, SC_US));
+  b.lt.load_firmware([] { return hal_test_program(kBase); });
+  b.run_until_done({&b.lt});
+  EXPECT_EQ(b.lt.stats().bus_errors, errors_before + 1);
+  ASSERT_EQ(b.target_lt.log.size(), 11u);
+  EXPECT_EQ(b.target_lt.log[9].addr, kBase + 0x44);
+  EXPECT_EQ(b.target_lt.log[9].value, 1u);  // 0 + 1
+  EXPECT_EQ(b.lt.exit_code(), 0);
+}
+
+TEST(CpuHal, TheHalWithNoCpuBoundStopsWithAMessage) {
+  EXPECT_EQ(gfx_hal_vp_bound(), nullptr);  // nothing stays bound between firmware runs
+  EXPECT_DEATH(Xil_In32(kBase), "no CPU model bound");
+}
+
+}  // namespace
+}  // namespace gfx::cpu::test
