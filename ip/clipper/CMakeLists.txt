@@ -1,0 +1,13 @@
+# Clipper: outcodes, edge intersection calculator and Cohen-Sutherland line
+# clipping in 3D (parallel, perspective, homogeneous volumes) and 2D.
+# Header-only templates over the number type.
+add_library(gfx_clipper INTERFACE)
+target_include_directories(gfx_clipper INTERFACE include)
+target_link_libraries(gfx_clipper INTERFACE gfx_numeric)
+
+add_subdirectory(tests)
+
+# The clipper's SystemC stage.
+add_library(gfx_clipper_module INTERFACE)
+target_include_directories(gfx_clipper_module INTERFACE include)
+target_link_libraries(gfx_clipper_module INTERFACE gfx_clipper gfx_pipeline gfx_pipeline_stage)

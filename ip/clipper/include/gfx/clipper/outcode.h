@@ -1,0 +1,142 @@
+// Outcodes of the clipping unit (thesis section 3.2, Tables 3.1 and 3.2):
+// six bits that say on which side of each plane of the clip volume a vertex
+// lies. A vertex exactly on a plane is inside it (the tables test strict
+// inequalities).
+//
+// Bit numbers follow the tables' "First Bit" .. "Sixth Bit" as bit 0 .. bit 5:
+//
+//   bit  name     parallel (Table 3.1)  perspective (Table 3.2)  homogeneous
+//   0    above    y > 1                 y > -z                   y > w
+//   1    below    y < -1                y < z                    y < -w
+//   2    right    x > 1                 x > -z                   x > w
+//   3    left     x < -1                x < z                    x < -w
+//   4    behind   z < -1                z < -1                   z > w   (far)
+//   5    front    z > 0                 z > z_min                z < -w  (near)
+//
+// The parallel and perspective volumes are Foley and van Dam's canonical view
+// volumes (camera looking down -z, far plane at z = -1). Homogeneous clip
+// space follows OpenGL (after the projection matrix, before the divide by w):
+// z = -w is the near plane and z = +w the far plane, so "behind" (beyond the
+// far plane) is z > w and "in front" (nearer than the near plane) is z < -w.
+//
+// The thesis's RTL (Fig. 4.7) numbers the bits the other way round, as in its
+// 2D text ("bit 1 for left"): its outcode[5:0] = 000001 for x below x_min is
+// our bit 3, kLeft = 0b001000.
+//
+// Every comparison is evaluated (as the parallel compare cores do) through
+// NumberFormat<T>, so the flags count the same events in every run. A NaN
+// coordinate sets no bit (every ordered comparison with NaN is false, and
+// raises `invalid`); clip_line rejects non-finite vertices before this.
+// w is not looked at for the parallel and perspective volumes.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+
+#include "gfx/numeric/number_format.h"
+#include "gfx/numeric/vec4.h"
+
+namespace gfx::clipper {
+
+using numeric::FloatFlags;
+using numeric::NumberFormat;
+using numeric::Vec4;
+
+enum class Plane : std::uint8_t { above = 0, below = 1, right = 2, left = 3, behind = 4, front = 5 };
+inline constexpr int kPlaneCount = 6;
+
+inline constexpr std::uint8_t kAbove = 1u << 0;
+inline constexpr std::uint8_t kBelow = 1u << 1;
+inline constexpr std::uint8_t kRight = 1u << 2;
+inline constexpr std::uint8_t kLeft = 1u << 3;
+inline constexpr std::uint8_t kBehind = 1u << 4;
+inline constexpr std::uint8_t kFront = 1u << 5;
+
+constexpr std::uint8_t plane_bit(Plane p) { return static_cast<std::uint8_t>(1u << static_cast<unsigned>(p)); }
+
+constexpr std::string_view plane_name(Plane p) {
+  switch (p) {
+    case Plane::above: return "above";
+    case Plane::below: return "below";
+    case Plane::right: return "right";
+    case Plane::left: return "left";
+    case Plane::behind: return "behind";
+    case Plane::front: return "front";
+  }
+  return "?";
+}
+
+enum class Volume { parallel, perspective, homogeneous };
+
+// z_min is the perspective volume's near plane, in (-1, 0]; the other two
+// volumes ignore it.
+template <class T>
+struct ClipVolume {
+  Volume kind;
+  T z_min;
+};
+
+template <class T>
+ClipVolume<T> parallel_volume() {
+  return {Volume::parallel, NumberFormat<T>::zero()};
+}
+template <class T>
+ClipVolume<T> perspective_volume(T z_min) {
+  return {Volume::perspective, z_min};
+}
+template <class T>
+ClipVolume<T> homogeneous_volume() {
+  return {Volume::homogeneous, NumberFormat<T>::zero()};
+}
+
+// The perspective volume needs -1 < z_min <= 0 (a front plane in front of the
+// back plane, not behind the eye); the others are always valid.
+template <class T>
+bool is_valid(const ClipVolume<T>& v) {
+  using N = NumberFormat<T>;
+  if (v.kind != Volume::perspective) return true;
+  FloatFlags ignored;
+  return N::gt(v.z_min, N::neg(N::one()), ignored) && N::le(v.z_min, N::zero(), ignored);
+}
+
+template <class T>
+std::uint8_t outcode(const Vec4<T>& p, const ClipVolume<T>& v, FloatFlags& f) {
+  using N = NumberFormat<T>;
+  const T one = N::one();
+  const T minus_one = N::neg(one);
+  bool above = false, below = false, right = false, left = false, behind = false, front = false;
+  switch (v.kind) {
+    case Volume::parallel:
+      above = N::gt(p.y, one, f);
+      below = N::lt(p.y, minus_one, f);
+      right = N::gt(p.x, one, f);
+      left = N::lt(p.x, minus_one, f);
+      behind = N::lt(p.z, minus_one, f);
+      front = N::gt(p.z, N::zero(), f);
+      break;
+    case Volume::perspective: {
+      const T minus_z = N::neg(p.z);
+      above = N::gt(p.y, minus_z, f);
+      below = N::lt(p.y, p.z, f);
+      right = N::gt(p.x, minus_z, f);
+      left = N::lt(p.x, p.z, f);
+      behind = N::lt(p.z, minus_one, f);
+      front = N::gt(p.z, v.z_min, f);
+      break;
+    }
+    case Volume::homogeneous: {
+      const T minus_w = N::neg(p.w);
+      above = N::gt(p.y, p.w, f);
+      below = N::lt(p.y, minus_w, f);
+      right = N::gt(p.x, p.w, f);
+      left = N::lt(p.x, minus_w, f);
+      behind = N::gt(p.z, p.w, f);
+      front = N::lt(p.z, minus_w, f);
+      break;
+    }
+  }
+  return static_cast<std::uint8_t>((above ? kAbove : 0) | (below ? kBelow : 0) | (right ? kRight : 0) |
+                                   (left ? kLeft : 0) | (behind ? kBehind : 0) | (front ? kFront : 0));
+}
+
+}  // namespace gfx::clipper
