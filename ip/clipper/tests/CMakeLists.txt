@@ -2,5 +2,5 @@
 # over float18, float32 and double.
 gfx_add_test(gfx_clipper_tests
   SOURCES outcode_test.cpp edge_intersection_test.cpp clip_line_test.cpp
-          clip_line_property_test.cpp
+          clip_line_property_test.cpp clip_line_2d_test.cpp
   LIBS gfx_clipper)
