@@ -75,6 +75,30 @@ const std::set<std::uint32_t> kReadOnly = {
     GFX3D_REG_ZBT_RDATA_HI,
 };
 
+TEST(Register, PlainStorageFollowsTheAccessType) {
+  sc_core::sc_time delay = sc_core::SC_ZERO_TIME;
+  Register rw{"RW", 0x0, Access::rw, 0x5, 0xFF};
+  rw.write(0x1234, delay);
+  EXPECT_EQ(rw.read(delay), 0x34u);
+  Register w1c{"W1C", 0x4, Access::w1c, 0xF};
+  w1c.write(0x5, delay);
+  EXPECT_EQ(w1c.read(delay), 0xAu);
+  Register wo{"WO", 0x8, Access::wo};
+  wo.write(0x77, delay);
+  EXPECT_EQ(wo.read(delay), 0u);
+  unsigned side_effects = 0;
+  Register fifo{"FIFO", 0xC, Access::rw};
+  fifo.on_read([&](sc_core::sc_time&) { fifo.value = ++side_effects; return fifo.value; }, true);
+  EXPECT_EQ(fifo.read(delay), 1u);
+  EXPECT_EQ(fifo.peek(), 1u);  // the last value; no second read
+  EXPECT_EQ(side_effects, 1u);
+  EXPECT_EQ(fifo.reads(), 1u);
+  rw.reset();
+  EXPECT_EQ(rw.peek(), 0x5u);
+  EXPECT_EQ(rw.writes(), 1u);
+  EXPECT_EQ(delay, sc_core::SC_ZERO_TIME);
+}
+
 TEST(RegisterBank, EveryRegisterIsInTheTestTableAndDecodesAtItsOffset) {
   Bench& b = bench();
   std::set<std::uint32_t> seen;
@@ -206,6 +230,8 @@ struct BadAccess {
   const char* reason;  // appears in the log line
 };
 
+void PrintTo(const BadAccess& p, std::ostream* os) { *os << p.what; }
+
 class RegisterBankBadAccess : public ::testing::TestWithParam<BadAccess> {};
 
 TEST_P(RegisterBankBadAccess, GetsAnErrorResponseAndOneLogLine) {
@@ -261,7 +287,7 @@ INSTANTIATE_TEST_SUITE_P(
                   TLM_BURST_ERROR_RESPONSE, "streaming width 2"},
         BadAccess{"ByteEnables", tlm::TLM_WRITE_COMMAND, kBase + GFX3D_REG_COLOR, 4, true, 0,
                   TLM_BYTE_ENABLE_ERROR_RESPONSE, "byte enables"}),
-    [](const ::testing::TestParamInfo<BadAccess>& info) { return std::string(info.param.what); });
+    [](const ::testing::TestParamInfo<BadAccess>& param_info) { return std::string(param_info.param.what); });
 
 // ---- matrices, frames, vertices ---------------------------------------------
 
