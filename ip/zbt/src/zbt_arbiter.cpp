@@ -59,12 +59,20 @@ std::uint64_t ZbtArbiter::first_free(std::uint64_t cycle) const {
   cycle = std::max(cycle, window_begin());
   std::uint64_t w = cycle / 64 - base_word_;
   if (w >= bits_.size()) return cycle;
-  std::uint64_t word = bits_[w] | ((std::uint64_t{1} << (cycle % 64)) - 1);
-  while (word == ~std::uint64_t{0}) {
-    if (++w >= bits_.size()) return (base_word_ + w) * 64;
-    word = bits_[w];
+  const std::uint64_t word = bits_[w] | ((std::uint64_t{1} << (cycle % 64)) - 1);
+  if (word != ~std::uint64_t{0}) return cycle - cycle % 64 + static_cast<std::uint64_t>(lowest_bit(~word));
+  // Skip fully booked words through the summary, 64 words at a time.
+  ++w;
+  std::uint64_t f = w / 64;
+  if (f >= full_.size()) return (base_word_ + w) * 64;
+  std::uint64_t summary = full_[f] | ((std::uint64_t{1} << (w % 64)) - 1);
+  while (summary == ~std::uint64_t{0}) {
+    if (++f >= full_.size()) return (base_word_ + f * 64) * 64;
+    summary = full_[f];
   }
-  return (base_word_ + w) * 64 + static_cast<std::uint64_t>(lowest_bit(~word));
+  w = f * 64 + static_cast<std::uint64_t>(lowest_bit(~summary));
+  if (w >= bits_.size()) return (base_word_ + w) * 64;
+  return (base_word_ + w) * 64 + static_cast<std::uint64_t>(lowest_bit(~bits_[w]));
 }
 
 std::uint64_t ZbtArbiter::booked_count(std::uint64_t begin, std::uint64_t end) const {
@@ -89,20 +97,31 @@ std::uint64_t ZbtArbiter::booked_count(std::uint64_t begin, std::uint64_t end) c
 
 void ZbtArbiter::make_room(std::uint64_t cycle) {
   const std::uint64_t h = config_.history_cycles;
-  if (cycle >= window_begin() + 2 * h + 64) {
+  if (cycle >= window_begin() + 2 * h + 4096) {
     // Slide: keep h cycles behind the new latest booking; older ones are
-    // forgotten (and count as booked from now on).
-    const std::uint64_t new_base = (cycle - h) / 64;
+    // forgotten (and count as booked from now on). The base moves in steps
+    // of 64 words so that the summary of full words stays aligned.
+    const std::uint64_t new_base = (cycle - h) / 4096 * 64;
     const std::uint64_t drop = new_base - base_word_;
     if (drop >= bits_.size()) {
       bits_.clear();
+      full_.clear();
     } else {
       bits_.erase(bits_.begin(), bits_.begin() + static_cast<std::ptrdiff_t>(drop));
+      full_.erase(full_.begin(), full_.begin() + static_cast<std::ptrdiff_t>(drop / 64));
     }
     base_word_ = new_base;
   }
   const std::uint64_t w = cycle / 64 - base_word_;
-  if (w >= bits_.size()) bits_.resize(w + 1, 0);
+  if (w >= bits_.size()) {
+    bits_.resize(w + 1, 0);
+    full_.resize((bits_.size() + 63) / 64, 0);
+  }
+}
+
+void ZbtArbiter::book_bits(std::uint64_t w, std::uint64_t mask) {
+  bits_[w] |= mask;
+  if (bits_[w] == ~std::uint64_t{0}) full_[w / 64] |= std::uint64_t{1} << (w % 64);
 }
 
 // Books the first n free cycles >= cycle, in order; returns the last.
@@ -115,7 +134,7 @@ std::uint64_t ZbtArbiter::take(std::uint64_t cycle, std::uint64_t n, std::uint64
     const std::uint64_t free = ~bits_[w] & (~std::uint64_t{0} << (cycle % 64));
     const std::uint64_t picked =
         static_cast<std::uint64_t>(popcount(free)) > n ? lowest_bits(free, n) : free;
-    bits_[w] |= picked;
+    book_bits(w, picked);
     const std::uint64_t word_cycle = (base_word_ + w) * 64;
     if (cycles) {
       for (std::uint64_t x = picked; x != 0; x &= x - 1) {
@@ -215,7 +234,7 @@ std::vector<ArbiterGrant> ZbtArbiter::arbitrate(const std::vector<ArbiterRequest
     }
     if (!winner) continue;  // cannot happen: next_ready <= cycle
     make_room(cycle);
-    bits_[cycle / 64 - base_word_] |= std::uint64_t{1} << (cycle % 64);
+    book_bits(cycle / 64 - base_word_, std::uint64_t{1} << (cycle % 64));
     horizon_ = std::max(horizon_, cycle + 1);
 
     const std::size_t index = winner->items[winner->head];

@@ -90,6 +90,21 @@ TEST(ZbtArbiter, BurstsCrossCalendarWords) {
   EXPECT_EQ(a.stats(Port::clear).conflict_cycles, last - 50 - 149);
 }
 
+TEST(ZbtArbiter, FindsTheOneFreeCycleInALongBookedRun) {
+  // 20,000 booked cycles (over four summary words of 4,096) with holes at
+  // 7,000 and 12,345: requests from 0 find them in order, then the end.
+  ZbtArbiter a;
+  a.grant_burst(Port::clear, 0, 7000, Access::write);
+  a.grant_burst(Port::clear, 7001, 12345 - 7001, Access::write);
+  a.grant_burst(Port::clear, 12346, 20000 - 12346, Access::write);
+  EXPECT_EQ(a.first_free(0), 7000u);
+  EXPECT_EQ(a.grant(Port::cpu, 0, Access::read), 7000u);
+  EXPECT_EQ(a.grant(Port::cpu, 0, Access::read), 12345u);
+  EXPECT_EQ(a.grant(Port::cpu, 0, Access::read), 20000u);
+  EXPECT_EQ(a.first_free(4095), 20001u);
+  EXPECT_EQ(a.booked_count(0, 20001), 20001u);
+}
+
 TEST(ZbtArbiter, LateArrivalUsesAGapBeforeLaterBookings) {
   // Arrival order is not time order: a request for an earlier cycle than
   // everything booked so far still gets its own cycle, not the horizon.
@@ -232,7 +247,7 @@ TEST(ZbtArbiter, WindowSlidesAndLateRequestsAreNeverDoubleBooked) {
   EXPECT_EQ(a.stats(Port::rasterizer).conflict_cycles, g - 50);
   // Steady streaming keeps the window near the latest booking.
   for (int k = 0; k < 100; ++k) a.grant_burst(Port::dvi, far + 1000 * k, 160, Access::read);
-  EXPECT_GE(a.window_begin() + 2 * cfg.history_cycles + 64, a.horizon());
+  EXPECT_GE(a.window_begin() + 2 * cfg.history_cycles + 4096, a.horizon());
 }
 
 }  // namespace

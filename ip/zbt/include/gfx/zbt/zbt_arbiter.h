@@ -115,13 +115,15 @@ class ZbtArbiter {
  private:
   std::uint64_t take(std::uint64_t cycle, std::uint64_t n, std::uint64_t* cycles);
   void make_room(std::uint64_t cycle);
+  void book_bits(std::uint64_t w, std::uint64_t mask);
   void count(Port p, Access a, std::uint64_t n, std::uint64_t conflict, bool late);
 
   ArbiterConfig config_;
   std::array<int, kPortCount> rank_{};
   std::array<PortStats, kPortCount> stats_{};
   std::vector<std::uint64_t> bits_;  // bit c % 64 of bits_[c / 64 - base_word_]: cycle c booked
-  std::uint64_t base_word_ = 0;
+  std::vector<std::uint64_t> full_;  // bit w % 64 of full_[w / 64]: bits_[w] fully booked
+  std::uint64_t base_word_ = 0;      // a multiple of 64, so full_ stays aligned
   std::uint64_t horizon_ = 0;
 };
 
