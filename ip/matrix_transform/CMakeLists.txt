@@ -8,3 +8,8 @@ target_link_libraries(gfx_matrix_transform PUBLIC gfx_numeric glm::glm)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
   add_subdirectory(tests)
 endif()
+
+# The unit's SystemC stage (world, view, projection, screen).
+add_library(gfx_matrix_unit_module INTERFACE)
+target_include_directories(gfx_matrix_unit_module INTERFACE include)
+target_link_libraries(gfx_matrix_unit_module INTERFACE gfx_matrix_transform gfx_pipeline gfx_pipeline_stage)

@@ -1,5 +1,15 @@
-# Pipeline items and stage kernels shared by every fidelity level.
+# The pipeline's common parts: the items between stages, the stage kernels
+# every fidelity level shares (no SystemC), and the SystemC stage shell with
+# the timing interface behind which `lt` and `at` differ.
 add_library(gfx_pipeline INTERFACE)
 target_include_directories(gfx_pipeline INTERFACE include)
 target_link_libraries(gfx_pipeline INTERFACE gfx_numeric gfx_matrix_transform gfx_clipper gfx_float_to_int
                       gfx_rasterizer gfx_frame_buffer)
+
+add_library(gfx_pipeline_stage src/stage_timing.cpp)
+target_include_directories(gfx_pipeline_stage PUBLIC include)
+target_link_libraries(gfx_pipeline_stage PUBLIC PkgConfig::SYSTEMC)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
+  add_subdirectory(tests)
+endif()

@@ -6,3 +6,8 @@ target_include_directories(gfx_rasterizer INTERFACE include)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
   add_subdirectory(tests)
 endif()
+
+# The rasterizer's SystemC stage (writes the ZBT frame buffer).
+add_library(gfx_rasterizer_module INTERFACE)
+target_include_directories(gfx_rasterizer_module INTERFACE include)
+target_link_libraries(gfx_rasterizer_module INTERFACE gfx_rasterizer gfx_pipeline gfx_pipeline_stage gfx_zbt)

@@ -11,6 +11,7 @@ struct RunOptions {
   std::string config;
   std::vector<std::string> overrides;  // --set key=value
   std::string out_dir = "out";
+  bool log_registers = false;  // --log-regs
 };
 
 int run_command(const RunOptions& options);

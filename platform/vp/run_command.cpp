@@ -13,6 +13,8 @@
 #include "gfx/program/scene_program.h"
 #include "gfx/reference/reference_pipeline.h"
 #include "gfx/scene/mesh.h"
+#include "gfx/frame_buffer/rgb666.h"
+#include "gfx/top/platform.h"
 
 namespace gfx::vp {
 
@@ -20,6 +22,17 @@ namespace {
 
 output::RgbImage to_image(const frame_buffer::FrameBuffer& fb) {
   return output::RgbImage{fb.width(), fb.height(), fb.to_rgb888()};
+}
+
+output::RgbImage to_image(const top::CapturedFrame& f) {
+  output::RgbImage img{f.width, f.height, {}};
+  img.rgb.reserve(f.rgb666.size() * 3);
+  for (std::uint32_t c : f.rgb666) {
+    img.rgb.push_back(frame_buffer::expand6to8(frame_buffer::red6(c)));
+    img.rgb.push_back(frame_buffer::expand6to8(frame_buffer::green6(c)));
+    img.rgb.push_back(frame_buffer::expand6to8(frame_buffer::blue6(c)));
+  }
+  return img;
 }
 
 }  // namespace
@@ -51,10 +64,21 @@ int run_command(const RunOptions& o) {
   output::RunStats stats;
   if (cfg.platform.fidelity == config::Fidelity::reference) {
     stats = reference::run_reference(prog, cfg.platform.number_format, write_frame);
-  } else {
-    std::fprintf(stderr, "%s: platform.fidelity: this build runs only the reference level so far\n",
+  } else if (cfg.platform.fidelity == config::Fidelity::cycle) {
+    std::fprintf(stderr, "%s: platform.fidelity: cycle is not built yet (reference, lt and at are)\n",
                  o.config.c_str());
     return 2;
+  } else {
+    top::PlatformOptions po;
+    po.log_registers = o.log_registers;
+    try {
+      stats = top::run_platform(cfg, prog, po, [&](int k, const top::CapturedFrame& f) {
+        output::write_png((std::filesystem::path(o.out_dir) / output::frame_file_name(k)).string(), to_image(f));
+      });
+    } catch (const config::InputError& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      return 2;
+    }
   }
   stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

@@ -35,7 +35,8 @@ void expect_conserved(const SceneRun& run) {
   EXPECT_EQ(find("world").items_out, s.vertices_in);
   EXPECT_EQ(find("view").items_out, s.vertices_in);
   EXPECT_EQ(find("clipper").items_in, s.vertices_in);
-  EXPECT_EQ(find("clipper").items_out, s.lines_drawn);
+  EXPECT_EQ(find("clipper").items_out, 2 * s.lines_drawn) << "two endpoints a drawn line";
+  EXPECT_EQ(find("float_to_int").items_out, s.lines_drawn);
   EXPECT_EQ(find("projection").items_in, 2 * s.lines_drawn);
   EXPECT_EQ(find("rasterizer").items_in, s.lines_drawn);
   EXPECT_EQ(find("rasterizer").items_out, s.pixels_written);

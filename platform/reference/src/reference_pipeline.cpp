@@ -47,7 +47,6 @@ RunStats run_format(const program::SceneProgram& p, const FrameSink& sink) {
   const float_to_int::Resolution res{p.width, p.height};
   frame_buffer::FrameBuffer fb(p.width, p.height);
   float_to_int::SaturationCounts sat;
-  const auto volume = make_volume<T>(p, s_clip.float_exceptions);
 
   for (std::size_t k = 0; k < p.frames.size(); ++k) {
     const program::FrameSetup& f = p.frames[k];
@@ -55,6 +54,8 @@ RunStats run_format(const program::SceneProgram& p, const FrameSink& sink) {
     const auto view = matrix_transform::matrix_from_rows<T>(f.view, s_input.float_exceptions);
     const auto proj = matrix_transform::matrix_from_rows<T>(f.projection, s_input.float_exceptions);
     const auto screen = matrix_transform::matrix_from_rows<T>(f.screen, s_input.float_exceptions);
+    // As the firmware does at each frame start: CLIP_ZMIN through the converter.
+    const auto volume = make_volume<T>(p, s_clip.float_exceptions);
     fb.clear(f.background);
     LineAssembler<T> assembler(false);
 
@@ -78,7 +79,7 @@ RunStats run_format(const program::SceneProgram& p, const FrameSink& sink) {
         stats.count_rejection(std::string(c.reject_reason));
         return;
       }
-      ++s_clip.items_out;
+      s_clip.items_out += 2;  // the two endpoints of the accepted line
       if (c.clipped) ++stats.lines_clipped;
       Line<T> l = *c.line;
       s_proj.items_in += 2;
@@ -91,7 +92,7 @@ RunStats run_format(const program::SceneProgram& p, const FrameSink& sink) {
       s_screen.items_out += 2;
       s_f2i.items_in += 2;
       const ScreenLine sl = to_screen_line(res, l, sat, s_f2i.float_exceptions);
-      s_f2i.items_out += 2;
+      ++s_f2i.items_out;  // one integer line for two endpoints
       ++s_rast.items_in;
       const std::size_t n =
           rasterizer::draw_line(sl.x0, sl.y0, sl.x1, sl.y1, [&](int x, int y) { fb.write_pixel(x, y, sl.color); });

@@ -1,0 +1,88 @@
+// The two timing levels of the stage modules, and the one factory.
+#include <algorithm>
+#include <cmath>
+
+#include "gfx/pipeline/stage_timing.h"
+
+namespace gfx::pipeline {
+
+using sc_core::sc_time;
+
+std::uint64_t StageTiming::to_cycles(const sc_time& t) const {
+  return static_cast<std::uint64_t>(std::llround(t / params_.period));
+}
+
+namespace {
+
+// lt: timestamp algebra. start_i = max(a_i, free); free = busy_until.
+// Items arrive in order, so the input FIFO's occupancy when item i arrives
+// is the number of earlier items not yet started by a_i (a sliding window of
+// start times).
+class LooselyTimed final : public StageTiming {
+ public:
+  using StageTiming::StageTiming;
+  TimingLevel level() const override { return TimingLevel::lt; }
+  std::size_t batch_tokens() const override { return params_.lt_batch_tokens; }
+
+  sc_time begin(const sc_time& arrival, std::uint64_t) override {
+    while (!waiting_.empty() && waiting_.front() <= arrival) waiting_.pop_front();
+    const sc_time start = std::max(arrival, free_);
+    if (start > free_) add_stall_in(start - free_);
+    start_ = start;
+    waiting_.push_back(start);
+    counters.max_fifo_occupancy = std::max<std::uint64_t>(counters.max_fifo_occupancy, waiting_.size());
+    return start;
+  }
+  void end(const sc_time& busy_until) override {
+    const sc_time until = std::max(busy_until, start_);
+    counters.busy_cycles += to_cycles(until - start_);
+    free_ = until;
+  }
+  sc_time local_time() const override { return free_; }
+
+ private:
+  sc_time free_ = sc_core::SC_ZERO_TIME;
+  sc_time start_ = sc_core::SC_ZERO_TIME;
+  std::deque<sc_time> waiting_;
+};
+
+// at: the stage thread really waits: until the token's stamp, then the busy
+// time. FIFO puts block (the shell charges that as stall_out).
+class ApproximatelyTimed final : public StageTiming {
+ public:
+  using StageTiming::StageTiming;
+  TimingLevel level() const override { return TimingLevel::at; }
+  std::size_t batch_tokens() const override { return 1; }
+
+  sc_time begin(const sc_time& arrival, std::uint64_t queued) override {
+    counters.max_fifo_occupancy = std::max(counters.max_fifo_occupancy, queued);
+    const sc_time now = sc_core::sc_time_stamp();
+    if (arrival > now) {
+      add_stall_in(arrival - now);
+      sc_core::wait(arrival - now);
+    }
+    start_ = sc_core::sc_time_stamp();
+    return start_;
+  }
+  void end(const sc_time& busy_until) override {
+    const sc_time now = sc_core::sc_time_stamp();
+    if (busy_until > now) sc_core::wait(busy_until - now);
+    counters.busy_cycles += to_cycles(std::max(busy_until, start_) - start_);
+  }
+  sc_time local_time() const override { return sc_core::sc_time_stamp(); }
+
+ private:
+  sc_time start_ = sc_core::SC_ZERO_TIME;
+};
+
+}  // namespace
+
+std::unique_ptr<StageTiming> make_stage_timing(TimingLevel level, const StageParams& params) {
+  switch (level) {
+    case TimingLevel::lt: return std::make_unique<LooselyTimed>(params);
+    case TimingLevel::at: break;
+  }
+  return std::make_unique<ApproximatelyTimed>(params);
+}
+
+}  // namespace gfx::pipeline

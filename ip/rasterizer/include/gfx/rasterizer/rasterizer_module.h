@@ -1,0 +1,77 @@
+// Block 7, the rasterizer, as a SystemC stage (thesis Table 4.1): integer
+// lines in, pixels out into the ZBT frame buffer through the ZBT's rasterizer
+// port. A line costs `latency_cycles` of set-up (thesis: 10) and then
+// `cycles_per_pixel` a pixel, or longer when the ZBT makes it wait. At a
+// frame start it clears the frame to the background colour (two pixels a
+// 36-bit word, through the ZBT's clear port); at a frame end it reports the
+// frame done once its last pixel has landed.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "gfx/pipeline/items.h"
+#include "gfx/pipeline/stage_module.h"
+#include "gfx/rasterizer/line_drawer.h"
+#include "gfx/zbt/zbt.h"
+
+namespace gfx::rasterizer {
+
+class RasterizerModule : public pipeline::StageModule<pipeline::ScreenLine, int> {
+  using Base = pipeline::StageModule<pipeline::ScreenLine, int>;
+
+ public:
+  int width = 320;
+  int height = 240;
+  unsigned cycles_per_pixel = 1;
+  std::uint32_t frame_base_word = 0;  // where the frame being drawn starts in the ZBT
+  std::uint64_t pixels_written = 0;
+  std::uint64_t lines_drawn = 0;
+  // Called at the simulated time the frame's last pixel landed.
+  std::function<void()> on_frame_done;
+
+  RasterizerModule(sc_core::sc_module_name name, std::unique_ptr<pipeline::StageTiming> timing, zbt::Zbt& zbt)
+      : Base(name, std::move(timing)), zbt_(zbt) {}
+
+  std::uint32_t words_per_frame() const {
+    return static_cast<std::uint32_t>((static_cast<std::uint64_t>(width) * height + 1) / 2);
+  }
+
+ protected:
+  sc_core::sc_time on_item(const pipeline::Token<pipeline::ScreenLine>& token, const sc_core::sc_time& start) override {
+    const pipeline::ScreenLine& l = token.item;
+    pixels_.clear();
+    LineDrawer d;
+    d.start(l.x0, l.y0, l.x1, l.y1);
+    for (; !d.done(); d.step()) {
+      const Pixel p = d.pixel();
+      const std::uint32_t index = static_cast<std::uint32_t>(p.y) * static_cast<std::uint32_t>(width) +
+                                  static_cast<std::uint32_t>(p.x);
+      pixels_.push_back(zbt::PixelWrite{frame_base_word * 2 + index, l.color});
+    }
+    ++lines_drawn;
+    pixels_written += pixels_.size();
+    this->timing().counters.items_out += pixels_.size();
+    const sc_core::sc_time setup_done = this->ready_after_latency(start);
+    const sc_core::sc_time drawn =
+        setup_done + this->timing().cycles(static_cast<std::uint64_t>(pixels_.size()) * cycles_per_pixel);
+    const sc_core::sc_time landed = zbt_.write_pixels(zbt::Port::rasterizer, pixels_.data(), pixels_.size(), setup_done);
+    return std::max(drawn, landed);
+  }
+  sc_core::sc_time on_frame_start(const pipeline::Token<pipeline::ScreenLine>& token,
+                                  const sc_core::sc_time& start) override {
+    return zbt_.clear(token.background_word, words_per_frame(), start, frame_base_word);
+  }
+  sc_core::sc_time on_frame_end(const pipeline::Token<pipeline::ScreenLine>&, const sc_core::sc_time& start) override {
+    const sc_core::sc_time now = sc_core::sc_time_stamp();
+    if (start > now) sc_core::wait(start - now);  // lt: bring simulated time up to the frame's end
+    if (on_frame_done) on_frame_done();
+    return start;
+  }
+
+ private:
+  zbt::Zbt& zbt_;
+  std::vector<zbt::PixelWrite> pixels_;
+};
+
+}  // namespace gfx::rasterizer

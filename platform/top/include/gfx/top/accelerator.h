@@ -1,0 +1,93 @@
+// The accelerator top (thesis Fig. 4.1 and 4.14): the ten blocks elaborated
+// from the config and joined by TLM FIFOs, behind the AcceleratorPort that the
+// register bank drives. Host vertices enter the input converter's FIFO; frame
+// start and end travel in band as marker tokens; the rasterizer writes the
+// ZBT; a finished frame is captured from the ZBT and reported to the bank.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <systemc>
+#include <tlm>
+
+#include "gfx/clipper/clipper_module.h"
+#include "gfx/config/config.h"
+#include "gfx/float_to_int/float_to_int_module.h"
+#include "gfx/input_converter/input_converter_module.h"
+#include "gfx/matrix_transform/matrix_unit_module.h"
+#include "gfx/output/stats.h"
+#include "gfx/pipeline/stage_timing.h"
+#include "gfx/rasterizer/rasterizer_module.h"
+#include "gfx/register_bank/accelerator_port.h"
+#include "gfx/zbt/zbt.h"
+
+namespace gfx::top {
+
+// A finished frame as captured from the ZBT: RGB 6:6:6, row-major.
+struct CapturedFrame {
+  int width = 0, height = 0;
+  std::vector<std::uint32_t> rgb666;
+};
+
+template <class T>
+class Accelerator : public sc_core::sc_module, public register_bank::AcceleratorPort {
+ public:
+  using Vtx = pipeline::Vertex<T>;
+
+  Accelerator(sc_core::sc_module_name name, const config::Config& cfg, pipeline::TimingLevel level);
+
+  // Frame done (after capture): the platform passes it to the register bank.
+  std::function<void()> on_frame_done;
+  std::function<void(const CapturedFrame&)> on_frame_captured;
+
+  // AcceleratorPort
+  void soft_reset() override;
+  void load_matrix_row(register_bank::MatrixSel matrix, unsigned row, const std::array<float, 4>& values) override;
+  void frame_start(const register_bank::FrameConfig& config) override;
+  void push_vertex(const register_bank::HostVertex& vertex, sc_core::sc_time& delay) override;
+  void frame_end(sc_core::sc_time& delay) override;
+  register_bank::Status status() const override;
+  register_bank::Counters counters() const override;
+  std::uint32_t zbt_words() const override;
+  std::uint64_t zbt_read(std::uint32_t addr, sc_core::sc_time& delay) override;
+  void zbt_write(std::uint32_t addr, std::uint64_t data, unsigned lanes, sc_core::sc_time& delay) override;
+
+  // The run's counters in stats.json form (fills stages, lines, pixels, zbt).
+  void fill_stats(output::RunStats& stats) const;
+  std::vector<std::string> modules() const;
+
+ private:
+  template <class Item>
+  using Fifo = tlm::tlm_fifo<pipeline::Batch<Item>>;
+
+  pipeline::StageParams params(const std::string& stage) const;
+  void put_input(pipeline::Token<pipeline::HostVertex> token, bool flush);
+  void frame_finished();
+
+  const config::Config& cfg_;
+  pipeline::TimingLevel level_;
+  numeric::FloatFlags matrix_conversion_flags_;
+
+  zbt::Zbt zbt_;
+  Fifo<pipeline::HostVertex> f_input_;
+  Fifo<Vtx> f_world_, f_view_, f_clipper_, f_projection_, f_screen_, f_float_to_int_;
+  Fifo<pipeline::ScreenLine> f_rasterizer_;
+  input_converter::InputConverterModule<T> input_;
+  matrix_transform::MatrixUnitModule<T> world_, view_;
+  clipper::ClipperModule<T> clipper_;
+  matrix_transform::MatrixUnitModule<T> projection_, screen_;
+  float_to_int::FloatToIntModule<T> float_to_int_;
+  rasterizer::RasterizerModule rasterizer_;
+
+  pipeline::Batch<pipeline::HostVertex> input_batch_;
+  bool frame_open_ = false;
+  bool drawing_ = false;
+  std::uint64_t vertices_in_ = 0;
+  std::uint64_t frames_done_ = 0;
+  std::uint32_t background_ = 0;
+};
+
+}  // namespace gfx::top

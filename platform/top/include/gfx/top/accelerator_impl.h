@@ -1,0 +1,279 @@
+// Accelerator<T> member definitions; included by the one .cpp per number
+// format that instantiates it (src/accelerator_<format>.cpp).
+#pragma once
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "gfx/top/accelerator.h"
+
+namespace gfx::top {
+
+namespace detail {
+
+inline sc_core::sc_time period_of(double mhz) { return sc_core::sc_time(1000.0 / mhz, sc_core::SC_NS); }
+
+// FIFO capacity seen by the producer: at `at` the FIFO holds tokens and the
+// producer stops at almost_full (pix_ready = not almost_full); at `lt` it
+// holds batches, and a few are enough to keep every stage busy.
+inline int fifo_capacity(pipeline::TimingLevel level, const config::StageTiming& s) {
+  return level == pipeline::TimingLevel::at ? std::max(1, s.almost_full) : 4;
+}
+
+}  // namespace detail
+
+template <class T>
+pipeline::StageParams Accelerator<T>::params(const std::string& stage) const {
+  const config::StageTiming& s = cfg_.ip.stage(stage);
+  pipeline::StageParams p;
+  p.name = stage;
+  p.period = detail::period_of(cfg_.platform.clocks.mhz(s.clock));
+  p.latency_cycles = static_cast<unsigned>(s.latency_cycles);
+  p.ii_cycles = static_cast<unsigned>(s.ii_cycles);
+  p.fifo_depth = static_cast<unsigned>(s.fifo_depth);
+  p.almost_full = static_cast<unsigned>(s.almost_full);
+  return p;
+}
+
+template <class T>
+Accelerator<T>::Accelerator(sc_core::sc_module_name name, const config::Config& cfg, pipeline::TimingLevel level)
+    : sc_core::sc_module(name),
+      cfg_(cfg),
+      level_(level),
+      zbt_("zbt",
+           [&] {
+             zbt::ZbtConfig z;
+             z.words = cfg.ip.zbt.words;
+             z.clock_period = detail::period_of(cfg.platform.clocks.zbt_mhz);
+             return z;
+           }()),
+      f_input_("input_fifo", detail::fifo_capacity(level, cfg.ip.stage("input"))),
+      f_world_("world_fifo", detail::fifo_capacity(level, cfg.ip.stage("world"))),
+      f_view_("view_fifo", detail::fifo_capacity(level, cfg.ip.stage("view"))),
+      f_clipper_("clipper_fifo", detail::fifo_capacity(level, cfg.ip.stage("clipper"))),
+      f_projection_("projection_fifo", detail::fifo_capacity(level, cfg.ip.stage("projection"))),
+      f_screen_("screen_fifo", detail::fifo_capacity(level, cfg.ip.stage("screen"))),
+      f_float_to_int_("float_to_int_fifo", detail::fifo_capacity(level, cfg.ip.stage("float_to_int"))),
+      f_rasterizer_("rasterizer_fifo", detail::fifo_capacity(level, cfg.ip.stage("rasterizer"))),
+      input_("input", pipeline::make_stage_timing(level, params("input"))),
+      world_("world", pipeline::make_stage_timing(level, params("world"))),
+      view_("view", pipeline::make_stage_timing(level, params("view"))),
+      clipper_("clipper", pipeline::make_stage_timing(level, params("clipper"))),
+      projection_("projection", pipeline::make_stage_timing(level, params("projection"))),
+      screen_("screen", pipeline::make_stage_timing(level, params("screen"))),
+      float_to_int_("float_to_int", pipeline::make_stage_timing(level, params("float_to_int"))),
+      rasterizer_("rasterizer", pipeline::make_stage_timing(level, params("rasterizer")), zbt_) {
+  input_.in(f_input_);
+  input_.out(f_world_);
+  world_.in(f_world_);
+  world_.out(f_view_);
+  view_.in(f_view_);
+  view_.out(f_clipper_);
+  clipper_.in(f_clipper_);
+  clipper_.out(f_projection_);
+  projection_.in(f_projection_);
+  projection_.out(f_screen_);
+  screen_.in(f_screen_);
+  screen_.out(f_float_to_int_);
+  float_to_int_.in(f_float_to_int_);
+  float_to_int_.out(f_rasterizer_);
+  rasterizer_.in(f_rasterizer_);
+
+  for (auto* unit : {&world_, &view_, &projection_, &screen_})
+    unit->divide_latency_cycles = static_cast<unsigned>(cfg.ip.stage(unit->basename()).divide_latency_cycles);
+  float_to_int_.resolution = float_to_int::Resolution{cfg.platform.resolution.width, cfg.platform.resolution.height};
+  rasterizer_.width = cfg.platform.resolution.width;
+  rasterizer_.height = cfg.platform.resolution.height;
+  rasterizer_.cycles_per_pixel = static_cast<unsigned>(std::max(0, cfg.ip.stage("rasterizer").cycles_per_pixel));
+  const std::uint64_t buffers = cfg.display.double_buffer ? 2 : 1;
+  if (buffers * rasterizer_.words_per_frame() > cfg.ip.zbt.words)
+    throw cfg.error_at("ip.zbt.words", "the ZBT is too small for the frame buffer(s) at this resolution");
+  rasterizer_.on_frame_done = [this] { frame_finished(); };
+}
+
+template <class T>
+void Accelerator<T>::soft_reset() {
+  for (auto* unit : {&world_, &view_, &projection_, &screen_}) {
+    unit->matrix = {};
+    for (int r = 0; r < 4; ++r) unit->matrix[r][r] = numeric::NumberFormat<T>::one();
+    unit->normalize = false;
+  }
+}
+
+template <class T>
+void Accelerator<T>::load_matrix_row(register_bank::MatrixSel matrix, unsigned row, const std::array<float, 4>& values) {
+  switch (matrix) {
+    case register_bank::MatrixSel::world: world_.load_row(row, values, matrix_conversion_flags_); break;
+    case register_bank::MatrixSel::view: view_.load_row(row, values, matrix_conversion_flags_); break;
+    case register_bank::MatrixSel::projection: projection_.load_row(row, values, matrix_conversion_flags_); break;
+    case register_bank::MatrixSel::screen: screen_.load_row(row, values, matrix_conversion_flags_); break;
+  }
+}
+
+template <class T>
+void Accelerator<T>::frame_start(const register_bank::FrameConfig& c) {
+  using register_bank::MatrixSel;
+  world_.normalize = c.normalize[static_cast<unsigned>(MatrixSel::world)];
+  view_.normalize = c.normalize[static_cast<unsigned>(MatrixSel::view)];
+  projection_.normalize = c.normalize[static_cast<unsigned>(MatrixSel::projection)];
+  screen_.normalize = c.normalize[static_cast<unsigned>(MatrixSel::screen)];
+  clipper_.line_strip = c.line_strip;
+  switch (c.clip_volume) {
+    case register_bank::ClipVolume::parallel: clipper_.volume.kind = clipper::Volume::parallel; break;
+    case register_bank::ClipVolume::perspective: clipper_.volume.kind = clipper::Volume::perspective; break;
+    case register_bank::ClipVolume::homogeneous: clipper_.volume.kind = clipper::Volume::homogeneous; break;
+  }
+  clipper_.volume.z_min = numeric::NumberFormat<T>::from_float(c.clip_zmin, clipper_.flags);
+  const bool back = cfg_.display.double_buffer && (frames_done_ % 2 == 1);
+  rasterizer_.frame_base_word = back ? rasterizer_.words_per_frame() : 0;
+  background_ = c.background;
+  frame_open_ = true;
+  drawing_ = true;
+  const sc_core::sc_time t = sc_core::sc_time_stamp();
+  put_input(pipeline::marker<pipeline::HostVertex>(pipeline::TokenKind::frame_start, t, c.background_word()), false);
+}
+
+template <class T>
+void Accelerator<T>::put_input(pipeline::Token<pipeline::HostVertex> token, bool flush) {
+  input_batch_.push_back(std::move(token));
+  const std::size_t limit = level_ == pipeline::TimingLevel::at ? 1 : 512;
+  if (flush || input_batch_.size() >= limit) {
+    f_input_.put(input_batch_);  // blocks when the FIFO is full: the bus access stalls
+    input_batch_.clear();
+  }
+}
+
+template <class T>
+void Accelerator<T>::push_vertex(const register_bank::HostVertex& v, sc_core::sc_time& delay) {
+  ++vertices_in_;
+  pipeline::Token<pipeline::HostVertex> tok;
+  tok.item = pipeline::HostVertex{v.x, v.y, v.z, v.w, v.color};
+  const sc_core::sc_time before = sc_core::sc_time_stamp();
+  tok.t = before + delay;
+  put_input(std::move(tok), false);
+  // at: time spent blocked on a full FIFO is part of the bus access.
+  const sc_core::sc_time after = sc_core::sc_time_stamp();
+  if (after > before) delay = std::max(sc_core::SC_ZERO_TIME, delay - (after - before));
+}
+
+template <class T>
+void Accelerator<T>::frame_end(sc_core::sc_time& delay) {
+  frame_open_ = false;
+  put_input(pipeline::marker<pipeline::HostVertex>(pipeline::TokenKind::frame_end, sc_core::sc_time_stamp() + delay),
+            true);
+}
+
+template <class T>
+void Accelerator<T>::frame_finished() {
+  CapturedFrame f;
+  f.width = rasterizer_.width;
+  f.height = rasterizer_.height;
+  f.rgb666.resize(static_cast<std::size_t>(f.width) * f.height);
+  const std::uint32_t base = rasterizer_.frame_base_word;
+  for (std::size_t i = 0; i < f.rgb666.size(); ++i) {
+    const std::uint64_t word = zbt_.storage().read_word(base + i / 2);
+    f.rgb666[i] = (i % 2 == 0) ? zbt::even_pixel(word) : zbt::odd_pixel(word);
+  }
+  ++frames_done_;
+  drawing_ = false;
+  if (on_frame_captured) on_frame_captured(f);
+  if (on_frame_done) on_frame_done();
+}
+
+template <class T>
+register_bank::Status Accelerator<T>::status() const {
+  register_bank::Status s;
+  s.busy = drawing_;
+  s.fifo_level = static_cast<unsigned>(std::max(0, f_input_.used()));
+  s.fifo_full = f_input_.used() >= f_input_.size();
+  return s;
+}
+
+template <class T>
+register_bank::Counters Accelerator<T>::counters() const {
+  register_bank::Counters c;
+  c.vertices_in = vertices_in_;
+  c.lines_in = clipper_.lines.lines_in;
+  c.lines_drawn = clipper_.lines.lines_drawn;
+  c.lines_clipped = clipper_.lines.lines_clipped;
+  for (const auto& [reason, n] : clipper_.lines.rejected_by_reason) c.lines_rejected += n;
+  c.pixels_written = rasterizer_.pixels_written;
+  numeric::FloatFlags all = matrix_conversion_flags_;
+  all += input_.flags;
+  all += world_.flags;
+  all += view_.flags;
+  all += clipper_.flags;
+  all += projection_.flags;
+  all += screen_.flags;
+  all += float_to_int_.flags;
+  c.float_overflow = all.overflow;
+  c.float_underflow = all.underflow;
+  c.float_invalid = all.invalid;
+  c.float_div_by_zero = all.div_by_zero;
+  return c;
+}
+
+template <class T>
+std::uint32_t Accelerator<T>::zbt_words() const {
+  return static_cast<std::uint32_t>(zbt_.storage().words());
+}
+
+template <class T>
+std::uint64_t Accelerator<T>::zbt_read(std::uint32_t addr, sc_core::sc_time& delay) {
+  const sc_core::sc_time at = sc_core::sc_time_stamp() + delay;
+  std::uint64_t data = 0;
+  const sc_core::sc_time done = zbt_.cpu_read(addr, data, at);
+  if (done > at) delay += done - at;
+  return data;
+}
+
+template <class T>
+void Accelerator<T>::zbt_write(std::uint32_t addr, std::uint64_t data, unsigned lanes, sc_core::sc_time& delay) {
+  const sc_core::sc_time at = sc_core::sc_time_stamp() + delay;
+  const sc_core::sc_time done = zbt_.cpu_write(addr, data, lanes, at);
+  if (done > at) delay += done - at;
+}
+
+template <class T>
+std::vector<std::string> Accelerator<T>::modules() const {
+  return {"input", "world", "view", "clipper", "projection", "screen", "float_to_int", "rasterizer", "zbt"};
+}
+
+template <class T>
+void Accelerator<T>::fill_stats(output::RunStats& s) const {
+  auto stage = [&](const std::string& name, const pipeline::StageCounters& c, const numeric::FloatFlags& flags) {
+    output::StageStats& st = s.stage(name);
+    st.items_in = c.items_in;
+    st.items_out = c.items_out;
+    st.busy_cycles = c.busy_cycles;
+    st.stall_in_cycles = c.stall_in_cycles;
+    st.stall_out_cycles = c.stall_out_cycles;
+    st.max_fifo_occupancy = c.max_fifo_occupancy;
+    st.float_exceptions = flags;
+  };
+  numeric::FloatFlags input_flags = input_.flags;
+  input_flags += matrix_conversion_flags_;  // the 32-to-18-bit converters of the matrix rows too
+  stage("input", input_.counters(), input_flags);
+  stage("world", world_.counters(), world_.flags);
+  stage("view", view_.counters(), view_.flags);
+  stage("clipper", clipper_.counters(), clipper_.flags);
+  stage("projection", projection_.counters(), projection_.flags);
+  stage("screen", screen_.counters(), screen_.flags);
+  stage("float_to_int", float_to_int_.counters(), float_to_int_.flags);
+  stage("rasterizer", rasterizer_.counters(), numeric::FloatFlags{});
+  s.vertices_in = vertices_in_;
+  s.lines_in = clipper_.lines.lines_in;
+  s.lines_drawn = clipper_.lines.lines_drawn;
+  s.lines_clipped = clipper_.lines.lines_clipped;
+  for (const auto& [reason, n] : clipper_.lines.rejected_by_reason) s.count_rejection(reason, n);
+  s.pixels_written = rasterizer_.pixels_written;
+  s.coordinates_saturated = float_to_int_.saturation.total();
+  if (clipper_.lines.vertices_unpaired) s.extra["vertices_unpaired"] = clipper_.lines.vertices_unpaired;
+  s.float_exceptions = {};
+  for (const auto& st : s.stages) s.float_exceptions += st.float_exceptions;
+  const zbt::ZbtStats z = zbt_.stats();
+  s.zbt = output::ZbtStats{z.reads, z.writes, z.conflict_cycles};
+  s.modules_elaborated = modules();
+}
+
+}  // namespace gfx::top

@@ -1,0 +1,31 @@
+// Fidelity `lt` and `at`: the whole virtual platform elaborated from a config
+// — the MicroBlaze-like CPU running the example firmware through the HAL, the
+// register bank, the accelerator (stage modules on TLM FIFOs), the ZBT — run
+// to the end of the firmware.
+#pragma once
+
+#include <functional>
+
+#include "gfx/config/config.h"
+#include "gfx/output/stats.h"
+#include "gfx/program/scene_program.h"
+#include "gfx/top/accelerator.h"
+
+namespace gfx::top {
+
+struct PlatformOptions {
+  bool log_registers = false;  // vp run --log-regs: one line per register access
+};
+
+using CapturedFrameSink = std::function<void(int frame, const CapturedFrame& f)>;
+
+// One simulation per process (SystemC elaborates once). Throws
+// config::InputError for a config the platform cannot be built from.
+output::RunStats run_platform(const config::Config& cfg, const program::SceneProgram& program,
+                              const PlatformOptions& options, const CapturedFrameSink& sink);
+
+// The level that `platform.fidelity` picks for the stage modules and the CPU:
+// the one place a fidelity name becomes timing.
+pipeline::TimingLevel timing_level(config::Fidelity f);
+
+}  // namespace gfx::top

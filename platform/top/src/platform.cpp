@@ -1,0 +1,137 @@
+#include "gfx/top/platform.h"
+
+#include <cstdio>
+#include <stdexcept>
+#include <vector>
+
+#include "draw_scene.h"
+#include "gfx/cpu/cpu.h"
+#include "gfx/register_bank/register_bank.h"
+#include "gfx3d_regs.h"
+#include "gfx3d_scene.h"
+
+namespace gfx::top {
+
+pipeline::TimingLevel timing_level(config::Fidelity f) {
+  switch (f) {
+    case config::Fidelity::lt: return pipeline::TimingLevel::lt;
+    case config::Fidelity::at: return pipeline::TimingLevel::at;
+    case config::Fidelity::reference:
+    case config::Fidelity::cycle: break;
+  }
+  throw std::invalid_argument("the SystemC platform runs fidelity lt and at");
+}
+
+namespace {
+
+// The scene image the firmware reads (gfx3d_scene.h), over the program's data.
+struct SceneImage {
+  std::vector<float> positions;
+  std::vector<std::uint32_t> edges;
+  std::vector<gfx3d_frame_params> frames;
+  gfx3d_scene_image image{};
+
+  explicit SceneImage(const program::SceneProgram& p) {
+    for (const auto& v : p.positions) positions.insert(positions.end(), {v.x, v.y, v.z});
+    for (const auto& e : p.edges) edges.insert(edges.end(), {e[0], e[1]});
+    for (const auto& f : p.frames) {
+      gfx3d_frame_params fp{};
+      auto copy = [](float (&dst)[4][4], const program::FloatRows& src) {
+        for (int r = 0; r < 4; ++r)
+          for (int c = 0; c < 4; ++c) dst[r][c] = src[r][c];
+      };
+      copy(fp.world, f.world);
+      copy(fp.view, f.view);
+      copy(fp.projection, f.projection);
+      copy(fp.screen, f.screen);
+      fp.color = f.color;
+      fp.background = f.background;
+      switch (p.clip) {
+        case program::ClipKind::parallel: fp.clip_volume = GFX3D_CLIP_PARALLEL; break;
+        case program::ClipKind::perspective: fp.clip_volume = GFX3D_CLIP_PERSPECTIVE; break;
+        case program::ClipKind::homogeneous: fp.clip_volume = GFX3D_CLIP_HOMOGENEOUS; break;
+      }
+      fp.clip_zmin = p.z_min;
+      frames.push_back(fp);
+    }
+    image.frame_count = static_cast<std::uint32_t>(frames.size());
+    image.vertex_count = static_cast<std::uint32_t>(p.positions.size());
+    image.edge_count = static_cast<std::uint32_t>(p.edges.size());
+    image.normalize = p.normalize_projection ? GFX3D_CONTROL_NORM_PROJECTION : 0u;
+    image.positions = positions.data();
+    image.edges = edges.data();
+    image.frames = frames.data();
+  }
+};
+
+template <class T>
+output::RunStats run_format(const config::Config& cfg, const program::SceneProgram& program,
+                            const PlatformOptions& options, const CapturedFrameSink& sink) {
+  const pipeline::TimingLevel level = timing_level(cfg.platform.fidelity);
+  const SceneImage scene(program);
+
+  cpu::CpuOptions cpu_opts;
+  cpu_opts.clock_mhz = cfg.platform.clocks.cpu_mhz;
+  cpu_opts.bus_cycles_per_access = static_cast<unsigned>(cfg.platform.cpu.bus_cycles_per_access);
+  cpu_opts.timing = level == pipeline::TimingLevel::lt ? cpu::Timing::loosely_timed : cpu::Timing::strict;
+  cpu_opts.quantum = sc_core::sc_time(cfg.platform.quantum_ns, sc_core::SC_NS);
+  cpu_opts.stop_when_done = true;
+
+  register_bank::BankOptions bank_opts;
+  bank_opts.base = cfg.platform.register_base;
+  bank_opts.log_registers = options.log_registers;
+
+  Accelerator<T> accel("accelerator", cfg, level);
+  register_bank::RegisterBank bank("register_bank", accel, bank_opts);
+  cpu::Cpu cpu("cpu", cpu_opts);
+  sc_core::sc_signal<bool> irq("irq");
+  cpu.bus.bind(bank.bus);
+  bank.irq(irq);
+  cpu.irq(irq);
+
+  int frame = 0;
+  accel.on_frame_captured = [&](const CapturedFrame& f) {
+    if (sink) sink(frame, f);
+    ++frame;
+  };
+  accel.on_frame_done = [&] { bank.notify_frame_done(); };
+
+  int firmware_status = -1;
+  const std::uint32_t base = cfg.platform.register_base;
+  cpu.load_firmware([&] {
+    firmware_status = draw_scene(&scene.image, base, GFX3D_WAIT_IRQ);
+    return firmware_status;
+  });
+
+  sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);  // e.g. "stopped by user"
+  sc_core::sc_start();
+  if (firmware_status != 0)
+    throw std::runtime_error("the firmware (draw_scene) returned " + std::to_string(firmware_status));
+
+  output::RunStats stats;
+  stats.fidelity = std::string(config::fidelity_name(cfg.platform.fidelity));
+  stats.number_format = std::string(numeric::NumberFormat<T>::name);
+  stats.timed = true;
+  accel.fill_stats(stats);
+  stats.frames = frame;
+  stats.sim_time_ns = sc_core::sc_time_stamp().to_seconds() * 1e9;
+  stats.dvi = output::DviStats{static_cast<std::uint64_t>(frame), 0};
+  stats.modules_elaborated.insert(stats.modules_elaborated.begin(), {"cpu", "register_bank"});
+  stats.extra["display_mode"] = std::string(config::display_mode_name(cfg.display.mode));
+  const auto& cs = cpu.stats();
+  stats.extra["cpu"] = {{"reads", cs.reads}, {"writes", cs.writes}, {"bus_errors", cs.bus_errors},
+                        {"irq_waits", cs.irq_waits}, {"syncs", cs.syncs}};
+  return stats;
+}
+
+}  // namespace
+
+output::RunStats run_platform(const config::Config& cfg, const program::SceneProgram& program,
+                              const PlatformOptions& options, const CapturedFrameSink& sink) {
+  return numeric::dispatch_format(cfg.platform.number_format, [&](auto tag) {
+    using T = typename decltype(tag)::type;
+    return run_format<T>(cfg, program, options, sink);
+  });
+}
+
+}  // namespace gfx::top
