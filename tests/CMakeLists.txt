@@ -1,10 +1,17 @@
 # Integration tests: the reference pipeline on the standard scenes (golden
-# images, conservation, an independent projection check) and `vp` itself.
+# images, conservation, an independent projection check), `vp` itself, and
+# the SystemC platform at lt and at against reference.
 gfx_add_test(reference_pipeline_test
   SOURCES reference/golden_test.cpp reference/conservation_test.cpp reference/independent_projection_test.cpp
           reference/scene_runner.cpp
   LIBS gfx_reference gfx_program gfx_scene gfx_config gfx_output glm::glm fmt::fmt)
 
-gfx_add_test(vp_cli_test SOURCES vp/vp_cli_test.cpp LIBS nlohmann_json::nlohmann_json fmt::fmt)
-target_compile_definitions(vp_cli_test PRIVATE VP_BINARY="$<TARGET_FILE:vp>")
-add_dependencies(vp_cli_test vp)
+add_library(gfx_vp_runner STATIC vp/vp_runner.cpp)
+target_include_directories(gfx_vp_runner PUBLIC vp)
+target_link_libraries(gfx_vp_runner PUBLIC fmt::fmt)
+target_compile_definitions(gfx_vp_runner PRIVATE VP_BINARY="$<TARGET_FILE:vp>" GFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(gfx_vp_runner vp)
+
+gfx_add_test(vp_cli_test SOURCES vp/vp_cli_test.cpp LIBS gfx_vp_runner nlohmann_json::nlohmann_json fmt::fmt)
+gfx_add_test(platform_run_test SOURCES platform/platform_run_test.cpp
+  LIBS gfx_vp_runner gfx_output nlohmann_json::nlohmann_json fmt::fmt)

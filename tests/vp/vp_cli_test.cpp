@@ -11,49 +11,23 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "vp_runner.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using gfx::test::count_lines;
+using gfx::test::VpResult;
 
-struct Result {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string source(const std::string& rel) { return std::string(GFX_SOURCE_DIR) + "/" + rel; }
-
-fs::path scratch(const std::string& name) {
-  fs::path p = fs::temp_directory_path() / fmt::format("gfx_vp_cli_{}_{}", name, ::getpid());
-  fs::remove_all(p);
-  fs::create_directories(p);
-  return p;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  return std::string(std::istreambuf_iterator<char>(f), {});
-}
-
-Result vp(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = fmt::format("'{}' {} >'{}' 2>'{}'", VP_BINARY, args, out.string(), err.string());
-  const int raw = std::system(cmd.c_str());
-  Result r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-int lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
+std::string source(const std::string& rel) { return gfx::test::repo_path(rel); }
+fs::path scratch(const std::string& name) { return gfx::test::scratch_dir("cli_" + name); }
+std::string slurp(const fs::path& p) { return gfx::test::slurp(p); }
+VpResult vp(const std::string& args, const fs::path& dir) { return gfx::test::run_vp(args, dir); }
+int lines(const std::string& s) { return count_lines(s); }
 
 TEST(VpCli, RunWritesOnePngPerFrameAndStats) {
   const fs::path dir = scratch("run");
-  const Result r = vp(fmt::format("run '{}' --set scene.frames=2 --out '{}'", source("configs/scenes/cube.yaml"),
+  const VpResult r = vp(fmt::format("run '{}' --set scene.frames=2 --out '{}'", source("configs/scenes/cube.yaml"),
                                   (dir / "o").string()),
                       dir);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -77,7 +51,7 @@ TEST(VpCli, RunWritesOnePngPerFrameAndStats) {
 
 TEST(VpCli, NumberFormatOverrideReachesStats) {
   const fs::path dir = scratch("fmt");
-  const Result r = vp(fmt::format("run '{}' --set platform.number_format=double --out '{}'",
+  const VpResult r = vp(fmt::format("run '{}' --set platform.number_format=double --out '{}'",
                                   source("configs/scenes/cube.yaml"), (dir / "o").string()),
                       dir);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -86,7 +60,7 @@ TEST(VpCli, NumberFormatOverrideReachesStats) {
 
 TEST(VpCli, MissingConfigIsBadInputOnOneLine) {
   const fs::path dir = scratch("missing");
-  const Result r = vp("run /nonexistent/gfx.yaml", dir);
+  const VpResult r = vp("run /nonexistent/gfx.yaml", dir);
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("/nonexistent/gfx.yaml"), std::string::npos) << r.err;
@@ -96,7 +70,7 @@ TEST(VpCli, UnknownKeyNamesFileLineAndKey) {
   const fs::path dir = scratch("unknown");
   const fs::path cfg = dir / "bad.yaml";
   std::ofstream(cfg) << "platform:\n  fidelity: reference\n  colour_depth: 18\n";
-  const Result r = vp(fmt::format("run '{}' --out '{}'", cfg.string(), (dir / "o").string()), dir);
+  const VpResult r = vp(fmt::format("run '{}' --out '{}'", cfg.string(), (dir / "o").string()), dir);
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_NE(r.err.find(fmt::format("{}:3", cfg.string())), std::string::npos) << r.err;
@@ -106,7 +80,7 @@ TEST(VpCli, UnknownKeyNamesFileLineAndKey) {
 
 TEST(VpCli, BadSetOverrideIsBadInput) {
   const fs::path dir = scratch("set");
-  const Result r = vp(fmt::format("run '{}' --set platform.fidelity=fast --out '{}'",
+  const VpResult r = vp(fmt::format("run '{}' --set platform.fidelity=fast --out '{}'",
                                   source("configs/scenes/cube.yaml"), (dir / "o").string()),
                       dir);
   EXPECT_EQ(r.status, 2);

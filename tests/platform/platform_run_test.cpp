@@ -1,0 +1,147 @@
+// Integration: the whole platform (CPU running the firmware through the HAL,
+// register bank, stage modules on TLM FIFOs, ZBT) at fidelity lt and at, on
+// the cube, teapot and bunny scenes in every number format. Its frames must
+// equal the reference pipeline's bit for bit, and every run's books must
+// balance. Each run is its own `vp` process: SystemC elaborates once.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <tuple>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "gfx/output/png.h"
+#include "vp_runner.h"
+
+namespace gfx::test {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct VpRun {
+  json stats;
+  fs::path dir;
+};
+
+VpRun run_scene_vp(const std::string& scene, const std::string& fidelity, const std::string& format, const std::string& tag,
+        const std::string& extra = "") {
+  const fs::path dir = scratch_dir(fmt::format("platform_{}_{}_{}_{}", scene, fidelity, format, tag));
+  const VpResult r = run_vp(fmt::format("run '{}' --set platform.fidelity={} --set platform.number_format={} {} --out '{}'",
+                                        repo_path("configs/scenes/" + scene + ".yaml"), fidelity, format, extra,
+                                        (dir / "o").string()),
+                            dir);
+  EXPECT_EQ(r.status, 0) << r.err;
+  return VpRun{json::parse(slurp(dir / "o" / "stats.json")), dir / "o"};
+}
+
+std::uint64_t stage_field(const json& s, const std::string& stage, const std::string& field) {
+  for (const auto& st : s.at("stages"))
+    if (st.at("name") == stage) return st.at(field).get<std::uint64_t>();
+  ADD_FAILURE() << "no stage " << stage;
+  return 0;
+}
+
+void expect_conserved(const json& s) {
+  const auto u = [&](const char* k) { return s.at(k).get<std::uint64_t>(); };
+  EXPECT_EQ(u("vertices_in"), 2 * u("lines_in")) << "line list";
+  EXPECT_EQ(u("lines_in"), u("lines_drawn") + u("lines_rejected"));
+  std::uint64_t by_reason = 0;
+  for (const auto& [reason, n] : s.at("lines_rejected_by_reason").items()) by_reason += n.get<std::uint64_t>();
+  EXPECT_EQ(by_reason, u("lines_rejected"));
+  EXPECT_EQ(stage_field(s, "input", "items_in"), u("vertices_in"));
+  EXPECT_EQ(stage_field(s, "clipper", "items_in"), u("vertices_in"));
+  EXPECT_EQ(stage_field(s, "clipper", "items_out"), 2 * u("lines_drawn"));
+  EXPECT_EQ(stage_field(s, "rasterizer", "items_in"), u("lines_drawn"));
+  EXPECT_EQ(stage_field(s, "rasterizer", "items_out"), u("pixels_written"));
+  EXPECT_FALSE(s.contains("vertices_unpaired"));
+}
+
+class PlatformTest : public ::testing::TestWithParam<std::tuple<std::string, std::string, std::string>> {};
+
+TEST_P(PlatformTest, FramesEqualReferenceAndBooksBalance) {
+  const auto& [scene, fidelity, format] = GetParam();
+  const VpRun ref = run_scene_vp(scene, "reference", format, fidelity);
+  const VpRun timed = run_scene_vp(scene, fidelity, format, "timed");
+  expect_conserved(timed.stats);
+  EXPECT_GT(timed.stats.at("sim_time_ns").get<double>(), 0.0);
+  for (const char* k : {"frames", "vertices_in", "lines_in", "lines_drawn", "lines_rejected", "lines_clipped",
+                        "pixels_written", "lines_rejected_by_reason", "float_exceptions"})
+    EXPECT_EQ(timed.stats.at(k), ref.stats.at(k)) << k;
+  const int frames = ref.stats.at("frames").get<int>();
+  ASSERT_GT(frames, 0);
+  for (int k = 0; k < frames; ++k) {
+    const output::RgbImage a = output::read_png((ref.dir / output::frame_file_name(k)).string());
+    const output::RgbImage b = output::read_png((timed.dir / output::frame_file_name(k)).string());
+    EXPECT_EQ(a.width, b.width);
+    EXPECT_EQ(a.height, b.height);
+    EXPECT_TRUE(a.rgb == b.rgb) << scene << " frame " << k << " differs from reference";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, PlatformTest,
+                         ::testing::Combine(::testing::Values("cube", "teapot", "bunny"), ::testing::Values("lt", "at"),
+                                            ::testing::Values("float18", "float32", "double")),
+                         [](const auto& i) {
+                           return std::get<0>(i.param) + "_" + std::get<1>(i.param) + "_" + std::get<2>(i.param);
+                         });
+
+// A camera inside the cube: lines clipped and rejected, several frames with
+// double buffering, same books and pixels at every level.
+TEST(PlatformTest, ClippedAnimatedSceneMatchesReference) {
+  const std::string extra =
+      "--set scene.camera.eye=[0.3,0.2,0.9] --set scene.camera.near=0.05 --set scene.transform.scale=1.5 "
+      "--set scene.frames=3 --set scene.animation.rotate_deg_per_frame=[0,20,0]";
+  const VpRun ref = run_scene_vp("cube", "reference", "float18", "clip", extra);
+  EXPECT_GT(ref.stats.at("lines_clipped").get<int>(), 0);
+  EXPECT_GT(ref.stats.at("lines_rejected").get<int>(), 0);
+  for (const char* fidelity : {"lt", "at"}) {
+    const VpRun t = run_scene_vp("cube", fidelity, "float18", "clip", extra);
+    expect_conserved(t.stats);
+    EXPECT_EQ(t.stats.at("lines_rejected_by_reason"), ref.stats.at("lines_rejected_by_reason")) << fidelity;
+    for (int k = 0; k < 3; ++k)
+      EXPECT_TRUE(output::read_png((ref.dir / output::frame_file_name(k)).string()).rgb ==
+                  output::read_png((t.dir / output::frame_file_name(k)).string()).rgb)
+          << fidelity << " frame " << k;
+  }
+}
+
+// Time is modelled: the clipper (30 cycles a vertex, not pipelined) bounds
+// the bunny. Pipelining it moves the bound to the matrix units (26 cycles a
+// vertex): the frame shortens by about 26/30. Pipelining those too leaves the
+// CPU's streaming and the rasterizer: the frame more than halves.
+TEST(PlatformTest, InitiationIntervalsMoveTheBottleneck) {
+  const std::string units = "--set ip.world.ii_cycles=1 --set ip.view.ii_cycles=1 "
+                            "--set ip.projection.ii_cycles=1 --set ip.screen.ii_cycles=1";
+  for (const char* fidelity : {"lt", "at"}) {
+    const auto sim = [&](const char* tag, const std::string& extra) {
+      return run_scene_vp("bunny", fidelity, "float18", tag, extra).stats.at("sim_time_ns").get<double>();
+    };
+    const double thesis = sim("ii30", "");
+    const double clipper_pipelined = sim("clip1", "--set ip.clipper.ii_cycles=1");
+    const double all_pipelined = sim("all1", "--set ip.clipper.ii_cycles=1 " + units);
+    EXPECT_LT(clipper_pipelined, 0.95 * thesis) << fidelity;
+    EXPECT_GT(clipper_pipelined, 0.80 * thesis) << fidelity << ": the matrix units should bound it next";
+    EXPECT_LT(all_pipelined, 0.6 * thesis) << fidelity;
+  }
+}
+
+TEST(PlatformTest, LogRegsPrintsOneLinePerAccess) {
+  const fs::path dir = scratch_dir("logregs");
+  const VpResult r = run_vp(fmt::format("run '{}' --set platform.fidelity=lt --log-regs --out '{}'",
+                                        repo_path("configs/scenes/cube.yaml"), (dir / "o").string()),
+                            dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json s = json::parse(slurp(dir / "o" / "stats.json"));
+  const std::uint64_t accesses =
+      s.at("cpu").at("reads").get<std::uint64_t>() + s.at("cpu").at("writes").get<std::uint64_t>();
+  const std::string log = r.err + r.out;
+  std::uint64_t vertex_w = 0;
+  for (std::size_t p = 0; (p = log.find("VERTEX_W", p)) != std::string::npos; ++p) ++vertex_w;
+  EXPECT_EQ(vertex_w, s.at("vertices_in").get<std::uint64_t>()) << "one line per VERTEX_W write";
+  EXPECT_GE(static_cast<std::uint64_t>(count_lines(r.err)), accesses);
+}
+
+}  // namespace
+}  // namespace gfx::test
