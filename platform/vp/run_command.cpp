@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "commands.h"
+#include "progress.h"
 #include "gfx/config/config.h"
 #include "gfx/output/png.h"
 #include "gfx/output/stats.h"
@@ -56,8 +57,10 @@ int run_command(const RunOptions& o) {
   }
 
   const program::SceneProgram prog = program::build_program(cfg, mesh);
+  Progress progress(static_cast<int>(prog.frames.size()));
   auto write_frame = [&](int k, const frame_buffer::FrameBuffer& fb) {
     output::write_png((std::filesystem::path(o.out_dir) / output::frame_file_name(k)).string(), to_image(fb));
+    progress.frame_done(k + 1);
   };
 
   const auto t0 = std::chrono::steady_clock::now();
@@ -74,6 +77,7 @@ int run_command(const RunOptions& o) {
     try {
       stats = top::run_platform(cfg, prog, po, [&](int k, const top::CapturedFrame& f) {
         output::write_png((std::filesystem::path(o.out_dir) / output::frame_file_name(k)).string(), to_image(f));
+        progress.frame_done(k + 1);
       });
     } catch (const config::InputError& e) {
       std::fprintf(stderr, "%s\n", e.what());

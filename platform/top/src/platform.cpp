@@ -115,7 +115,9 @@ output::RunStats run_format(const config::Config& cfg, const program::SceneProgr
   accel.fill_stats(stats);
   stats.frames = frame;
   stats.sim_time_ns = sc_core::sc_time_stamp().to_seconds() * 1e9;
-  stats.dvi = output::DviStats{static_cast<std::uint64_t>(frame), 0};
+  // display.mode frame captures each finished frame (no scan-out, so no
+  // underruns); timed fills dvi from the scan-out controller.
+  if (!stats.dvi) stats.dvi = output::DviStats{static_cast<std::uint64_t>(frame), 0};
   stats.modules_elaborated.insert(stats.modules_elaborated.begin(), {"cpu", "register_bank"});
   stats.extra["display_mode"] = std::string(config::display_mode_name(cfg.display.mode));
   const auto& cs = cpu.stats();

@@ -15,6 +15,7 @@
 
 #include "gfx/clipper/clipper_module.h"
 #include "gfx/config/config.h"
+#include "gfx/dvi/dvi_controller.h"
 #include "gfx/float_to_int/float_to_int_module.h"
 #include "gfx/input_converter/input_converter_module.h"
 #include "gfx/matrix_transform/matrix_unit_module.h"
@@ -81,6 +82,7 @@ class Accelerator : public sc_core::sc_module, public register_bank::Accelerator
   matrix_transform::MatrixUnitModule<T> projection_, screen_;
   float_to_int::FloatToIntModule<T> float_to_int_;
   rasterizer::RasterizerModule rasterizer_;
+  std::unique_ptr<dvi::DviController> dvi_;  // display.mode: timed only
 
   pipeline::Batch<pipeline::HostVertex> input_batch_;
   bool frame_open_ = false;

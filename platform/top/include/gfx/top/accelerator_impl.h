@@ -89,6 +89,19 @@ Accelerator<T>::Accelerator(sc_core::sc_module_name name, const config::Config& 
   if (buffers * rasterizer_.words_per_frame() > cfg.ip.zbt.words)
     throw cfg.error_at("ip.zbt.words", "the ZBT is too small for the frame buffer(s) at this resolution");
   rasterizer_.on_frame_done = [this] { frame_finished(); };
+
+  if (cfg.display.mode == config::DisplayMode::timed) {
+    dvi::DviConfig d;
+    d.timing.pixel_clock_hz = static_cast<std::uint64_t>(cfg.platform.clocks.vga_mhz * 1e6 + 0.5);
+    d.timing.source_width = static_cast<std::uint32_t>(cfg.platform.resolution.width);
+    d.timing.source_height = static_cast<std::uint32_t>(cfg.platform.resolution.height);
+    try {
+      dvi_ = std::make_unique<dvi::DviController>("dvi", zbt_, d);
+    } catch (const std::invalid_argument& e) {
+      throw cfg.error_at("display.mode", std::string("timed scan-out at 640 x 480 needs a resolution that divides it: ") +
+                                             e.what());
+    }
+  }
 }
 
 template <class T>
@@ -176,6 +189,7 @@ void Accelerator<T>::frame_finished() {
   }
   ++frames_done_;
   drawing_ = false;
+  if (dvi_) dvi_->set_scan_base(base);  // shown from the next frame of scan-out
   if (on_frame_captured) on_frame_captured(f);
   if (on_frame_done) on_frame_done();
 }
@@ -236,7 +250,10 @@ void Accelerator<T>::zbt_write(std::uint32_t addr, std::uint64_t data, unsigned 
 
 template <class T>
 std::vector<std::string> Accelerator<T>::modules() const {
-  return {"input", "world", "view", "clipper", "projection", "screen", "float_to_int", "rasterizer", "zbt"};
+  std::vector<std::string> m{"input", "world", "view", "clipper", "projection", "screen", "float_to_int",
+                             "rasterizer", "zbt"};
+  if (dvi_) m.push_back("dvi");
+  return m;
 }
 
 template <class T>
@@ -274,6 +291,10 @@ void Accelerator<T>::fill_stats(output::RunStats& s) const {
   const zbt::ZbtStats z = zbt_.stats();
   s.zbt = output::ZbtStats{z.reads, z.writes, z.conflict_cycles};
   s.modules_elaborated = modules();
+  if (dvi_) {
+    const dvi::DviStats d = dvi_->stats();
+    s.dvi = output::DviStats{d.frames, d.underruns};
+  }
 }
 
 }  // namespace gfx::top
