@@ -5,6 +5,7 @@
 // was given, so one module serves every timed fidelity level.
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <utility>
@@ -38,7 +39,9 @@ class StageModule : public sc_core::sc_module {
   // The stage's work on one item, started at `start`. It emits results with
   // emit() and returns the time it is busy until (default: start + ii).
   virtual sc_core::sc_time on_item(const Token<In>& token, const sc_core::sc_time& start) = 0;
-  // Frame markers: by default passed on, stamped after the stage's last item.
+  // Frame markers: by default passed on, stamped after the stage's last item
+  // (no earlier than the last result it emitted: with ii < latency, or the
+  // divide's extra latency, a result is ready after the stage is free).
   virtual sc_core::sc_time on_frame_start(const Token<In>& token, const sc_core::sc_time& start) {
     forward_marker(token, start);
     return start;
@@ -59,11 +62,12 @@ class StageModule : public sc_core::sc_module {
     Token<Out> t;
     t.item = item;
     t.t = ready;
+    last_ready_ = std::max(last_ready_, ready);
     pending_.push_back(std::move(t));
     ++timing_->counters.items_out;
   }
   void forward_marker(const Token<In>& token, const sc_core::sc_time& t) {
-    pending_.push_back(marker<Out>(token.kind, t, token.background_word));
+    pending_.push_back(marker<Out>(token.kind, std::max(t, last_ready_), token.background_word));
     flush();  // markers end a transfer, so a frame is never held back
   }
 
@@ -106,6 +110,7 @@ class StageModule : public sc_core::sc_module {
 
   std::unique_ptr<StageTiming> timing_;
   Batch<Out> pending_;
+  sc_core::sc_time last_ready_ = sc_core::SC_ZERO_TIME;  // the latest stamp emit() gave
 };
 
 }  // namespace gfx::pipeline
