@@ -1,0 +1,11 @@
+# The stage test bench every block's SystemC tests share (driver, sink,
+# rigs; include/gfx/pipeline/testing/) and its main(): one SystemC
+# elaboration per executable, see sc_gtest_main.cpp. A test executable links
+# gfx_stage_bench and gets sc_gtest_main.cpp compiled in.
+add_library(gfx_stage_bench INTERFACE)
+target_include_directories(gfx_stage_bench INTERFACE include)
+target_sources(gfx_stage_bench INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/sc_gtest_main.cpp)
+target_link_libraries(gfx_stage_bench INTERFACE gfx_numeric gfx_pipeline_stage PkgConfig::SYSTEMC)
+
+gfx_add_test(stage_timing_test SOURCES stage_timing_test.cpp LIBS gfx_stage_bench)
+gfx_add_test(stage_module_test SOURCES stage_module_test.cpp LIBS gfx_stage_bench)

@@ -1,0 +1,127 @@
+// StageTiming, the interface behind which the fidelity levels differ:
+//   lt  start = max(arrival, free) on the stamps, nothing waits; busy and
+//       stall_in counted in cycles; FIFO occupancy derived from the stamps;
+//   at  begin() waits until the stamp, end() waits the busy time;
+// and make_stage_timing picks the level asked for.
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "gfx/pipeline/stage_timing.h"
+#include "gfx/pipeline/testing/stage_bench.h"
+
+namespace gfx::pipeline {
+namespace {
+
+using testing::ns;
+
+StageParams params_10ns(unsigned latency, unsigned ii) {
+  return testing::stage_params("unit", ns(10), latency, ii, 7);
+}
+
+TEST(StageTimingFactory, ReturnsTheLevelAskedFor) {
+  const auto lt = make_stage_timing(TimingLevel::lt, params_10ns(3, 2));
+  const auto at = make_stage_timing(TimingLevel::at, params_10ns(3, 2));
+  EXPECT_EQ(lt->level(), TimingLevel::lt);
+  EXPECT_EQ(at->level(), TimingLevel::at);
+  EXPECT_EQ(lt->batch_tokens(), 7u);  // lt_batch_tokens
+  EXPECT_EQ(at->batch_tokens(), 1u);  // one item per FIFO transfer
+  EXPECT_EQ(lt->params().latency_cycles, 3u);
+  EXPECT_EQ(at->params().ii_cycles, 2u);
+}
+
+TEST(StageTimingCycles, ConvertsWithTheStagePeriod) {
+  const auto t = make_stage_timing(TimingLevel::lt, params_10ns(1, 1));
+  EXPECT_EQ(t->cycles(26), ns(260));
+  EXPECT_EQ(t->to_cycles(ns(260)), 26u);
+  EXPECT_EQ(t->to_cycles(ns(0)), 0u);
+  EXPECT_EQ(t->to_cycles(ns(14)), 1u);  // rounded to the nearest cycle
+  EXPECT_EQ(t->to_cycles(ns(16)), 2u);
+}
+
+// The lt recurrence on a known arrival pattern (period 10 ns, ii 2 cycles):
+//   arrival  0   0   0   0   70  75  200
+//   start    0   20  40  60  80  100 200   = max(arrival, previous start + 20)
+//   queued   1   1   2   3   1   2   1     = earlier items not started by the
+//                                            arrival, plus this one
+// stall_in = the idle gap before item 6: 200 - 120 = 80 ns = 8 cycles;
+// busy = 7 items * 2 cycles.
+TEST(LooselyTimed, StartIsMaxOfArrivalAndFreeAndCountersFollowTheStamps) {
+  const auto t = make_stage_timing(TimingLevel::lt, params_10ns(3, 2));
+  const std::vector<double> arrivals = {0, 0, 0, 0, 70, 75, 200};
+  const std::vector<double> starts = {0, 20, 40, 60, 80, 100, 200};
+  for (std::size_t i = 0; i < arrivals.size(); ++i) {
+    const auto start = t->begin(ns(arrivals[i]), 99);  // `queued` is ignored at lt
+    EXPECT_EQ(start, ns(starts[i])) << "item " << i;
+    t->end(start + t->cycles(2));
+    EXPECT_EQ(t->local_time(), ns(starts[i] + 20));
+  }
+  EXPECT_EQ(t->counters.busy_cycles, 14u);
+  EXPECT_EQ(t->counters.stall_in_cycles, 8u);
+  EXPECT_EQ(t->counters.max_fifo_occupancy, 3u);
+  EXPECT_EQ(t->counters.stall_out_cycles, 0u);
+  EXPECT_EQ(sc_core::sc_time_stamp(), sc_core::SC_ZERO_TIME);  // nothing waited
+}
+
+TEST(LooselyTimed, BusyIsWhatEndSaysAndNeverNegative) {
+  const auto t = make_stage_timing(TimingLevel::lt, params_10ns(10, 10));
+  auto s = t->begin(ns(0), 1);
+  t->end(s + ns(55));  // a rasterizer line: set-up plus pixels, not a multiple of ii
+  EXPECT_EQ(t->local_time(), ns(55));
+  s = t->begin(ns(0), 1);
+  EXPECT_EQ(s, ns(55));
+  t->end(s - ns(5));  // busy_until before the start: zero busy, free stays at the start
+  EXPECT_EQ(t->local_time(), ns(55));
+  EXPECT_EQ(t->counters.busy_cycles, 6u);  // 5.5 cycles rounds to 6; then 0
+  EXPECT_EQ(t->counters.stall_in_cycles, 0u);
+}
+
+TEST(LooselyTimed, AllArrivingTogetherQueueBehindEachOther) {
+  const auto t = make_stage_timing(TimingLevel::lt, params_10ns(4, 4));
+  for (int i = 0; i < 6; ++i) t->end(t->begin(ns(0), 1) + t->cycles(4));
+  // Items 1..5 each found all earlier unstarted ones waiting: 5 at most.
+  EXPECT_EQ(t->counters.max_fifo_occupancy, 5u);
+  EXPECT_EQ(t->local_time(), ns(6 * 40));
+}
+
+// at: a thread calls begin/end and records the simulated times.
+struct AtProbe : sc_core::sc_module {
+  std::unique_ptr<StageTiming> t = make_stage_timing(TimingLevel::at, params_10ns(3, 3));
+  std::vector<sc_core::sc_time> starts, after_end;
+
+  SC_HAS_PROCESS(AtProbe);
+  explicit AtProbe(sc_core::sc_module_name n) : sc_core::sc_module(n) { SC_THREAD(run); }
+
+  void step(double arrival, std::uint64_t queued, double busy_ns) {
+    const auto s = t->begin(ns(arrival), queued);
+    starts.push_back(s);
+    EXPECT_EQ(sc_core::sc_time_stamp(), s);
+    t->end(s + ns(busy_ns));
+    after_end.push_back(sc_core::sc_time_stamp());
+  }
+  void run() {
+    step(50, 2, 30);  // waits until the stamp (5 cycles idle), then 3 busy
+    step(60, 5, 0);   // stamp already past: starts now, zero busy
+    step(80, 1, 20);  // stamp == now
+    step(130, 3, 10);  // 30 ns idle
+  }
+};
+
+struct AtWorld {
+  AtProbe probe{"at_probe"};
+};
+
+TEST(ApproximatelyTimed, BeginWaitsForTheStampAndEndWaitsTheBusyTime) {
+  AtProbe& p = testing::elaborate_and_run<AtWorld>().probe;
+  const std::vector<sc_core::sc_time> starts = {ns(50), ns(80), ns(80), ns(130)};
+  const std::vector<sc_core::sc_time> ends = {ns(80), ns(80), ns(100), ns(140)};
+  EXPECT_EQ(p.starts, starts);
+  EXPECT_EQ(p.after_end, ends);
+  EXPECT_EQ(p.t->counters.stall_in_cycles, 5u + 3u);
+  EXPECT_EQ(p.t->counters.busy_cycles, 3u + 0u + 2u + 1u);
+  EXPECT_EQ(p.t->counters.max_fifo_occupancy, 5u);  // the largest `queued` seen
+  EXPECT_EQ(p.t->local_time(), sc_core::sc_time_stamp());
+}
+
+}  // namespace
+}  // namespace gfx::pipeline
