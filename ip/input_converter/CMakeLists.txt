@@ -3,3 +3,5 @@
 add_library(gfx_input_converter_module INTERFACE)
 target_include_directories(gfx_input_converter_module INTERFACE include)
 target_link_libraries(gfx_input_converter_module INTERFACE gfx_pipeline gfx_pipeline_stage)
+
+add_subdirectory(tests)
