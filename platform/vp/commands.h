@@ -1,19 +1,27 @@
-// The sub-commands of `vp`. Each returns the process exit status: 0 success,
-// 2 bad input (config, scene, model, command line), 1 anything else.
+// The sub-commands of `vp`. Each file that defines one has a register
+// function that adds its options to the CLI11 app and returns the action to
+// run if that sub-command was chosen. An action returns the process exit
+// status: 0 success, 2 bad input (config, scene, model, command line), 1
+// anything else.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 namespace gfx::vp {
 
-struct RunOptions {
-  std::string config;
-  std::vector<std::string> overrides;  // --set key=value
-  std::string out_dir = "out";
-  bool log_registers = false;  // --log-regs
+struct Command {
+  CLI::App* app = nullptr;         // the sub-command, to ask whether it was parsed
+  std::function<int()> action;     // runs it
 };
 
-int run_command(const RunOptions& options);
+// vp run CONFIG [--set key=value]... [--out DIR] [--log-regs]
+Command register_run(CLI::App& app);
+
+// The path of this vp executable (for commands that run vp in child processes).
+std::string self_path();
 
 }  // namespace gfx::vp

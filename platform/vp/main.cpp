@@ -1,31 +1,37 @@
-// vp: run the gfx3d virtual platform.
-//   vp run CONFIG [--set key=value]... [--out DIR]
+// vp: the gfx3d virtual platform's command line. Each sub-command lives in
+// its own file (run_command.cpp, ...) and registers itself here.
 #include <CLI/CLI.hpp>
-#include <fmt/format.h>
+
+#include <unistd.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
-
-#include <systemc>
+#include <vector>
 
 #include "commands.h"
 
 // libsystemc refers to sc_main (its own main() would call it). vp has its
 // own main() so that SystemC's banner does not precede vp's output; the
 // simulation is started by the fidelity levels that need it.
-int sc_main(int, char*[]) { return 1; }
+extern "C" int sc_main(int, char*[]) { return 1; }
+
+namespace gfx::vp {
+
+std::string self_path() {
+  std::vector<char> buf(4096);
+  const ssize_t n = readlink("/proc/self/exe", buf.data(), buf.size() - 1);
+  return n > 0 ? std::string(buf.data(), static_cast<std::size_t>(n)) : std::string("vp");
+}
+
+}  // namespace gfx::vp
 
 int main(int argc, char** argv) {
   CLI::App app{"gfx3d-vp: a virtual platform of the FPGA 3D wireframe graphics accelerator"};
   app.require_subcommand(1);
 
-  gfx::vp::RunOptions run;
-  CLI::App* run_cmd = app.add_subcommand("run", "Run the firmware on the platform; write frame PNGs and stats.json");
-  run_cmd->add_option("config", run.config, "Platform config (YAML)")->required();
-  run_cmd->add_option("--set", run.overrides, "Override a config key: dotted.key=value (repeatable)");
-  run_cmd->add_option("--out", run.out_dir, "Output directory")->capture_default_str();
-  run_cmd->add_flag("--log-regs", run.log_registers, "Log every register access: time, register, value");
+  const std::vector<gfx::vp::Command> commands = {
+      gfx::vp::register_run(app),
+  };
 
   try {
     app.parse(argc, argv);
@@ -39,7 +45,8 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (run_cmd->parsed()) return gfx::vp::run_command(run);
+    for (const auto& c : commands)
+      if (c.app->parsed()) return c.action();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vp: %s\n", e.what());
     return 1;

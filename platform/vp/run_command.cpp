@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 
 #include <fmt/format.h>
 
@@ -21,6 +22,13 @@ namespace gfx::vp {
 
 namespace {
 
+struct RunOptions {
+  std::string config;
+  std::vector<std::string> overrides;  // --set key=value
+  std::string out_dir = "out";
+  bool log_registers = false;  // --log-regs
+};
+
 output::RgbImage to_image(const frame_buffer::FrameBuffer& fb) {
   return output::RgbImage{fb.width(), fb.height(), fb.to_rgb888()};
 }
@@ -35,8 +43,6 @@ output::RgbImage to_image(const top::CapturedFrame& f) {
   }
   return img;
 }
-
-}  // namespace
 
 int run_command(const RunOptions& o) {
   config::Config cfg;
@@ -94,6 +100,18 @@ int run_command(const RunOptions& o) {
               static_cast<unsigned long long>(stats.lines_rejected), static_cast<unsigned long long>(stats.pixels_written),
               o.out_dir.c_str(), stats_path.c_str());
   return 0;
+}
+
+}  // namespace
+
+Command register_run(CLI::App& app) {
+  auto opts = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Run the firmware on the platform; write frame PNGs and stats.json");
+  cmd->add_option("config", opts->config, "Platform config (YAML)")->required();
+  cmd->add_option("--set", opts->overrides, "Override a config key: dotted.key=value (repeatable)");
+  cmd->add_option("--out", opts->out_dir, "Output directory")->capture_default_str();
+  cmd->add_flag("--log-regs", opts->log_registers, "Log every register access: time, register, value");
+  return Command{cmd, [opts] { return run_command(*opts); }};
 }
 
 }  // namespace gfx::vp
