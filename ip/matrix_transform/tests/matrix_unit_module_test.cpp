@@ -1,0 +1,223 @@
+// Test bench of a matrix transformation unit as a SystemC stage
+// (MatrixUnitModule: world, view, projection, screen), in float18 and
+// double, at fidelity lt and at: the matrix loaded row by row through the
+// 32-to-18-bit converters, every vertex out bit for bit what
+// transform_vertex gives (with and without the divide by w) with the same
+// flags, markers around the items, and the timing: 26-cycle units not
+// pipelined finish N vertices at N * 26 * P, pipelined at (N - 1) * P +
+// 26 * P, the divide adds its 16 cycles of latency (not of initiation
+// interval), and a slow next stage stalls the unit at `at`.
+#include <array>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "gfx/matrix_transform/matrix_unit_module.h"
+#include "gfx/numeric/float18.h"
+#include "gfx/pipeline/testing/bits.h"
+#include "gfx/pipeline/testing/expect.h"
+#include "gfx/pipeline/testing/stage_bench.h"
+
+namespace gfx::matrix_transform {
+namespace {
+
+using numeric::Float18;
+using numeric::FloatFlags;
+using numeric::NumberFormat;
+using pipeline::TimingLevel;
+using pipeline::Vertex;
+using pipeline::testing::ns;
+using pipeline::testing::stage_params;
+
+const sc_core::sc_time kP = ns(10);
+constexpr unsigned kLatency = 26;  // multiplier 23 + FIFO 3
+constexpr unsigned kDivide = 16;   // the divider's LATENCY generic
+
+// A rotation about z by about 30 degrees, a scale and a translation, and a
+// perspective w row (w = -z), as float32 rows from the host.
+using Rows = std::array<std::array<float, 4>, 4>;
+const Rows kRows = {{{0.866f, -0.5f, 0.0f, 0.1f},
+                     {0.5f, 0.866f, 0.0f, -0.2f},
+                     {0.0f, 0.0f, 1.5f, -3.0f},
+                     {0.0f, 0.0f, -1.0f, 0.0f}}};
+
+template <class T>
+std::vector<Vertex<T>> vertices() {
+  FloatFlags f;
+  std::vector<Vertex<T>> v;
+  auto add = [&](float x, float y, float z, float w, std::uint32_t c) {
+    v.push_back({vertex_from_float<T>(x, y, z, w, f), c});
+  };
+  add(0.0f, 0.0f, -2.0f, 1.0f, 1);
+  add(1.0f, 1.0f, 0.0f, 1.0f, 2);  // z = 0: w = 0 after the matrix, the divide by zero
+  add(-0.75f, 0.3f, -5.0f, 1.0f, 3);
+  std::mt19937 rng(7u);
+  std::uniform_real_distribution<float> d(-4.0f, 4.0f);
+  for (std::uint32_t i = 0; i < 7; ++i) add(d(rng), d(rng), d(rng) - 5.0f, 1.0f, 10 + i);
+  return v;
+}
+
+template <class T>
+using UnitRig = pipeline::testing::Rig<MatrixUnitModule<T>, Vertex<T>, Vertex<T>>;
+template <class T>
+using Bench = pipeline::testing::StageBench<Vertex<T>, Vertex<T>>;
+
+template <class T>
+struct Rigs {
+  static constexpr int kOpen = Bench<T>::kUnbounded;
+  UnitRig<T> lt_serial, lt_normalize, lt_pipelined, at_normalize, at_backpressure, identity;
+  FloatFlags conversion_flags;  // the 32-to-18-bit converters' flags of every load_row
+
+  explicit Rigs(const std::string& n)
+      : lt_serial(n + "_lt_serial", TimingLevel::lt, stage_params("world", kP, kLatency, kLatency, 4), 4, kOpen),
+        lt_normalize(n + "_lt_normalize", TimingLevel::lt, stage_params("projection", kP, kLatency, kLatency), 4,
+                     kOpen),
+        lt_pipelined(n + "_lt_pipelined", TimingLevel::lt, stage_params("view", kP, kLatency, 1), 4, kOpen),
+        at_normalize(n + "_at_normalize", TimingLevel::at, stage_params("projection", kP, kLatency, kLatency), 16,
+                     kOpen),
+        at_backpressure(n + "_at_backpressure", TimingLevel::at, stage_params("screen", kP, 1, 1), 16, 1),
+        identity(n + "_identity", TimingLevel::lt, stage_params("world", kP, 1, 1), 4, kOpen) {
+    const auto f = pipeline::testing::frame(vertices<T>());
+    for (UnitRig<T>* r : {&lt_serial, &lt_normalize, &lt_pipelined, &at_normalize, &at_backpressure}) {
+      for (unsigned row = 0; row < 4; ++row) r->stage.load_row(row, kRows[row], conversion_flags);
+      r->bench.script = pipeline::testing::transfers(f, r->stage.timing().batch_tokens());
+    }
+    lt_normalize.stage.normalize = true;
+    at_normalize.stage.normalize = true;
+    lt_normalize.stage.divide_latency_cycles = kDivide;
+    at_normalize.stage.divide_latency_cycles = kDivide;
+    at_backpressure.bench.sink_time_per_token = ns(40);
+    identity.bench.script = pipeline::testing::transfers(f, 3);  // the matrix as constructed
+  }
+  std::vector<UnitRig<T>*> loaded() { return {&lt_serial, &lt_normalize, &lt_pipelined, &at_normalize, &at_backpressure}; }
+};
+
+struct World {
+  Rigs<Float18> f18{"f18"};
+  Rigs<double> f64{"f64"};
+  template <class T>
+  Rigs<T>& get() {
+    if constexpr (std::is_same_v<T, Float18>) return f18;
+    else return f64;
+  }
+};
+
+template <class T>
+Rigs<T>& rigs() {
+  return pipeline::testing::elaborate_and_run<World>().template get<T>();
+}
+
+template <class T>
+class MatrixUnitModuleTest : public ::testing::Test {};
+using Formats = ::testing::Types<Float18, double>;
+TYPED_TEST_SUITE(MatrixUnitModuleTest, Formats);
+
+TYPED_TEST(MatrixUnitModuleTest, LoadRowConvertsEachRowThroughTheInputConverters) {
+  using T = TypeParam;
+  FloatFlags f;
+  const Mat4<T> expected = matrix_from_rows<T>(kRows, f);
+  for (UnitRig<T>* r : rigs<T>().loaded())
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        EXPECT_EQ(pipeline::testing::bits_of(r->stage.matrix[i][j]), pipeline::testing::bits_of(expected[i][j]))
+            << r->stage.name() << " m[" << i << "][" << j << "]";
+  // Five units loaded, four rows each: the flags of five conversions of kRows.
+  EXPECT_EQ(rigs<T>().conversion_flags.total(), 5 * f.total());
+}
+
+TYPED_TEST(MatrixUnitModuleTest, LoadRowFlagsOverflowAndSelectsTheRowModuloFour) {
+  using T = TypeParam;
+  MatrixUnitModule<T>& unit = rigs<T>().identity.stage;  // not loaded before the run: identity
+  const Mat4<T> before = unit.matrix;
+  FloatFlags f;
+  unit.load_row(6, {1e6f, 2.0f, 3.0f, 4.0f}, f);  // row 6 is row 2
+  EXPECT_EQ(pipeline::testing::bits_of(unit.matrix[2][1]), pipeline::testing::bits_of(NumberFormat<T>::from_double(2.0, f)));
+  EXPECT_EQ(pipeline::testing::bits_of(unit.matrix[1][1]), pipeline::testing::bits_of(before[1][1]));
+  EXPECT_EQ(f.overflow, (std::is_same_v<T, Float18> ? 1u : 0u));  // 1e6 is beyond 65528
+  unit.matrix = before;
+}
+
+TYPED_TEST(MatrixUnitModuleTest, OutputsAreTheKernelBitForBitWithItsFlags) {
+  using T = TypeParam;
+  const auto in = vertices<T>();
+  for (UnitRig<T>* r : rigs<T>().loaded()) {
+    FloatFlags expected_flags;
+    const auto items = r->bench.items();
+    ASSERT_EQ(items.size(), in.size()) << r->stage.name();
+    for (std::size_t k = 0; k < in.size(); ++k) {
+      const Vertex<T> e = pipeline::transform_vertex(r->stage.matrix, r->stage.normalize, in[k], expected_flags);
+      EXPECT_TRUE(pipeline::testing::same_bits(items[k]->token.item.v, e.v)) << r->stage.name() << " vertex " << k;
+      EXPECT_EQ(items[k]->token.item.color, in[k].color);
+    }
+    EXPECT_EQ(r->stage.flags, expected_flags) << r->stage.name();
+    if (r->stage.normalize) {
+      EXPECT_GT(expected_flags.div_by_zero, 0u);  // the w = 0 vertex
+    }
+    EXPECT_EQ(r->stage.counters().items_in, in.size());
+    EXPECT_EQ(r->stage.counters().items_out, in.size());
+    pipeline::testing::expect_one_frame(r->bench.tokens(), in.size());
+  }
+}
+
+TYPED_TEST(MatrixUnitModuleTest, IdentityAsConstructedPassesVerticesUnchanged) {
+  using T = TypeParam;
+  const auto in = vertices<T>();
+  const auto items = rigs<T>().identity.bench.items();
+  ASSERT_EQ(items.size(), in.size());
+  for (std::size_t k = 0; k < in.size(); ++k)
+    EXPECT_TRUE(pipeline::testing::same_bits(items[k]->token.item.v, in[k].v)) << "vertex " << k;
+}
+
+TYPED_TEST(MatrixUnitModuleTest, NotPipelinedVerticesFinishAtNTimesLatency) {
+  using T = TypeParam;
+  const std::size_t n = vertices<T>().size();
+  const auto& r = rigs<T>().lt_serial;
+  const auto stamps = pipeline::testing::item_stamps(r.bench.tokens());
+  EXPECT_EQ(stamps, pipeline::testing::back_to_back(n, kLatency, kLatency, kP));
+  EXPECT_EQ(stamps.back(), kP * double(n * kLatency));
+  EXPECT_EQ(r.stage.counters().busy_cycles, n * kLatency);
+  // In: [fs v0 v1 v2] [v3 .. v6] [v7 v8 v9 fe]. Out: a marker ends a
+  // transfer, so does the end of an input transfer or 4 (lt_batch_tokens).
+  EXPECT_EQ(r.bench.transfer_sizes, (std::vector<std::size_t>{1, 3, 4, 4}));
+}
+
+TYPED_TEST(MatrixUnitModuleTest, PipelinedVerticesFinishAtNMinusOnePeriodsPlusLatency) {
+  using T = TypeParam;
+  const std::size_t n = vertices<T>().size();
+  const auto& r = rigs<T>().lt_pipelined;
+  const auto stamps = pipeline::testing::item_stamps(r.bench.tokens());
+  EXPECT_EQ(stamps, pipeline::testing::back_to_back(n, kLatency, 1, kP));
+  EXPECT_EQ(stamps.back(), kP * double(n - 1) + kP * double(kLatency));
+  EXPECT_EQ(r.bench.tokens().back().t, stamps.back());  // frame_end behind the last vertex
+}
+
+// The divide adds 16 cycles of latency; the unit still takes a vertex every
+// 26 cycles. At `at` the result leaves when the unit is done with it (its
+// ii) and carries the time it is ready.
+TYPED_TEST(MatrixUnitModuleTest, NormalisationAddsTheDivideLatency) {
+  using T = TypeParam;
+  const std::size_t n = vertices<T>().size();
+  for (const UnitRig<T>* r : {&rigs<T>().lt_normalize, &rigs<T>().at_normalize}) {
+    const auto stamps = pipeline::testing::item_stamps(r->bench.tokens());
+    EXPECT_EQ(stamps, pipeline::testing::back_to_back(n, kLatency + kDivide, kLatency, kP)) << r->stage.name();
+    EXPECT_EQ(stamps.back(), kP * double(n * kLatency + kDivide)) << r->stage.name();
+    EXPECT_EQ(r->stage.counters().busy_cycles, n * kLatency) << r->stage.name();
+  }
+  const auto items = rigs<T>().at_normalize.bench.items();
+  for (std::size_t k = 0; k < items.size(); ++k) EXPECT_EQ(items[k]->when, kP * double((k + 1) * kLatency));
+}
+
+TYPED_TEST(MatrixUnitModuleTest, ASlowNextStageStallsTheUnitAndNothingIsLost) {
+  using T = TypeParam;
+  const std::size_t n = vertices<T>().size();
+  const auto& r = rigs<T>().at_backpressure;
+  EXPECT_GT(r.stage.counters().stall_out_cycles, 0u);
+  const auto items = r.bench.items();
+  ASSERT_EQ(items.size(), n);
+  for (std::size_t k = 0; k < n; ++k) EXPECT_EQ(items[k]->when, ns(40.0 * double(k + 1)));
+}
+
+}  // namespace
+}  // namespace gfx::matrix_transform
