@@ -1,4 +1,8 @@
-# `vp`: the platform's command line.
-add_executable(vp main.cpp run_command.cpp)
-target_link_libraries(vp PRIVATE CLI11::CLI11 fmt::fmt gfx_config gfx_scene gfx_program gfx_reference gfx_output gfx_top)
+# `vp`: the platform's command line. Every *_command.cpp here is a
+# sub-command (registered in main.cpp), so adding one needs no edit here.
+file(GLOB VP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(vp ${VP_SOURCES})
+target_include_directories(vp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vp PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json gfx_config gfx_scene gfx_program
+                      gfx_reference gfx_output gfx_top)
 set_target_properties(vp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
