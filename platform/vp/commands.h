@@ -21,6 +21,9 @@ struct Command {
 // vp run CONFIG [--set key=value]... [--out DIR] [--log-regs]
 Command register_run(CLI::App& app);
 
+// vp tradeoff CONFIG [--out DIR]: every fidelity x number format, cost and error
+Command register_tradeoff(CLI::App& app);
+
 // The path of this vp executable (for commands that run vp in child processes).
 std::string self_path();
 
