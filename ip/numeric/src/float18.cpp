@@ -12,9 +12,23 @@
 //   53 >= 2 * 13 + 1. float18 quotients also lie far inside double's normal
 //   range (|q| in [2^-29, 2^30]), so double's subnormals never interfere.
 // The tests check every result against MPFR as well.
+//
+// The conversions work on the bits (no frexp/ldexp/nearbyint, and no
+// dependence on the floating-point environment's rounding mode):
+// - to_double: a normal float18 (exponent field e in 1..30) is the double
+//   with the same sign, biased exponent e - 15 + 1023 and the 12 fraction
+//   bits as the top of its 52; exponent 0 reads as signed zero, 31 keeps the
+//   fraction (infinity or the NaN payload) under double's exponent 0x7FF.
+// - from_double: on the magnitude bits, rounding to nearest even at bit 40
+//   is one integer addition of 2^39 - 1 plus the lowest kept bit (bit 40):
+//   it carries into bit 40 exactly when the dropped 40 bits exceed one half,
+//   or equal it with the kept bit odd. A carry out of the mantissa runs on
+//   into the exponent field and leaves the mantissa zero: 1.111..1 rounds to
+//   the next power of two, as it should. The rounded exponent is then
+//   checked against float18's range (after rounding, unbounded exponent, as
+//   float18.h says); double subnormals lie far below 2^-14 and underflow.
 #include "gfx/numeric/float18.h"
 
-#include <cmath>
 #include <cstring>
 
 namespace gfx::numeric {
@@ -29,50 +43,28 @@ Float18 make(bool sign, std::uint32_t exponent, std::uint32_t fraction) {
 
 Float18 canonical_nan() { return Float18::from_bits(Float18::kCanonicalNaN); }
 
-}  // namespace
-
-double Float18::to_double() const {
-  const std::uint32_t e = exponent_field();
-  const std::uint32_t f = fraction_field();
-  const double s = sign() ? -1.0 : 1.0;
-  if (e == 0) return s * 0.0;
-  if (e == 31) {
-    if (f == 0) return s * INFINITY;
-    std::uint64_t u = 0x7FF0000000000000ull | (static_cast<std::uint64_t>(f) << 40);
-    if (sign()) u |= 0x8000000000000000ull;
-    double d;
-    std::memcpy(&d, &u, sizeof d);
-    return d;
+// The exact value of a float18 encoding (see the top of the file).
+double decode(std::uint32_t bits) {
+  const std::uint64_t sign = static_cast<std::uint64_t>(bits & Float18::kSignBit) << (63 - 17);
+  const std::uint32_t e = (bits & Float18::kExponentMask) >> Float18::kFractionBits;
+  std::uint64_t u = sign;
+  if (e != 0) {
+    const std::uint64_t de = e == 31 ? 0x7FFu : e - Float18::kBias + 1023u;
+    u |= de << 52 | static_cast<std::uint64_t>(bits & Float18::kFractionMask) << 40;
   }
-  return s * std::ldexp(static_cast<double>(4096u + f), static_cast<int>(e) - kBias - kFractionBits);
+  double d;
+  std::memcpy(&d, &u, sizeof d);
+  return d;
 }
 
-Float18 Float18::from_double(double v, FloatFlags& flags) {
-  const bool neg = std::signbit(v);
-  if (std::isnan(v)) {
-    // The payload is the top 12 bits of the double's fraction (the inverse
-    // of to_double), so every float18 NaN survives the round trip. Only when
-    // those bits are all zero (they would spell infinity) does the result
-    // fall back to the quiet bit.
-    std::uint64_t u;
-    std::memcpy(&u, &v, sizeof u);
-    std::uint32_t payload = static_cast<std::uint32_t>((u >> 40) & kFractionMask);
-    if (payload == 0) payload = kQuietBit;
-    return make(neg, 31, payload);
-  }
-  if (std::isinf(v)) return make(neg, 31, 0);
-  if (v == 0.0) return make(neg, 0, 0);
-
-  int e2 = 0;
-  const double m = std::frexp(std::fabs(v), &e2);  // |v| = m * 2^e2, m in [0.5, 1)
-  // Significand with 12 fraction bits, rounded to nearest even (the default
-  // rounding mode); m * 2^13 is exact.
-  double sig = std::nearbyint(std::ldexp(m, 13));  // in [4096, 8192]
-  int exponent = e2 - 1;                           // |v| = 1.f * 2^exponent
-  if (sig >= 8192.0) {
-    sig = 4096.0;
-    ++exponent;
-  }
+// Rounds the magnitude bits `mag` of a finite non-zero IEEE value (fraction
+// `drop + 12` bits wide, exponent bias `bias`) to float18, as explained at
+// the top of the file.
+Float18 round_bits(bool neg, std::uint64_t mag, int drop, int bias, FloatFlags& flags) {
+  const std::uint64_t half_minus_one = (std::uint64_t{1} << (drop - 1)) - 1;
+  const std::uint64_t r = mag + half_minus_one + ((mag >> drop) & 1u);
+  const int fraction_width = drop + Float18::kFractionBits;
+  const int exponent = static_cast<int>(r >> fraction_width) - bias;  // |v| rounded = 1.f * 2^exponent
   if (exponent > 15) {
     ++flags.overflow;
     return make(neg, 31, 0);
@@ -81,20 +73,53 @@ Float18 Float18::from_double(double v, FloatFlags& flags) {
     ++flags.underflow;
     return make(neg, 0, 0);
   }
-  return make(neg, static_cast<std::uint32_t>(exponent + kBias), static_cast<std::uint32_t>(sig) - 4096u);
+  const std::uint32_t fraction = static_cast<std::uint32_t>(r >> drop) & Float18::kFractionMask;
+  return make(neg, static_cast<std::uint32_t>(exponent + Float18::kBias), fraction);
 }
 
-Float18 Float18::from_float(float v, FloatFlags& flags) {
-  if (std::isnan(v)) {
-    // Read the payload from the bits: float -> double would set the quiet
-    // bit of a signalling NaN and change the payload.
-    std::uint32_t u;
-    std::memcpy(&u, &v, sizeof u);
-    std::uint32_t payload = (u >> 11) & kFractionMask;  // top 12 of 23 fraction bits
+// A double rounded to float18 (see the top of the file).
+Float18 encode(double v, FloatFlags& flags) {
+  std::uint64_t u;
+  std::memcpy(&u, &v, sizeof u);
+  const bool neg = (u >> 63) != 0;
+  const std::uint64_t mag = u & 0x7FFFFFFFFFFFFFFFull;
+  if (mag >= 0x7FF0000000000000ull) {
+    if (mag == 0x7FF0000000000000ull) return make(neg, 31, 0);  // infinity
+    // NaN: the payload is the top 12 bits of the double's fraction (the
+    // inverse of to_double), so every float18 NaN survives the round trip.
+    // Only when those bits are all zero (they would spell infinity) does the
+    // result fall back to the quiet bit.
+    std::uint32_t payload = static_cast<std::uint32_t>((mag >> 40) & Float18::kFractionMask);
     if (payload == 0) payload = kQuietBit;
-    return make(std::signbit(v), 31, payload);
+    return make(neg, 31, payload);
   }
-  return from_double(static_cast<double>(v), flags);  // float -> double is exact
+  if (mag == 0) return make(neg, 0, 0);
+  return round_bits(neg, mag, 52 - Float18::kFractionBits, 1023, flags);
+}
+
+}  // namespace
+
+double Float18::to_double() const { return decode(bits_); }
+
+Float18 Float18::from_double(double v, FloatFlags& flags) { return encode(v, flags); }
+
+Float18 Float18::from_float(float v, FloatFlags& flags) {
+  // From the float's own bits: the same rounding at bit 11 of its 23
+  // fraction bits (float -> double is exact, so this is the rounding
+  // from_double would do); a NaN keeps its payload as is (float -> double
+  // would set the quiet bit of a signalling NaN and change it).
+  std::uint32_t u;
+  std::memcpy(&u, &v, sizeof u);
+  const bool neg = (u >> 31) != 0;
+  const std::uint32_t mag = u & 0x7FFFFFFFu;
+  if (mag >= 0x7F800000u) {
+    if (mag == 0x7F800000u) return make(neg, 31, 0);
+    std::uint32_t payload = (mag >> 11) & kFractionMask;  // top 12 of 23 fraction bits
+    if (payload == 0) payload = kQuietBit;
+    return make(neg, 31, payload);
+  }
+  if (mag == 0) return make(neg, 0, 0);
+  return round_bits(neg, mag, 23 - kFractionBits, 127, flags);
 }
 
 Float18 add(Float18 a, Float18 b, FloatFlags& flags) {
@@ -103,7 +128,7 @@ Float18 add(Float18 a, Float18 b, FloatFlags& flags) {
     ++flags.invalid;
     return canonical_nan();
   }
-  return Float18::from_double(a.to_double() + b.to_double(), flags);
+  return encode(decode(a.bits()) + decode(b.bits()), flags);
 }
 
 Float18 sub(Float18 a, Float18 b, FloatFlags& flags) {
@@ -117,7 +142,7 @@ Float18 mul(Float18 a, Float18 b, FloatFlags& flags) {
     ++flags.invalid;
     return canonical_nan();
   }
-  return Float18::from_double(a.to_double() * b.to_double(), flags);
+  return encode(decode(a.bits()) * decode(b.bits()), flags);
 }
 
 Float18 div(Float18 a, Float18 b, FloatFlags& flags) {
@@ -130,14 +155,14 @@ Float18 div(Float18 a, Float18 b, FloatFlags& flags) {
     if (!a.is_inf()) ++flags.div_by_zero;
     return make(a.sign() != b.sign(), 31, 0);
   }
-  return Float18::from_double(a.to_double() / b.to_double(), flags);
+  return encode(decode(a.bits()) / decode(b.bits()), flags);
 }
 
 Float18 neg(Float18 a) { return Float18::from_bits(a.bits() ^ Float18::kSignBit); }
 
 Ordering compare(Float18 a, Float18 b) {
   if (a.is_nan() || b.is_nan()) return Ordering::unordered;
-  const double x = a.to_double(), y = b.to_double();
+  const double x = decode(a.bits()), y = decode(b.bits());
   if (x < y) return Ordering::less;
   if (x > y) return Ordering::greater;
   return Ordering::equal;
