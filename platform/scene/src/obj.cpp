@@ -72,6 +72,7 @@ struct Counts {
   long long vertices = 0;
   long long faces = 0;
   long long lines = 0;
+  std::vector<std::size_t> group_tags;  // offsets of the `g` of each group line
 };
 
 // A positive reference to check once all vertices are known.
@@ -92,6 +93,7 @@ Counts check_obj(const std::string& text, const std::string& name) {
     std::size_t end = text.find('\n', pos);
     const bool last = end == std::string::npos;
     std::string line = text.substr(pos, last ? std::string::npos : end - pos);
+    const std::size_t line_start = pos;
     pos = last ? text.size() : end + 1;
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -109,6 +111,7 @@ Counts check_obj(const std::string& text, const std::string& name) {
     }
     const std::vector<std::string> tok = tokens_of(line);
     if (tok.empty() || tok[0][0] == '#') continue;
+    if (tok[0] == "g") c.group_tags.push_back(line_start + line.find('g'));
 
     if (tok[0] == "v") {
       const std::size_t n = tok.size() - 1;
@@ -168,7 +171,16 @@ Mesh parse_obj(const std::string& text, const std::string& name) {
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
   std::string warn, err;
-  std::istringstream in(text);
+  // tinyobjloader 2.0.0rc10 drops a group that has lines but no faces when
+  // the next `g` starts (it keeps a shape at `g` only if it has face
+  // indices). Groups mean nothing to a wireframe, so it reads the text with
+  // every `g` line turned into a comment (same lines, same numbering).
+  std::string grouped;
+  if (!counts.group_tags.empty()) {
+    grouped = text;
+    for (std::size_t at : counts.group_tags) grouped[at] = '#';
+  }
+  std::istringstream in(counts.group_tags.empty() ? text : grouped);
   if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, /*readMatFn=*/nullptr,
                         /*triangulate=*/false)) {
     std::string first = err.substr(0, err.find('\n'));

@@ -134,6 +134,20 @@ TEST(Obj, PolygonsAndPolylines) {
   EXPECT_EQ(m.edges, expected);
 }
 
+// Found by tests/fuzz/fuzz_obj: tinyobjloader dropped the lines of a group
+// without faces at the next `g`, and the loader then refused the file as
+// "read inconsistently".
+TEST(Obj, GroupsOfLinesOnlyKeepTheirEdges) {
+  const Mesh m = parse_obj("v 0 0 0\nv 1 0 0\nv 1 1 0\ng first\nl 1 2\ng second\nl 2 3\ng\n", "groups.obj");
+  expect_well_formed(m);
+  const std::vector<std::array<std::uint32_t, 2>> expected = {{0, 1}, {1, 2}};
+  EXPECT_EQ(m.edges, expected);
+  EXPECT_EQ(m.faces, 0u);
+  const Mesh mixed = parse_obj("v 0 0 0\nv 1 0 0\nv 1 1 0\n  g lines\nl 1 2\ng tri\nf 1 2 3\n", "mixed.obj");
+  EXPECT_EQ(mixed.edges.size(), 3u);
+  EXPECT_EQ(mixed.faces, 1u);
+}
+
 TEST(Obj, DegenerateSidesAreDroppedAndCounted) {
   const Mesh m = load_obj(kData + "degenerate.obj");
   expect_well_formed(m);
