@@ -24,6 +24,9 @@ Command register_run(CLI::App& app);
 // vp tradeoff CONFIG [--out DIR]: every fidelity x number format, cost and error
 Command register_tradeoff(CLI::App& app);
 
+// vp sweep SWEEP [--out DIR] [-j N] [--resume] [--list] [--merge DIR...] [--point ID]
+Command register_sweep(CLI::App& app);
+
 // The path of this vp executable (for commands that run vp in child processes).
 std::string self_path();
 

@@ -1,0 +1,75 @@
+// Child processes: exit status, a crash, the time limit, a program that
+// does not exist; each becomes an outcome with a reason, never an exception.
+#include <fstream>
+#include <iterator>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "gfx/sweep/process.h"
+
+namespace gfx::sweep {
+namespace {
+
+using ::testing::HasSubstr;
+
+struct Child {
+  ProcessOutcome outcome;
+  std::string out, err;
+};
+
+Child sh(const std::string& script, double limit = 10.0) {
+  const std::string dir = ::testing::TempDir();
+  const std::string out = dir + "/process_test.out", err = dir + "/process_test.err";
+  Child r;
+  r.outcome = run_process({"/bin/sh", "-c", script}, out, err, limit);
+  std::ifstream o(out), e(err);
+  r.out.assign(std::istreambuf_iterator<char>(o), {});
+  r.err.assign(std::istreambuf_iterator<char>(e), {});
+  return r;
+}
+
+TEST(Process, ExitStatusAndOutput) {
+  const Child ok = sh("echo hello; echo warn >&2");
+  EXPECT_TRUE(ok.outcome.ok());
+  EXPECT_EQ(ok.out, "hello\n");
+  EXPECT_EQ(ok.err, "warn\n");
+  EXPECT_EQ(failure_reason(ok.outcome, ok.err, 10), "");
+
+  const Child bad = sh("echo first >&2; echo 'cfg.yaml:3: scene.model: cannot open' >&2; exit 2");
+  EXPECT_FALSE(bad.outcome.ok());
+  EXPECT_TRUE(bad.outcome.exited);
+  EXPECT_EQ(bad.outcome.exit_status, 2);
+  EXPECT_EQ(failure_reason(bad.outcome, bad.err, 10), "exit status 2: cfg.yaml:3: scene.model: cannot open");
+}
+
+TEST(Process, CrashIsKilledBySignal) {
+  const Child r = sh("kill -SEGV $$");
+  EXPECT_FALSE(r.outcome.ok());
+  EXPECT_FALSE(r.outcome.exited);
+  EXPECT_EQ(r.outcome.signal, 11);
+  EXPECT_THAT(failure_reason(r.outcome, r.err, 10), HasSubstr("killed by signal 11"));
+}
+
+TEST(Process, TimeLimitKills) {
+  const Child r = sh("exec sleep 30", 0.2);
+  EXPECT_TRUE(r.outcome.timed_out);
+  EXPECT_FALSE(r.outcome.ok());
+  EXPECT_EQ(failure_reason(r.outcome, r.err, 0.2), "time limit of 0.2 s passed (killed)");
+}
+
+TEST(Process, MissingProgram) {
+  const ProcessOutcome o = run_process({"/no/such/program"}, "/dev/null", "/dev/null", 1.0);
+  EXPECT_FALSE(o.started);
+  EXPECT_THAT(failure_reason(o, "", 1.0), HasSubstr("cannot start: /no/such/program"));
+}
+
+TEST(Process, ShellCommandQuotesWhereNeeded) {
+  EXPECT_EQ(shell_command({"/usr/bin/vp", "sweep", "a b.yaml", "--point", "p001", "it's"}),
+            "/usr/bin/vp sweep 'a b.yaml' --point p001 'it'\\''s'");
+  const Child r = sh(shell_command({"printf", "%s|", "a b", "it's", "$HOME"}));
+  EXPECT_EQ(r.out, "a b|it's|$HOME|");
+}
+
+}  // namespace
+}  // namespace gfx::sweep
