@@ -72,7 +72,7 @@ struct Counts {
   long long vertices = 0;
   long long faces = 0;
   long long lines = 0;
-  std::vector<std::size_t> group_tags;  // offsets of the `g` of each group line
+  std::vector<std::size_t> ignored_tags;  // offsets of the tags of lines other than v, f, l
 };
 
 // A positive reference to check once all vertices are known.
@@ -111,7 +111,7 @@ Counts check_obj(const std::string& text, const std::string& name) {
     }
     const std::vector<std::string> tok = tokens_of(line);
     if (tok.empty() || tok[0][0] == '#') continue;
-    if (tok[0] == "g") c.group_tags.push_back(line_start + line.find('g'));
+    if (tok[0] != "v" && tok[0] != "f" && tok[0] != "l") c.ignored_tags.push_back(line_start + line.find(tok[0]));
 
     if (tok[0] == "v") {
       const std::size_t n = tok.size() - 1;
@@ -152,7 +152,8 @@ Counts check_obj(const std::string& text, const std::string& name) {
       }
       ++(face ? c.faces : c.lines);
     }
-    // Anything else (vt, vn, g, o, s, usemtl, mtllib, p, ...) is ignored.
+    // Anything else (vt, vn, g, o, s, usemtl, mtllib, p, ...) is ignored,
+    // and hidden from tinyobjloader (see parse_obj).
   }
   for (const ForwardRef& r : refs)
     if (r.index > c.vertices)
@@ -171,16 +172,18 @@ Mesh parse_obj(const std::string& text, const std::string& name) {
   std::vector<tinyobj::shape_t> shapes;
   std::vector<tinyobj::material_t> materials;
   std::string warn, err;
-  // tinyobjloader 2.0.0rc10 drops a group that has lines but no faces when
-  // the next `g` starts (it keeps a shape at `g` only if it has face
-  // indices). Groups mean nothing to a wireframe, so it reads the text with
-  // every `g` line turned into a comment (same lines, same numbering).
-  std::string grouped;
-  if (!counts.group_tags.empty()) {
-    grouped = text;
-    for (std::size_t at : counts.group_tags) grouped[at] = '#';
+  // tinyobjloader reads only the v, f and l lines the check accepted: every
+  // other line is turned into a comment (same lines, same numbering). The
+  // lines the check ignores still have effects in tinyobjloader 2.0.0rc10:
+  // a group of lines without faces is dropped at the next `g`; a `p` line
+  // with a zero index or a `vw` line with a negative joint fails the whole
+  // file; a `t` line allocates up to 3 x 8192 tag values.
+  std::string reader_text;
+  if (!counts.ignored_tags.empty()) {
+    reader_text = text;
+    for (std::size_t at : counts.ignored_tags) reader_text[at] = '#';
   }
-  std::istringstream in(counts.group_tags.empty() ? text : grouped);
+  std::istringstream in(counts.ignored_tags.empty() ? text : reader_text);
   if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, &in, /*readMatFn=*/nullptr,
                         /*triangulate=*/false)) {
     std::string first = err.substr(0, err.find('\n'));

@@ -148,6 +148,14 @@ TEST(Obj, GroupsOfLinesOnlyKeepTheirEdges) {
   EXPECT_EQ(mixed.faces, 1u);
 }
 
+// Also found by fuzz_obj: a `p` (points) line with a zero index, which the
+// loader ignores, made tinyobjloader refuse the whole file. Lines other than
+// v, f and l no longer reach it.
+TEST(Obj, IgnoredLinesCannotFailTheFile) {
+  const Mesh m = parse_obj("v 0 0 0\nv 1 0 0\nv 1 1 0\np 0\nvw 0 -1 0.5\nt crease 2/0/0 1 2\nf 1 2 3\n", "p.obj");
+  EXPECT_EQ(m.edges.size(), 3u);
+}
+
 TEST(Obj, DegenerateSidesAreDroppedAndCounted) {
   const Mesh m = load_obj(kData + "degenerate.obj");
   expect_well_formed(m);
