@@ -20,6 +20,23 @@ if(GFX_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# Sanitizers (scripts/sanitize, scripts/fuzz). GFX_SANITIZE: the whole build
+# with AddressSanitizer and UndefinedBehaviorSanitizer, stopping at the first
+# report. GFX_FUZZ: the same with clang's coverage instrumentation for
+# libFuzzer (scripts/fuzz builds only the targets of tests/fuzz).
+option(GFX_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(GFX_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang-14)" OFF)
+if(GFX_SANITIZE OR GFX_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(GFX_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GFX_FUZZ needs clang: -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
 find_package(glm REQUIRED)

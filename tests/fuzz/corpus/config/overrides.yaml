@@ -1,0 +1,3 @@
+scene:
+  frames: 2
+ÿplatform.number_format=doubleÿscene.camera={eye: [0, 0, 5]}ÿscene.frames=x
