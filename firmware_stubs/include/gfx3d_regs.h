@@ -9,19 +9,30 @@
  * the bank's base address (XPAR_GFX3D_0_BASEADDR). Access types:
  *   RW    read/write          RO    read-only (a write sets GFX3D_ERR_RO_WRITE,
  *   W1C   write one to clear        is ignored and answered OK)
- *   WO    write-only command (reads return 0)
+ *   WO    write-only command (a read returns 0 and sets GFX3D_ERR_WO_READ)
  * Floats are IEEE-754 float32 bit patterns (the host side of the thesis's
  * 32-bit to 18-bit converters).
+ *
+ * Misuse (docs/firmware_misuse.md has the table). Every access that breaks
+ * a rule below is answered OK on the bus (but for GFX3D_ERR_BUS), sets its
+ * bit in ERROR, sets IRQ_STATUS.ERROR (so the interrupt rises if
+ * IRQ_ENABLE.ERROR is set), writes exactly one log line naming the register,
+ * its address and the reason, and changes nothing else unless the rule says
+ * so; the simulation goes on and later correct accesses work. Reserved bits:
+ * a write to an RW register with a 1 in a bit that the register does not
+ * define is refused whole (the register keeps its value) with
+ * GFX3D_ERR_VALUE; so is a reserved value (CLIP_VOLUME = 3). W1C registers
+ * ignore reserved bits (writing ~0 to clear everything is fine).
  *
  *  offset name              acc  reset       meaning
  *  0x000  ID                RO   0x47463344  'GF3D'
  *  0x004  VERSION           RO   0x00010000  major [31:16], minor [15:0]
- *  0x008  CONTROL           RW   0x00000040  enable, soft reset, mode, primitive, normalisation
+ *  0x008  CONTROL           RW   0x00000040  enable, soft reset, mode, primitive, normalisation [7:0]
  *  0x00C  STATUS            RO   -           busy, frame active, FIFO level, error summary
  *  0x010  ERROR             W1C  0           sticky error bits (GFX3D_ERR_*)
  *  0x014  IRQ_ENABLE        RW   0           GFX3D_IRQ_* bits that drive the interrupt line
  *  0x018  IRQ_STATUS        W1C  0           raw GFX3D_IRQ_* bits (set whether enabled or not)
- *  0x020  MATRIX_SEL        RW   0           matrix [1:0] (matrix_sel), row [9:8] (matrix_waddr)
+ *  0x020  MATRIX_SEL        RW   0           matrix [1:0] (matrix_sel), row [9:8] (matrix_waddr), rest reserved
  *  0x024  MATRIX_DATA0..3   RW   0           row words, columns 0..3 (0x024, 0x028, 0x02C, 0x030)
  *  0x040  COLOR             RW   0x3FFFF     RGB 6:6:6 of the following vertices
  *  0x044  BACKGROUND        RW   0           RGB 6:6:6 the frame is cleared to
@@ -31,7 +42,7 @@
  *  0x080  FRAME_START       WO   -           begin a frame (clear to BACKGROUND)
  *  0x084  FRAME_END         WO   -           no more vertices for this frame
  *  0x100  CNT_*             RO   0           counters, see below (mod 2^32)
- *  0x200  ZBT_ADDR          RW   0           ZBT word address [19:0] (mblaze_addr)
+ *  0x200  ZBT_ADDR          RW   0           ZBT word address (mblaze_addr is [19:0]; all 32 bits kept)
  *  0x204  ZBT_DATA          RW   -           ZBT word bits [31:0]; each access is one ZBT access
  *  0x208  ZBT_WDATA_HI      RW   0           bits [35:32] of the next ZBT_DATA write
  *  0x20C  ZBT_RDATA_HI      RO   0           bits [35:32] of the last ZBT_DATA read
@@ -43,22 +54,60 @@
  * words) and advances MATRIX_SEL's row by one (3 wraps to 0), so one
  * MATRIX_SEL write and 16 data writes load a whole matrix. Row r holds the
  * coefficients that produce output component r (x' = row 0 . v, ...), i.e.
- * row-major, the matrix multiplying a column vector. Matrix loads go to the
- * pipeline in order with the vertices around them.
+ * row-major, the matrix multiplying a column vector.
+ * Misuse:
+ *  - A row commit (MATRIX_DATA3 write) while a frame is open or still drawing
+ *    (FRAME_START written, FRAME_DONE not yet raised) is refused: the row is
+ *    not loaded, MATRIX_SEL does not advance, GFX3D_ERR_SEQUENCE. The thesis
+ *    hardware applies matrix_we at once, so the vertices still in the
+ *    transformation units would be transformed partly by the old and partly
+ *    by the new matrix, a torn frame that depends on how far each vertex had
+ *    got (on timing, not on the firmware). Refusing keeps every frame drawn
+ *    by one set of matrices and the same at every fidelity level; load the
+ *    next frame's matrices after FRAME_DONE. MATRIX_SEL and MATRIX_DATA0..2
+ *    are plain storage and may be written at any time.
+ *  - MATRIX_SEL with a reserved bit set (matrix 4 and up, row 4 and up, or any
+ *    bit outside [1:0] and [9:8]) is refused with GFX3D_ERR_VALUE and leaves
+ *    no matrix selected: the following row commits load nothing (they are
+ *    not logged again) until MATRIX_SEL is written with a valid value, so a
+ *    bad select can never overwrite a matrix that was not meant.
  *
  * Vertices: write VERTEX_X, _Y, _Z, then VERTEX_W; the write of VERTEX_W
  * pushes the vertex {x, y, z, w, COLOR} into the input FIFO. If the FIFO is
  * full the bus access stalls until there is room (time passes, nothing is
- * dropped). A vertex pushed outside a frame (no FRAME_START) is refused and
- * sets GFX3D_ERR_SEQUENCE. In line-list mode vertices 2k and 2k+1 form a
- * line; in line-strip mode each vertex after the first closes a line.
+ * dropped). In line-list mode vertices 2k and 2k+1 form a line; in
+ * line-strip mode each vertex after the first closes a line. VERTEX_X..Z
+ * hold their values: writing VERTEX_W alone pushes the last x, y, z again
+ * (by design, not an error; after a soft reset they are 0).
+ * Misuse (GFX3D_ERR_SEQUENCE, the vertex is refused, nothing reaches the
+ * pipeline): VERTEX_W while CONTROL.ENABLE = 0 (checked first), outside a
+ * frame (no FRAME_START), or after FRAME_END (the frame is drawing).
  *
  * Frames: FRAME_START (needs CONTROL.ENABLE) latches CONTROL's mode,
  * primitive and normalisation bits, CLIP_VOLUME, CLIP_ZMIN and BACKGROUND
  * for the frame (changes take effect at the next FRAME_START) and starts the
  * clear of the frame buffer. FRAME_END closes the vertex stream; when the
  * last pixel is in the frame buffer the accelerator sets
- * IRQ_STATUS.FRAME_DONE (thesis: eof) and STATUS.BUSY falls.
+ * IRQ_STATUS.FRAME_DONE (thesis: eof) and STATUS.BUSY falls. CONTROL.ENABLE
+ * gates what feeds the pipeline (FRAME_START, VERTEX_W); clearing it inside
+ * a frame does not close the frame, and FRAME_END is accepted while disabled
+ * (what is already inside is drawn).
+ * Misuse (GFX3D_ERR_SEQUENCE, the command is ignored): FRAME_START while
+ * CONTROL.ENABLE = 0, while a frame is open, or before the previous frame is
+ * done (FRAME_END written, FRAME_DONE not yet raised); FRAME_END without an
+ * open frame. FRAME_END in line-list mode after an odd number of vertices
+ * ends the frame as usual but sets GFX3D_ERR_SEQUENCE: the last vertex has
+ * no partner and is not drawn. Reading FRAME_START or FRAME_END returns 0,
+ * starts or ends nothing and sets GFX3D_ERR_WO_READ.
+ *
+ * Interrupts: the line is a level, high while IRQ_STATUS & IRQ_ENABLE != 0;
+ * it stays high until the firmware writes one to the pending bits. Misuse:
+ * a frame done while IRQ_STATUS.FRAME_DONE is still pending from an earlier
+ * frame, with IRQ_ENABLE.FRAME_DONE set (an interrupt never acknowledged),
+ * sets GFX3D_ERR_IRQ_OVERRUN: FRAME_DONE stays set (one bit cannot count
+ * two frames; CNT_FRAMES_DONE counts every one), the line stays high. With
+ * IRQ_ENABLE.FRAME_DONE clear (a firmware that polls STATUS.BUSY) a pending
+ * FRAME_DONE is just status and not an error.
  *
  * Clip volumes (Foley and van Dam's canonical view volumes):
  *   PARALLEL     -1 <= x, y <= 1, -1 <= z <= 0          (thesis Table 3.1)
@@ -68,6 +117,9 @@
  * (-near/far for a frustum; 0 = no front plane). It is the largest z the
  * volume accepts, which is why the thesis's top level calls this input
  * `zmax` (Table 4.2); it is the one z bound the canonical volumes have.
+ * Misuse (GFX3D_ERR_VALUE, the write is ignored): CLIP_VOLUME >= 3;
+ * CLIP_ZMIN not a float in (-1, 0] (NaN, infinite, positive, or at or
+ * behind the back plane z = -1), checked whatever the clip volume.
  *
  * ZBT window (the thesis's MicroBlaze port: mblaze_addr 20 bits,
  * mblaze_wdata/rdata 36 bits): set ZBT_ADDR, then each ZBT_DATA access
@@ -75,10 +127,17 @@
  * stores {ZBT_WDATA_HI[3:0], value} with the byte lanes enabled in
  * ZBT_LANES; a read returns bits [31:0] and latches bits [35:32] into
  * ZBT_RDATA_HI. Lane k is bits [9k+8 : 9k]; a pixel is two lanes
- * (GFX3D_ZBT_LANES_PIXEL0 = bits [17:0], _PIXEL1 = bits [35:18]). An address
- * beyond the ZBT sets GFX3D_ERR_ZBT_RANGE (reads return 0, writes are
- * dropped). The ZBT controller arbitrates these accesses with the
- * rasterizer and the display, so an access may stall.
+ * (GFX3D_ZBT_LANES_PIXEL0 = bits [17:0], _PIXEL1 = bits [35:18]). The
+ * ZBT controller arbitrates these accesses with the rasterizer and the
+ * display, so an access may stall.
+ * Misuse: a ZBT_DATA access with ZBT_ADDR at or beyond the window (the ZBT's
+ * size in words, at most 2^20, the 20-bit mblaze_addr) sets
+ * GFX3D_ERR_ZBT_RANGE: a read returns 0 (and ZBT_RDATA_HI 0), a write is
+ * dropped, ZBT_ADDR does not advance. ZBT_ADDR keeps all 32 bits as written
+ * (writing it is never an error) so that a wrong address is refused at the
+ * access instead of wrapping onto a valid word. Auto-increment stops at one
+ * past the last word: the access after the last word is refused, it never
+ * wraps to word 0.
  */
 #ifndef GFX3D_REGS_H
 #define GFX3D_REGS_H
@@ -151,6 +210,7 @@
 #define GFX3D_CONTROL_NORM_MASK (0xFU << 4)
 #define GFX3D_CONTROL_NORM(matrix) (1U << (4U + (matrix))) /* by GFX3D_MATRIX_* */
 #define GFX3D_CONTROL_WRITE_MASK 0x000000FDU /* stored bits */
+#define GFX3D_CONTROL_DEFINED_MASK 0x000000FFU /* the rest are reserved (GFX3D_ERR_VALUE) */
 #define GFX3D_CONTROL_RESET GFX3D_CONTROL_NORM_PROJECTION
 
 /* ---- STATUS (read-only, computed) -------------------------------------- */
@@ -164,18 +224,20 @@
 #define GFX3D_STATUS_ERRORS_MASK (0xFFU << GFX3D_STATUS_ERRORS_SHIFT)
 
 /* ---- ERROR (sticky, write one to clear) -------------------------------- */
-#define GFX3D_ERR_BUS (1U << 0)       /* unmapped, misaligned or not-4-byte access */
+#define GFX3D_ERR_BUS (1U << 0)       /* unmapped, misaligned or not-4-byte access (TLM error response) */
 #define GFX3D_ERR_RO_WRITE (1U << 1)  /* write to a read-only register (ignored) */
-#define GFX3D_ERR_SEQUENCE (1U << 2)  /* vertex outside a frame, FRAME_START in a frame or while disabled, FRAME_END without a frame */
-#define GFX3D_ERR_VALUE (1U << 3)     /* reserved value written (e.g. CLIP_VOLUME = 3); ignored */
-#define GFX3D_ERR_ZBT_RANGE (1U << 4) /* ZBT window address beyond the ZBT */
+#define GFX3D_ERR_SEQUENCE (1U << 2)  /* command out of order: vertex outside a frame or while disabled, FRAME_START in a frame / before FRAME_DONE / while disabled, FRAME_END without a frame or after an odd line list, matrix row during a frame */
+#define GFX3D_ERR_VALUE (1U << 3)     /* reserved bit or value written (e.g. CLIP_VOLUME = 3, MATRIX_SEL matrix 4); ignored */
+#define GFX3D_ERR_ZBT_RANGE (1U << 4) /* ZBT_DATA access with ZBT_ADDR beyond the ZBT window */
 #define GFX3D_ERR_ACCEL (1U << 5)     /* error reported by the pipeline */
-#define GFX3D_ERR_MASK 0x3FU
+#define GFX3D_ERR_WO_READ (1U << 6)   /* read of a write-only register (FRAME_START, FRAME_END): reads 0 */
+#define GFX3D_ERR_IRQ_OVERRUN (1U << 7) /* frame done while FRAME_DONE was still pending and enabled */
+#define GFX3D_ERR_MASK 0xFFU
 
 /* ---- IRQ_ENABLE / IRQ_STATUS ------------------------------------------- */
 #define GFX3D_IRQ_FRAME_DONE (1U << 0) /* a frame is completely drawn (eof) */
 #define GFX3D_IRQ_ERROR (1U << 1)      /* an error was recorded in ERROR */
-#define GFX3D_IRQ_MASK 0x3U
+#define GFX3D_IRQ_MASK 0x3U /* the rest of IRQ_ENABLE is reserved */
 
 /* ---- MATRIX_SEL ---------------------------------------------------------- */
 #define GFX3D_MATRIX_WORLD 0U
@@ -187,11 +249,13 @@
 #define GFX3D_MATRIX_SEL_ROW_SHIFT 8U
 #define GFX3D_MATRIX_SEL_ROW_MASK (0x3U << GFX3D_MATRIX_SEL_ROW_SHIFT)
 #define GFX3D_MATRIX_SEL_WRITE_MASK (GFX3D_MATRIX_SEL_MATRIX_MASK | GFX3D_MATRIX_SEL_ROW_MASK)
+/* Not masked: a matrix or row beyond 3 lands in reserved bits, which the
+ * bank refuses (GFX3D_ERR_VALUE) instead of aliasing it onto matrix/row 0. */
 #define GFX3D_MATRIX_SEL_VALUE(matrix, row) \
-  ((((matrix) & 0x3U) << GFX3D_MATRIX_SEL_MATRIX_SHIFT) | (((row) & 0x3U) << GFX3D_MATRIX_SEL_ROW_SHIFT))
+  ((((unsigned)(matrix)) << GFX3D_MATRIX_SEL_MATRIX_SHIFT) | (((unsigned)(row)) << GFX3D_MATRIX_SEL_ROW_SHIFT))
 
 /* ---- COLOR / BACKGROUND: RGB 6:6:6 ---------------------------------------- */
-#define GFX3D_RGB666_MASK 0x3FFFFU
+#define GFX3D_RGB666_MASK 0x3FFFFU /* bits above are reserved (an RGB 8:8:8 value is refused) */
 #define GFX3D_RGB666(r, g, b) \
   (((((unsigned)(r)) & 0x3FU) << 12) | ((((unsigned)(g)) & 0x3FU) << 6) | (((unsigned)(b)) & 0x3FU))
 #define GFX3D_RGB666_R(c) ((((unsigned)(c)) >> 12) & 0x3FU)
@@ -209,7 +273,7 @@
 #define GFX3D_CLIP_ZMIN_RESET 0x00000000U /* 0.0f */
 
 /* ---- ZBT window ------------------------------------------------------------ */
-#define GFX3D_ZBT_ADDR_MASK 0xFFFFFU /* 20 bits, as mblaze_addr */
+#define GFX3D_ZBT_ADDR_MASK 0xFFFFFU /* 20 bits, as mblaze_addr: the window is at most 2^20 words */
 #define GFX3D_ZBT_HI_MASK 0xFU       /* bits [35:32] */
 #define GFX3D_ZBT_LANES_MASK 0xFU
 #define GFX3D_ZBT_LANES_RESET 0xFU

@@ -16,6 +16,11 @@ float as_float(std::uint32_t bits) {
   return f;
 }
 
+const char* matrix_name(unsigned matrix) {
+  static const char* const names[] = {"WORLD", "VIEW", "PROJECTION", "SCREEN"};
+  return matrix < 4 ? names[matrix] : "?";
+}
+
 const char* command_name(tlm::tlm_command cmd) {
   return cmd == tlm::TLM_WRITE_COMMAND ? "write" : "read";
 }
@@ -97,6 +102,7 @@ Register* RegisterBank::find(std::uint32_t offset) const {
 void RegisterBank::bind_callbacks() {
   using sc_core::sc_time;
   control.on_write([this](std::uint32_t v, sc_time&) {
+    if (!defined_bits_only(control, v, GFX3D_CONTROL_DEFINED_MASK, "CONTROL is [7:0]")) return;
     if (v & GFX3D_CONTROL_SOFT_RESET) {
       soft_reset();  // the other bits of this write are not applied
       return;
@@ -106,30 +112,65 @@ void RegisterBank::bind_callbacks() {
   status.on_read([this](sc_time&) { return read_status(); });
   error.on_write([this](std::uint32_t v, sc_time&) { error.value &= ~v; });
   irq_enable.on_write([this](std::uint32_t v, sc_time&) {
-    irq_enable.value = v & irq_enable.write_mask();
+    if (!defined_bits_only(irq_enable, v, GFX3D_IRQ_MASK, "FRAME_DONE [0], ERROR [1]")) return;
+    irq_enable.value = v;
     update_irq();
   });
   irq_status.on_write([this](std::uint32_t v, sc_time&) {
     irq_status.value &= ~v;
     update_irq();
   });
+  matrix_sel.on_write([this](std::uint32_t v, sc_time&) {
+    if (!defined_bits_only(matrix_sel, v, GFX3D_MATRIX_SEL_WRITE_MASK,
+                           "matrix [1:0] is 0-3, row [9:8] is 0-3; no matrix row is loaded until "
+                           "MATRIX_SEL is written with a valid value")) {
+      matrix_selected_ = false;
+      return;
+    }
+    matrix_sel.value = v;
+    matrix_selected_ = true;
+  });
   matrix_data3.on_write([this](std::uint32_t v, sc_time&) {
     matrix_data3.value = v;
-    commit_matrix_row();
+    commit_matrix_row(v);
   });
+  const auto rgb666 = [this](Register& reg) {
+    reg.on_write([this, &reg](std::uint32_t v, sc_time&) {
+      if (defined_bits_only(reg, v, GFX3D_RGB666_MASK,
+                            "RGB 6:6:6 is [17:0]: r [17:12], g [11:6], b [5:0]; see GFX3D_RGB666")) {
+        reg.value = v;
+      }
+    });
+  };
+  rgb666(color);
+  rgb666(background);
   clip_volume.on_write([this](std::uint32_t v, sc_time&) {
     if (v >= GFX3D_CLIP_VOLUME_COUNT) {
-      raise_error(GFX3D_ERR_VALUE, fmt::format("CLIP_VOLUME = {}: no such clip volume, ignored", v));
+      ++stats_.value_errors;
+      misuse(clip_volume, true, v, GFX3D_ERR_VALUE,
+             "no such clip volume (0 parallel, 1 perspective, 2 homogeneous): ignored");
       return;
     }
     clip_volume.value = v;
+  });
+  clip_zmin.on_write([this](std::uint32_t v, sc_time&) {
+    const float z = as_float(v);
+    if (!(z > -1.0f && z <= 0.0f)) {  // also NaN
+      ++stats_.value_errors;
+      misuse(clip_zmin, true, v, GFX3D_ERR_VALUE,
+             fmt::format("z_min = {}: must be in (-1, 0] (the front plane, between the back "
+                         "plane z = -1 and the eye): ignored",
+                         z));
+      return;
+    }
+    clip_zmin.value = v;
   });
   vertex_w.on_write([this](std::uint32_t v, sc_time& delay) {
     vertex_w.value = v;
     push_vertex(delay);
   });
-  frame_start.on_write([this](std::uint32_t, sc_time&) { start_frame(); });
-  frame_end.on_write([this](std::uint32_t, sc_time& delay) { end_frame(delay); });
+  frame_start.on_write([this](std::uint32_t v, sc_time&) { start_frame(v); });
+  frame_end.on_write([this](std::uint32_t v, sc_time& delay) { end_frame(v, delay); });
 
   const std::pair<Register*, std::uint64_t Counters::*> counters[] = {
       {&cnt_vertices_in, &Counters::vertices_in},
@@ -150,12 +191,25 @@ void RegisterBank::bind_callbacks() {
 
   zbt_data.on_read([this](sc_time& delay) { return zbt_read(delay); }, /*side_effects=*/true);
   zbt_data.on_write([this](std::uint32_t v, sc_time& delay) { zbt_write(v, delay); });
+  zbt_wdata_hi.on_write([this](std::uint32_t v, sc_time&) {
+    if (defined_bits_only(zbt_wdata_hi, v, GFX3D_ZBT_HI_MASK, "ZBT word bits [35:32] are [3:0]")) {
+      zbt_wdata_hi.value = v;
+    }
+  });
+  zbt_lanes.on_write([this](std::uint32_t v, sc_time&) {
+    if (defined_bits_only(zbt_lanes, v, GFX3D_ZBT_LANES_MASK, "four byte lanes, [3:0]")) {
+      zbt_lanes.value = v;
+    }
+  });
 }
 
 void RegisterBank::soft_reset() {
   for (Register* r : registers_) r->reset();
   frame_state_ = FrameState::idle;
   frames_done_ = 0;
+  matrix_selected_ = true;
+  frame_line_strip_ = false;
+  frame_vertices_ = 0;
   port_.soft_reset();
   update_irq();
 }
@@ -176,21 +230,44 @@ std::uint32_t RegisterBank::read_counter(std::uint64_t Counters::*field) const {
   return static_cast<std::uint32_t>(port_.counters().*field);  // mod 2^32
 }
 
-void RegisterBank::commit_matrix_row() {
+void RegisterBank::commit_matrix_row(std::uint32_t value) {
   const std::uint32_t sel = matrix_sel.value;
   const unsigned matrix = (sel & GFX3D_MATRIX_SEL_MATRIX_MASK) >> GFX3D_MATRIX_SEL_MATRIX_SHIFT;
   const unsigned row = (sel & GFX3D_MATRIX_SEL_ROW_MASK) >> GFX3D_MATRIX_SEL_ROW_SHIFT;
+  if (!matrix_selected_) {  // reported at the MATRIX_SEL write
+    ++stats_.matrix_rows_refused;
+    return;
+  }
+  if (frame_state_ != FrameState::idle) {
+    ++stats_.matrix_rows_refused;
+    ++stats_.sequence_errors;
+    misuse(matrix_data3, true, value, GFX3D_ERR_SEQUENCE,
+           fmt::format("{} row {} not loaded: {} (matrices load between frames: after FRAME_DONE, "
+                       "before FRAME_START)",
+                       matrix_name(matrix), row,
+                       frame_state_ == FrameState::open ? "a frame is open"
+                                                        : "the frame is still drawing"));
+    return;
+  }
   const std::array<float, 4> values = {as_float(matrix_data0.value), as_float(matrix_data1.value),
                                        as_float(matrix_data2.value), as_float(matrix_data3.value)};
   port_.load_matrix_row(static_cast<MatrixSel>(matrix), row, values);
-  matrix_sel.value = GFX3D_MATRIX_SEL_VALUE(matrix, row + 1);
+  matrix_sel.value = GFX3D_MATRIX_SEL_VALUE(matrix, (row + 1) & 3u);
 }
 
 void RegisterBank::push_vertex(sc_core::sc_time& delay) {
-  if (frame_state_ != FrameState::open) {
+  const char* refused = nullptr;
+  if (!(control.value & GFX3D_CONTROL_ENABLE)) {
+    refused = "CONTROL.ENABLE = 0: vertex refused";
+  } else if (frame_state_ == FrameState::idle) {
+    refused = "outside a frame (no FRAME_START): vertex refused";
+  } else if (frame_state_ == FrameState::drawing) {
+    refused = "outside a frame (after FRAME_END, the frame is drawing): vertex refused";
+  }
+  if (refused != nullptr) {
     ++stats_.vertices_refused;
     ++stats_.sequence_errors;
-    raise_error(GFX3D_ERR_SEQUENCE, "VERTEX_W written outside a frame (no FRAME_START): vertex refused");
+    misuse(vertex_w, true, vertex_w.value, GFX3D_ERR_SEQUENCE, refused);
     return;
   }
   HostVertex v;
@@ -200,18 +277,22 @@ void RegisterBank::push_vertex(sc_core::sc_time& delay) {
   v.w = as_float(vertex_w.value);
   v.color = color.value;
   ++stats_.vertices_pushed;
+  ++frame_vertices_;
   port_.push_vertex(v, delay);
 }
 
-void RegisterBank::start_frame() {
-  if (!(control.value & GFX3D_CONTROL_ENABLE) || frame_state_ != FrameState::idle) {
+void RegisterBank::start_frame(std::uint32_t value) {
+  const char* refused = nullptr;
+  if (!(control.value & GFX3D_CONTROL_ENABLE)) {
+    refused = "CONTROL.ENABLE = 0: ignored";
+  } else if (frame_state_ == FrameState::open) {
+    refused = "a frame is open (FRAME_END first): ignored";
+  } else if (frame_state_ == FrameState::drawing) {
+    refused = "the previous frame is not done (wait for FRAME_DONE): ignored";
+  }
+  if (refused != nullptr) {
     ++stats_.sequence_errors;
-    raise_error(GFX3D_ERR_SEQUENCE,
-                !(control.value & GFX3D_CONTROL_ENABLE)
-                    ? "FRAME_START while CONTROL.ENABLE = 0: ignored"
-                    : (frame_state_ == FrameState::open
-                           ? "FRAME_START while a frame is open: ignored"
-                           : "FRAME_START before the previous frame is done: ignored"));
+    misuse(frame_start, true, value, GFX3D_ERR_SEQUENCE, refused);
     return;
   }
   FrameConfig config;
@@ -222,25 +303,40 @@ void RegisterBank::start_frame() {
   config.clip_zmin = as_float(clip_zmin.value);
   config.background = background.value;
   frame_state_ = FrameState::open;
+  frame_line_strip_ = config.line_strip;
+  frame_vertices_ = 0;
   port_.frame_start(config);
 }
 
-void RegisterBank::end_frame(sc_core::sc_time& delay) {
+void RegisterBank::end_frame(std::uint32_t value, sc_core::sc_time& delay) {
   if (frame_state_ != FrameState::open) {
     ++stats_.sequence_errors;
-    raise_error(GFX3D_ERR_SEQUENCE, "FRAME_END without an open frame: ignored");
+    misuse(frame_end, true, value, GFX3D_ERR_SEQUENCE, "without an open frame: ignored");
     return;
+  }
+  if (!frame_line_strip_ && frame_vertices_ % 2 != 0) {
+    ++stats_.sequence_errors;
+    misuse(frame_end, true, value, GFX3D_ERR_SEQUENCE,
+           fmt::format("{} vertices in line-list mode: the last one has no partner and is not "
+                       "drawn (the frame ends as usual)",
+                       frame_vertices_));
   }
   frame_state_ = FrameState::drawing;
   port_.frame_end(delay);  // may call notify_frame_done() at once
 }
 
+std::uint32_t RegisterBank::zbt_window_words() const {
+  return std::min<std::uint32_t>(port_.zbt_words(), GFX3D_ZBT_ADDR_MASK + 1u);
+}
+
 std::uint32_t RegisterBank::zbt_read(sc_core::sc_time& delay) {
   const std::uint32_t addr = zbt_addr.value;
-  if (addr >= port_.zbt_words()) {
-    raise_error(GFX3D_ERR_ZBT_RANGE, fmt::format("ZBT_DATA read at ZBT word 0x{:05x}, beyond the "
-                                                 "{} words of the ZBT: reads 0",
-                                                 addr, port_.zbt_words()));
+  if (addr >= zbt_window_words()) {
+    ++stats_.zbt_range_errors;
+    misuse(zbt_data, false, 0, GFX3D_ERR_ZBT_RANGE,
+           fmt::format("ZBT_ADDR = 0x{:08x} is beyond the {} words of the ZBT window: reads 0, "
+                       "ZBT_ADDR stays",
+                       addr, zbt_window_words()));
     zbt_data.value = 0;
     zbt_rdata_hi.value = 0;
     return 0;
@@ -248,22 +344,24 @@ std::uint32_t RegisterBank::zbt_read(sc_core::sc_time& delay) {
   const std::uint64_t word = port_.zbt_read(addr, delay);
   zbt_data.value = static_cast<std::uint32_t>(word);
   zbt_rdata_hi.value = static_cast<std::uint32_t>(word >> 32) & GFX3D_ZBT_HI_MASK;
-  zbt_addr.value = (addr + 1) & GFX3D_ZBT_ADDR_MASK;
+  zbt_addr.value = addr + 1;
   return zbt_data.value;
 }
 
 void RegisterBank::zbt_write(std::uint32_t low, sc_core::sc_time& delay) {
   const std::uint32_t addr = zbt_addr.value;
   zbt_data.value = low;
-  if (addr >= port_.zbt_words()) {
-    raise_error(GFX3D_ERR_ZBT_RANGE, fmt::format("ZBT_DATA write at ZBT word 0x{:05x}, beyond the "
-                                                 "{} words of the ZBT: dropped",
-                                                 addr, port_.zbt_words()));
+  if (addr >= zbt_window_words()) {
+    ++stats_.zbt_range_errors;
+    misuse(zbt_data, true, low, GFX3D_ERR_ZBT_RANGE,
+           fmt::format("ZBT_ADDR = 0x{:08x} is beyond the {} words of the ZBT window: dropped, "
+                       "ZBT_ADDR stays",
+                       addr, zbt_window_words()));
     return;
   }
   const std::uint64_t word = (std::uint64_t{zbt_wdata_hi.value} << 32) | low;
   port_.zbt_write(addr, word, zbt_lanes.value, delay);
-  zbt_addr.value = (addr + 1) & GFX3D_ZBT_ADDR_MASK;
+  zbt_addr.value = addr + 1;
 }
 
 // ---- platform notifications, errors, interrupt ----------------------------
@@ -276,6 +374,14 @@ void RegisterBank::notify_frame_done() {
   }
   frame_state_ = FrameState::idle;
   ++frames_done_;
+  if ((irq_status.value & irq_enable.value & GFX3D_IRQ_FRAME_DONE) != 0) {
+    ++stats_.irq_overruns;
+    raise_error(GFX3D_ERR_IRQ_OVERRUN,
+                fmt::format("IRQ_STATUS at 0x{:08x}: frame {} done while FRAME_DONE of an earlier "
+                            "frame is still pending (interrupt not acknowledged): FRAME_DONE stays "
+                            "set, CNT_FRAMES_DONE counts every frame",
+                            options_.base + GFX3D_REG_IRQ_STATUS, frames_done_));
+  }
   set_irq_status(GFX3D_IRQ_FRAME_DONE);
 }
 
@@ -285,8 +391,28 @@ void RegisterBank::notify_accelerator_error(const std::string& reason) {
 
 void RegisterBank::raise_error(std::uint32_t bits, const std::string& reason) {
   error.value |= bits & GFX3D_ERR_MASK;
-  log(fmt::format("{}: {}: {}", name(), sc_core::sc_time_stamp().to_string(), reason));
+  // Inside a bus access: the initiator's time of the access (as --log-regs
+  // shows it; a loosely-timed CPU runs ahead of SystemC time).
+  const sc_core::sc_time when = in_access_ ? access_issued_ : sc_core::sc_time_stamp();
+  log(fmt::format("{}: {}: {}", name(), when.to_string(), reason));
   set_irq_status(GFX3D_IRQ_ERROR);
+}
+
+void RegisterBank::misuse(const Register& reg, bool write, std::uint32_t value, std::uint32_t bits,
+                          const std::string& reason) {
+  raise_error(bits, fmt::format("{} {} at 0x{:08x}: {}", reg.name(),
+                                write ? fmt::format("write of 0x{:08x}", value) : std::string("read"),
+                                options_.base + reg.offset(), reason));
+}
+
+bool RegisterBank::defined_bits_only(const Register& reg, std::uint32_t value, std::uint32_t defined,
+                                     const char* layout) {
+  const std::uint32_t reserved = value & ~defined;
+  if (reserved == 0) return true;
+  ++stats_.value_errors;
+  misuse(reg, true, value, GFX3D_ERR_VALUE,
+         fmt::format("reserved bits 0x{:08x} set ({}): ignored", reserved, layout));
+  return false;
 }
 
 void RegisterBank::set_irq_status(std::uint32_t bits) {
@@ -314,6 +440,15 @@ void RegisterBank::log(const std::string& line) const {
 void RegisterBank::b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& delay) {
   const sc_core::sc_time issued = sc_core::sc_time_stamp() + delay;
   delay += options_.access_delay;
+  // in_access_ is cleared on every return below.
+  struct InAccess {
+    RegisterBank& bank;
+    InAccess(RegisterBank& b, const sc_core::sc_time& t) : bank(b) {
+      bank.in_access_ = true;
+      bank.access_issued_ = t;
+    }
+    ~InAccess() { bank.in_access_ = false; }
+  } in_access(*this, issued);
   const tlm::tlm_command cmd = tx.get_command();
   if (cmd == tlm::TLM_IGNORE_COMMAND) {
     tx.set_response_status(tlm::TLM_OK_RESPONSE);
@@ -362,9 +497,7 @@ void RegisterBank::b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& d
     ++stats_.writes;
     if (reg->access() == Access::ro) {
       ++stats_.ro_writes;
-      raise_error(GFX3D_ERR_RO_WRITE,
-                  fmt::format("write of 0x{:08x} to read-only register {} at 0x{:08x}: ignored",
-                              value, reg->name(), addr));
+      misuse(*reg, true, value, GFX3D_ERR_RO_WRITE, "read-only register: ignored");
     } else {
       reg->write(value, delay);
     }
@@ -372,6 +505,11 @@ void RegisterBank::b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& d
     ++stats_.reads;
     value = reg->read(delay);
     std::memcpy(data, &value, 4);
+    if (reg->access() == Access::wo) {
+      ++stats_.wo_reads;
+      misuse(*reg, false, 0, GFX3D_ERR_WO_READ,
+             "write-only register: reads 0, nothing is started or ended");
+    }
   }
   tx.set_response_status(tlm::TLM_OK_RESPONSE);
 

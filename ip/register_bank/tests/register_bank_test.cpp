@@ -1,7 +1,9 @@
 // The register bank against gfx3d_regs.h: every register's reset value and
 // read-back, read-only and write-one-to-clear behaviour, every error
-// response, the stall on a full vertex FIFO, the interrupt, transport_dbg,
-// the ZBT window, the counters and the access log.
+// response, reserved bits and values refused, the stall on a full vertex
+// FIFO, the interrupt, transport_dbg, the ZBT window, the counters and the
+// access log. The firmware-misuse rules, each through a C firmware program on
+// the CPU model, are tested in platform/cpu/tests/firmware_misuse_test.cpp.
 #include <map>
 #include <set>
 
@@ -122,7 +124,11 @@ TEST(RegisterBank, ResetValues) {
     b.write(GFX3D_REG_ZBT_LANES, 0x1);
     b.write(GFX3D_REG_CONTROL, GFX3D_CONTROL_SOFT_RESET | GFX3D_CONTROL_ENABLE);
     for (const auto& [offset, value] : kResetValues) {
-      EXPECT_EQ(b.read(offset), value) << "offset 0x" << std::hex << offset;
+      if (b.bank.find(offset)->access() == Access::wo) {  // a bus read would be a misuse
+        EXPECT_EQ(b.bank.find(offset)->peek(), value) << "offset 0x" << std::hex << offset;
+      } else {
+        EXPECT_EQ(b.read(offset), value) << "offset 0x" << std::hex << offset;
+      }
     }
   });
   EXPECT_GE(b.port.soft_resets, 2u);
@@ -136,25 +142,27 @@ TEST(RegisterBank, ReadWriteRegistersReadBackTheirMaskedValue) {
     std::uint32_t offset, written, read_back;
   };
   const Case cases[] = {
-      {GFX3D_REG_CONTROL, 0xFFFFFFFDu, 0x000000FDu},  // bit 1 (soft reset) never stored
+      {GFX3D_REG_CONTROL, 0x000000FDu, 0x000000FDu},  // every bit but soft reset
       {GFX3D_REG_CONTROL, GFX3D_CONTROL_ENABLE | GFX3D_CONTROL_LINE_STRIP, 0x9},
-      {GFX3D_REG_IRQ_ENABLE, 0xFFFFFFFFu, 0x3},
-      {GFX3D_REG_MATRIX_SEL, 0xFFFFFFFFu, 0x303},
+      {GFX3D_REG_IRQ_ENABLE, 0x3u, 0x3},
+      {GFX3D_REG_MATRIX_SEL, 0x303u, 0x303},
       {GFX3D_REG_MATRIX_DATA0, bits(1.5f), bits(1.5f)},
       {GFX3D_REG_MATRIX_DATA1, bits(-2.0f), bits(-2.0f)},
       {GFX3D_REG_MATRIX_DATA2, 0xFFFFFFFFu, 0xFFFFFFFFu},
-      {GFX3D_REG_COLOR, 0xFFFFFFFFu, 0x3FFFFu},
+      {GFX3D_REG_COLOR, 0x3FFFFu, 0x3FFFFu},
       {GFX3D_REG_COLOR, 0x0000ABCDu, 0x0000ABCDu},
-      {GFX3D_REG_BACKGROUND, 0xFFFFFFFFu, 0x3FFFFu},
+      {GFX3D_REG_BACKGROUND, 0x3FFFFu, 0x3FFFFu},
       {GFX3D_REG_CLIP_VOLUME, GFX3D_CLIP_PARALLEL, GFX3D_CLIP_PARALLEL},
       {GFX3D_REG_CLIP_VOLUME, GFX3D_CLIP_HOMOGENEOUS, GFX3D_CLIP_HOMOGENEOUS},
       {GFX3D_REG_CLIP_ZMIN, bits(-0.25f), bits(-0.25f)},
       {GFX3D_REG_VERTEX_X, bits(3.0f), bits(3.0f)},
       {GFX3D_REG_VERTEX_Y, bits(-4.0f), bits(-4.0f)},
       {GFX3D_REG_VERTEX_Z, 0x7FC00000u, 0x7FC00000u},  // NaN bits pass untouched
-      {GFX3D_REG_ZBT_ADDR, 0xFFFFFFFFu, 0xFFFFFu},
-      {GFX3D_REG_ZBT_WDATA_HI, 0xFFFFFFFFu, 0xFu},
-      {GFX3D_REG_ZBT_LANES, 0xFFFFFFF5u, 0x5u},
+      {GFX3D_REG_CLIP_ZMIN, bits(0.0f), bits(0.0f)},
+      {GFX3D_REG_CLIP_ZMIN, bits(-0.0f), bits(-0.0f)},
+      {GFX3D_REG_ZBT_ADDR, 0xFFFFFFFFu, 0xFFFFFFFFu},  // all 32 bits: range-checked at ZBT_DATA
+      {GFX3D_REG_ZBT_WDATA_HI, 0xFu, 0xFu},
+      {GFX3D_REG_ZBT_LANES, 0x5u, 0x5u},
   };
   b.run([&] {
     for (const Case& c : cases) {
@@ -164,6 +172,48 @@ TEST(RegisterBank, ReadWriteRegistersReadBackTheirMaskedValue) {
     EXPECT_EQ(b.read(GFX3D_REG_ERROR), 0u);
   });
   EXPECT_TRUE(b.log.empty());
+}
+
+// A reserved bit or value refuses the whole write (the register keeps its
+// value) with ERROR.VALUE and one log line naming register and address.
+TEST(RegisterBank, ReservedBitsAndValuesAreRefusedWholeWithTheValueError) {
+  Bench& b = bench();
+  struct Case {
+    std::uint32_t offset, valid, bad;
+    const char* reason;
+  };
+  const Case cases[] = {
+      {GFX3D_REG_CONTROL, GFX3D_CONTROL_ENABLE, 0x100u | GFX3D_CONTROL_SOFT_RESET, "reserved bits 0x00000100"},
+      {GFX3D_REG_IRQ_ENABLE, GFX3D_IRQ_ERROR, 0x4u, "reserved bits 0x00000004"},
+      {GFX3D_REG_MATRIX_SEL, 0x201u, 0x004u, "reserved bits 0x00000004"},   // matrix 4
+      {GFX3D_REG_MATRIX_SEL, 0x201u, 0x401u, "reserved bits 0x00000400"},   // row 4
+      {GFX3D_REG_COLOR, 0x12345u, 0xFF8040u, "reserved bits 0x00fc0000"},   // RGB 8:8:8
+      {GFX3D_REG_BACKGROUND, 0x00001u, 0x40000u, "reserved bits 0x00040000"},
+      {GFX3D_REG_CLIP_VOLUME, GFX3D_CLIP_PARALLEL, 3u, "no such clip volume"},
+      {GFX3D_REG_CLIP_ZMIN, bits(-0.5f), bits(0.5f), "(-1, 0]"},
+      {GFX3D_REG_CLIP_ZMIN, bits(-0.5f), bits(-1.0f), "(-1, 0]"},
+      {GFX3D_REG_CLIP_ZMIN, bits(-0.5f), 0x7FC00000u, "(-1, 0]"},  // NaN
+      {GFX3D_REG_ZBT_WDATA_HI, 0x3u, 0x10u, "reserved bits 0x00000010"},
+      {GFX3D_REG_ZBT_LANES, 0x3u, 0xF0u, "reserved bits 0x000000f0"},
+  };
+  for (const Case& c : cases) {
+    b.fresh();
+    const std::uint64_t soft_resets = b.port.soft_resets;
+    b.run([&] {
+      b.write(c.offset, c.valid);
+      b.write(c.offset, c.bad);
+      EXPECT_EQ(b.read(c.offset), c.valid) << b.bank.find(c.offset)->name();
+      EXPECT_EQ(b.read(GFX3D_REG_ERROR), GFX3D_ERR_VALUE) << b.bank.find(c.offset)->name();
+      EXPECT_EQ(b.read(GFX3D_REG_IRQ_STATUS), GFX3D_IRQ_ERROR);
+    });
+    EXPECT_EQ(b.port.soft_resets, soft_resets);  // CONTROL's soft reset bit was not applied
+    ASSERT_EQ(b.log.size(), 1u) << b.bank.find(c.offset)->name();
+    char where[64];
+    std::snprintf(where, sizeof where, "%s write of 0x%08x at 0x%08llx", b.bank.find(c.offset)->name(), c.bad,
+                  static_cast<unsigned long long>(Bench::base + c.offset));
+    EXPECT_NE(b.log[0].find(where), std::string::npos) << b.log[0];
+    EXPECT_NE(b.log[0].find(c.reason), std::string::npos) << b.log[0];
+  }
 }
 
 TEST(RegisterBank, WritesToReadOnlyRegistersAreIgnoredAndSetTheErrorBit) {
@@ -389,8 +439,12 @@ TEST(RegisterBank, CommandsOutOfSequenceAreRefusedWithTheSequenceError) {
     EXPECT_EQ(b.read(GFX3D_REG_ERROR), GFX3D_ERR_SEQUENCE);
     EXPECT_EQ(b.read(GFX3D_REG_IRQ_STATUS), GFX3D_IRQ_ERROR);
   });
-  const char* reasons[] = {"CONTROL.ENABLE = 0",  "outside a frame", "without an open frame",
-                           "a frame is open",     "previous frame",  "outside a frame"};
+  const char* reasons[] = {"FRAME_START write of 0x00000001 at 0x80000080: CONTROL.ENABLE = 0",
+                           "VERTEX_W write of 0x3f800000 at 0x8000006c: CONTROL.ENABLE = 0",
+                           "FRAME_END write of 0x00000001 at 0x80000084: without an open frame",
+                           "FRAME_START write of 0x00000001 at 0x80000080: a frame is open",
+                           "previous frame is not done",
+                           "after FRAME_END"};
   ASSERT_EQ(b.log.size(), 6u);
   for (unsigned i = 0; i < 6; ++i) EXPECT_NE(b.log[i].find(reasons[i]), std::string::npos) << b.log[i];
   EXPECT_EQ(b.port.frames_started.size(), 1u);

@@ -16,6 +16,14 @@
 // would, but sets ERROR.RO_WRITE (so the ERROR interrupt can report it) and
 // logs one line. Every error event also sets IRQ_STATUS.ERROR.
 //
+// Firmware misuse (the "Misuse" rules of gfx3d_regs.h, table in
+// docs/firmware_misuse.md): a command out of sequence, a reserved bit or
+// value, a read of a write-only register, a ZBT window access out of range,
+// an unacknowledged frame-done interrupt. Each is answered OK, sets its
+// ERROR bit and IRQ_STATUS.ERROR, writes exactly one log line
+// "<bank>: <time>: <REGISTER> <write of 0x..|read> at 0x<address>: <reason>"
+// and changes nothing else unless the rule says so.
+//
 // transport_dbg reads any run of whole registers without side effects (a
 // register whose read has side effects shows its last value) and writes
 // read/write and write-one-to-clear registers' storage without callbacks;
@@ -63,7 +71,12 @@ struct BankStats {
   std::uint64_t ro_writes = 0;        // writes to read-only registers
   std::uint64_t sequence_errors = 0;  // refused commands (GFX3D_ERR_SEQUENCE)
   std::uint64_t vertices_pushed = 0;  // vertices handed to the port
-  std::uint64_t vertices_refused = 0; // vertices written outside a frame
+  std::uint64_t vertices_refused = 0; // VERTEX_W outside a frame or while disabled
+  std::uint64_t value_errors = 0;     // writes refused for a reserved bit or value (GFX3D_ERR_VALUE)
+  std::uint64_t wo_reads = 0;         // reads of write-only registers
+  std::uint64_t zbt_range_errors = 0; // ZBT_DATA accesses beyond the window
+  std::uint64_t irq_overruns = 0;     // frame done while FRAME_DONE pending and enabled
+  std::uint64_t matrix_rows_refused = 0; // MATRIX_DATA3 commits not loaded (in a frame, bad MATRIX_SEL)
   std::uint64_t debug_accesses = 0;   // transport_dbg calls
 };
 
@@ -114,7 +127,7 @@ class RegisterBank : public sc_core::sc_module {
   Register cnt_float_div_by_zero{"CNT_FLOAT_DIV_BY_ZERO", GFX3D_REG_CNT_FLOAT_DIV_BY_ZERO,
                                  Access::ro};
   Register cnt_frames_done{"CNT_FRAMES_DONE", GFX3D_REG_CNT_FRAMES_DONE, Access::ro};
-  Register zbt_addr{"ZBT_ADDR", GFX3D_REG_ZBT_ADDR, Access::rw, 0, GFX3D_ZBT_ADDR_MASK};
+  Register zbt_addr{"ZBT_ADDR", GFX3D_REG_ZBT_ADDR, Access::rw, 0};  // all 32 bits (range-checked at ZBT_DATA)
   Register zbt_data{"ZBT_DATA", GFX3D_REG_ZBT_DATA, Access::rw};
   Register zbt_wdata_hi{"ZBT_WDATA_HI", GFX3D_REG_ZBT_WDATA_HI, Access::rw, 0, GFX3D_ZBT_HI_MASK};
   Register zbt_rdata_hi{"ZBT_RDATA_HI", GFX3D_REG_ZBT_RDATA_HI, Access::ro};
@@ -145,6 +158,10 @@ class RegisterBank : public sc_core::sc_module {
   std::uint64_t base() const { return options_.base; }
   bool irq_level() const { return irq_level_; }
   FrameState frame_state() const { return frame_state_; }
+  // False after a MATRIX_SEL write with reserved bits, until a valid one.
+  bool matrix_selected() const { return matrix_selected_; }
+  // Words the ZBT window reaches: the ZBT's size, at most 2^20 (mblaze_addr).
+  std::uint32_t zbt_window_words() const;
 
  private:
   void b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& delay);
@@ -154,15 +171,22 @@ class RegisterBank : public sc_core::sc_module {
   void bind_callbacks();
   void soft_reset();
   void raise_error(std::uint32_t bits, const std::string& reason);
+  // A misuse of `reg` by a bus write of `value` (or a read): raise_error with
+  // the register's name and address in front of the reason.
+  void misuse(const Register& reg, bool write, std::uint32_t value, std::uint32_t bits,
+              const std::string& reason);
+  // False (and a GFX3D_ERR_VALUE misuse) if `value` sets a bit outside `defined`.
+  bool defined_bits_only(const Register& reg, std::uint32_t value, std::uint32_t defined,
+                         const char* layout);
   void set_irq_status(std::uint32_t bits);
   void update_irq();
   void log(const std::string& line) const;
   std::uint32_t read_status() const;
   std::uint32_t read_counter(std::uint64_t Counters::*field) const;
-  void commit_matrix_row();
+  void commit_matrix_row(std::uint32_t value);
   void push_vertex(sc_core::sc_time& delay);
-  void start_frame();
-  void end_frame(sc_core::sc_time& delay);
+  void start_frame(std::uint32_t value);
+  void end_frame(std::uint32_t value, sc_core::sc_time& delay);
   std::uint32_t zbt_read(sc_core::sc_time& delay);
   void zbt_write(std::uint32_t low, sc_core::sc_time& delay);
 
@@ -174,6 +198,11 @@ class RegisterBank : public sc_core::sc_module {
   std::function<void(const AccessRecord&)> observer_;
   BankStats stats_;
   FrameState frame_state_ = FrameState::idle;
+  bool matrix_selected_ = true;      // MATRIX_SEL holds a valid selection
+  bool frame_line_strip_ = false;    // latched at FRAME_START
+  std::uint64_t frame_vertices_ = 0; // vertices pushed in the open frame
+  bool in_access_ = false;           // inside b_transport
+  sc_core::sc_time access_issued_;   // the initiator's time of that access
   std::uint64_t frames_done_ = 0;
   bool irq_level_ = false;
   sc_core::sc_event irq_changed_;
