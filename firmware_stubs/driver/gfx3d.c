@@ -62,11 +62,11 @@ void gfx3d_set_clip_volume(gfx3d_dev* dev, u32 volume, float z_min) {
 }
 
 void gfx3d_set_color(gfx3d_dev* dev, u32 rgb666) {
-  reg_write(dev, GFX3D_REG_COLOR, rgb666 & GFX3D_RGB666_MASK);
+  reg_write(dev, GFX3D_REG_COLOR, rgb666);
 }
 
 void gfx3d_set_background(gfx3d_dev* dev, u32 rgb666) {
-  reg_write(dev, GFX3D_REG_BACKGROUND, rgb666 & GFX3D_RGB666_MASK);
+  reg_write(dev, GFX3D_REG_BACKGROUND, rgb666);
 }
 
 void gfx3d_vertex(gfx3d_dev* dev, float x, float y, float z, float w) {
@@ -127,8 +127,8 @@ void gfx3d_read_counters(gfx3d_dev* dev, struct gfx3d_counters* out) {
 
 void gfx3d_zbt_write(gfx3d_dev* dev, u32 addr, u32 lo, u32 hi, u32 lanes) {
   reg_write(dev, GFX3D_REG_ZBT_ADDR, addr);
-  reg_write(dev, GFX3D_REG_ZBT_LANES, lanes & GFX3D_ZBT_LANES_MASK);
-  reg_write(dev, GFX3D_REG_ZBT_WDATA_HI, hi & GFX3D_ZBT_HI_MASK);
+  reg_write(dev, GFX3D_REG_ZBT_LANES, lanes);
+  reg_write(dev, GFX3D_REG_ZBT_WDATA_HI, hi);
   reg_write(dev, GFX3D_REG_ZBT_DATA, lo);
 }
 

@@ -15,6 +15,11 @@
  *   gfx3d_line(&dev, a, b);                                 (for each edge)
  *   gfx3d_frame_end(&dev);
  *   gfx3d_wait_frame_done(&dev, GFX3D_WAIT_IRQ);
+ *
+ * The driver writes arguments as given and does not mask them: a value the
+ * device does not define (matrix or row beyond 3, a colour beyond RGB 6:6:6,
+ * CLIP_VOLUME 3, ...) reaches the device, which refuses it and reports it in
+ * ERROR (gfx3d_regs.h, "Misuse"), instead of being silently aliased here.
  */
 #ifndef GFX3D_H
 #define GFX3D_H
