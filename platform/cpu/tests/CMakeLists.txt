@@ -13,3 +13,14 @@ gfx_add_test(cpu_hal_test
 gfx_add_test(draw_scene_test
   SOURCES draw_scene_test.cpp sc_gtest_main.cpp
   LIBS gfx_cpu gfx_register_bank)
+
+# Firmware misuse (issue 7): one C program per misuse, run by the CPU model
+# through the HAL against the register bank and a fake accelerator.
+add_library(gfx_cpu_misuse_firmware STATIC misuse_firmware.c)
+target_link_libraries(gfx_cpu_misuse_firmware PUBLIC gfx_firmware_vp)
+target_include_directories(gfx_cpu_misuse_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(gfx_cpu_misuse_firmware PRIVATE -fexceptions -pedantic)
+
+gfx_add_test(firmware_misuse_test
+  SOURCES firmware_misuse_test.cpp sc_gtest_main.cpp
+  LIBS gfx_cpu gfx_register_bank gfx_cpu_misuse_firmware)
