@@ -56,8 +56,11 @@ class SweepProgress {
  public:
   SweepProgress(std::size_t total, std::size_t skipped)
       : total_(total), skipped_(skipped), enabled_(isatty(fileno(stderr)) != 0), t0_(std::chrono::steady_clock::now()) {}
-  ~SweepProgress() {
+  ~SweepProgress() { end(); }
+  // Ends the progress line (before anything else is printed).
+  void end() {
     if (enabled_ && drawn_) std::fputc('\n', stderr);
+    drawn_ = false;
   }
   void draw(std::size_t done, std::size_t failed, std::size_t running) {
     if (!enabled_) return;
@@ -219,6 +222,7 @@ int run_all(const SweepOptions& o, const SweepFile& s, const std::vector<Point>&
     progress.draw(skipped + finished, failed, running);
   }
   for (auto& t : pool) t.join();
+  progress.end();
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return finish(s, points, results, out,
                 fmt::format("{} run, {} resumed, {} job(s), {:.1f} s", todo.size(), skipped, jobs, wall));

@@ -181,7 +181,11 @@ PlotReport write_plots(const SweepFile& s, const std::vector<Point>& points,
       double lo = HUGE_VAL, hi = -HUGE_VAL;
       bool pow2 = true;
       for (const auto& v : xnum) lo = std::min(lo, *v), hi = std::max(hi, *v), pow2 = pow2 && power_of_two(*v);
-      if (lo > 0 && hi / lo >= 16) g += pow2 ? "set logscale x 2\n" : "set logscale x 10\n";
+      const bool log = lo > 0 && hi / lo >= 16;
+      if (log) g += pow2 ? "set logscale x 2\n" : "set logscale x 10\n";
+      // A margin either side, so the first and last points and tics stand clear of the border.
+      if (log) g += fmt::format("set xrange [{}:{}]\n", lo / 1.3, hi * 1.3);
+      else if (hi > lo) g += fmt::format("set xrange [{}:{}]\n", lo - 0.05 * (hi - lo), hi + 0.05 * (hi - lo));
       if (xnum.size() <= 16) {
         std::string tics;
         for (const auto& v : xnum) tics += (tics.empty() ? "" : ", ") + format_number(*v);

@@ -12,8 +12,10 @@ std::string point_id(std::size_t index, std::size_t count) {
 
 std::vector<std::string> Point::overrides(const SweepFile& s) const {
   std::vector<std::string> out;
-  for (const FixedOverride& f : s.set) out.push_back(f.key + "=" + f.value);
-  for (const auto& [key, value] : values) out.push_back(key + "=" + value);
+  for (const FixedOverride& f : s.set)
+    for (const std::string& t : f.targets) out.push_back(t + "=" + f.value);
+  for (const auto& [key, value] : values)
+    for (const std::string& t : s.targets_of(key)) out.push_back(t + "=" + value);
   return out;
 }
 

@@ -124,15 +124,19 @@ PointResult run_point(const SweepFile& s, const Point& p, const RunContext& ctx)
     return finish("failed", std::string("bad input: ") + e.what());
   }
 
+  std::optional<json> stats;
+  std::vector<double> sim_walls;  // each run's own wall_s (stats.json)
+  std::string why;
   for (int k = 0; k < s.repeat; ++k) {
     double wall = 0.0;
-    const std::string why = run_once(vp_run_argv(s, p, ctx, dir.string()), dir, s.time_limit_s, wall);
+    why = run_once(vp_run_argv(s, p, ctx, dir.string()), dir, s.time_limit_s, wall);
     r.wall_runs.push_back(wall);
+    if (why.empty() && !(stats = read_stats(dir, why))) why = why.empty() ? "no stats" : why;
     if (!why.empty()) return finish("failed", s.repeat > 1 ? fmt::format("run {}: {}", k + 1, why) : why);
+    sim_walls.push_back(stats->value("wall_s", 0.0));
   }
-  std::string why;
-  const std::optional<json> stats = read_stats(dir, why);
-  if (!stats) return finish("failed", why);
+  // With repeats, stats.json's wall_s (and speed_ratio from it) is their median too.
+  if (s.repeat > 1) (*stats)["wall_s"] = median(sim_walls);
 
   MetricInputs in;
   in.stats = &*stats;

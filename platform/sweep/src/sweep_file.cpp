@@ -3,6 +3,7 @@
 // by loading the base config with them.
 #include "gfx/sweep/sweep_file.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -32,13 +33,13 @@ std::vector<std::string> SweepFile::swept_keys() const {
   return keys;
 }
 
-int SweepFile::line_of(const std::string& key) const {
+std::vector<std::string> SweepFile::targets_of(const std::string& key) const {
   for (const Dimension& d : dimensions)
     for (const SweptKey& k : d.keys)
-      if (k.key == key) return k.line;
+      if (k.key == key) return k.targets;
   for (const FixedOverride& f : set)
-    if (f.key == key) return f.line;
-  return 0;
+    if (f.key == key) return f.targets;
+  return {key};
 }
 
 namespace {
@@ -141,26 +142,57 @@ class Parser {
     return e.c_str();
   }
 
-  // A dotted config key: a leaf of the schema, not yet used elsewhere in the sweep.
-  std::string config_key(const YAML::Node& k, const std::string& section) {
+  // The schema keys a sweep key names: itself, or with '*' parts every key
+  // that matches part for part.
+  static std::vector<std::string> matching_keys(const std::string& pattern) {
+    if (pattern.find('*') == std::string::npos) return config::find_key(pattern) ? std::vector<std::string>{pattern}
+                                                                                 : std::vector<std::string>{};
+    auto parts = [](const std::string& p) {
+      std::vector<std::string> v;
+      std::size_t start = 0, dot;
+      while ((dot = p.find('.', start)) != std::string::npos) v.push_back(p.substr(start, dot - start)), start = dot + 1;
+      v.push_back(p.substr(start));
+      return v;
+    };
+    const std::vector<std::string> want = parts(pattern);
+    std::vector<std::string> out;
+    for (const config::KeySpec& spec : config::schema()) {
+      const std::vector<std::string> have = parts(spec.path);
+      if (have.size() != want.size()) continue;
+      bool match = true;
+      for (std::size_t i = 0; i < want.size() && match; ++i) match = want[i] == "*" || want[i] == have[i];
+      if (match) out.push_back(spec.path);
+    }
+    return out;
+  }
+
+  // A dotted config key (or pattern) of the schema, whose keys no other
+  // entry of the sweep sets; returns the keys it sets.
+  std::vector<std::string> config_key(const YAML::Node& k, const std::string& section) {
     const int at = line(k);
     if (!k.IsScalar() || k.Scalar().empty()) fail(at, section, "expected dotted config keys (platform.clocks.sys_mhz)");
     const std::string key = k.Scalar();
-    if (!config::find_key(key)) {
+    const std::vector<std::string> targets = matching_keys(key);
+    if (targets.empty()) {
       bool is_section = false;
       for (const config::KeySpec& spec : config::schema())
         if (spec.path.compare(0, key.size() + 1, key + ".") == 0) is_section = true;
       fail(at, key, is_section ? "a section of the config, not a key: name one of its keys"
-                               : "not a key of the base config's schema (see configs/default.yaml)");
+                    : key.find('*') != std::string::npos
+                        ? "matches no key of the base config's schema ('*' stands for one part of the path)"
+                        : "not a key of the base config's schema (see configs/default.yaml)");
     }
-    if (auto [it, fresh] = used_.emplace(key, at); !fresh)
-      fail(at, key, fmt::format("set twice in the sweep (first at line {})", it->second));
-    return key;
+    for (const std::string& t : targets)
+      if (auto [it, fresh] = used_.emplace(t, at); !fresh)
+        fail(at, key, t == key ? fmt::format("set twice in the sweep (first at line {})", it->second)
+                               : fmt::format("sets {}, which line {} sets too", t, it->second));
+    return targets;
   }
 
   SweptKey swept_key(const YAML::Node& k, const YAML::Node& values, const std::string& section) {
     SweptKey sk;
-    sk.key = config_key(k, section);
+    sk.targets = config_key(k, section);
+    sk.key = k.Scalar();
     sk.line = line(k);
     if (!values.IsSequence()) fail(line(values, sk.line), sk.key, "expected a list of values, got " + describe(values));
     if (values.size() == 0) fail(line(values, sk.line), sk.key, "empty list of values");
@@ -177,7 +209,8 @@ class Parser {
     if (!v.IsMap()) fail(line(v, key_line), "set", "expected a mapping of config keys to values");
     for (const auto& kv : v) {
       FixedOverride f;
-      f.key = config_key(kv.first, "set");
+      f.targets = config_key(kv.first, "set");
+      f.key = kv.first.Scalar();
       f.line = line(kv.second, line(kv.first));
       if (kv.second.IsNull()) fail(f.line, f.key, "no value");
       f.value = flow_text(kv.second);
@@ -255,11 +288,14 @@ void check_points(const SweepFile& s) {
       // The override that failed is "--set KEY=VALUE"; find its line in the sweep file.
       int at = 0;
       std::string key = e.key;
+      auto sets = [&](const std::vector<std::string>& targets) {
+        return std::find(targets.begin(), targets.end(), e.key) != targets.end();
+      };
       for (const Dimension& d : s.dimensions)
         for (const SweptKey& k : d.keys)
-          if (k.key == e.key) at = k.value_lines[p.coords[&d - s.dimensions.data()]];
+          if (sets(k.targets)) at = k.value_lines[p.coords[&d - s.dimensions.data()]], key = k.key;
       for (const FixedOverride& f : s.set)
-        if (f.key == e.key) at = f.line;
+        if (sets(f.targets)) at = f.line, key = f.key;
       if (at == 0 && e.file.compare(0, 6, "--set ") != 0) throw;  // not from the sweep
       std::string where;
       for (const auto& [k, v] : p.values) where += (where.empty() ? "" : ", ") + k + "=" + v;

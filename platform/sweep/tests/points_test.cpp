@@ -54,6 +54,21 @@ TEST(Points, OverridesAreTheFixedSetThenThePointsValues) {
                                                                "platform.quantum_ns=1000"}));
 }
 
+TEST(Points, AStarSetsEveryMatchingKeyToOneValue) {
+  const SweepFile s = parse_sweep("base: " + kBase + "\nmetrics: [frames_per_s]\n"
+                                  "zip:\n  ip.*.fifo_depth: [2, 64]\n  ip.*.almost_full: [1, 62]\n",
+                                  "s.yaml");
+  const std::vector<Point> points = expand_points(s);
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[0].values, (std::vector<std::pair<std::string, std::string>>{{"ip.*.fifo_depth", "2"},
+                                                                                {"ip.*.almost_full", "1"}}));
+  const std::vector<std::string> o = points[1].overrides(s);
+  ASSERT_EQ(o.size(), 16u);  // 8 stages x 2 keys; not ip.zbt.words
+  EXPECT_EQ(o.front(), "ip.input.fifo_depth=64");
+  EXPECT_EQ(o[7], "ip.rasterizer.fifo_depth=64");
+  EXPECT_EQ(o.back(), "ip.rasterizer.almost_full=62");
+}
+
 TEST(Points, NoSweptKeyIsOnePoint) {
   const SweepFile s = parse_sweep("base: " + kBase + "\nmetrics: [frames_per_s]\n", "s.yaml");
   const std::vector<Point> points = expand_points(s);

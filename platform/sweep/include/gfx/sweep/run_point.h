@@ -3,7 +3,9 @@
 // the metrics need them, the same point once at the timing reference
 // fidelity (timing_error_pct) and once at reference in double
 // (pixels_differing); then the metrics from stats.json. The result is also
-// written to DIR/points/<id>/result.json, where --merge finds it.
+// written to DIR/points/<id>/result.json, where --merge finds it. With
+// repeats, the metrics come from the last run but stats.json's wall_s (and
+// speed_ratio) is the median of the runs, like the point's wall time.
 #pragma once
 
 #include <string>

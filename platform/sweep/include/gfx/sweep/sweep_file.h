@@ -10,6 +10,10 @@
 //     ip.clipper.fifo_depth: [2, 4, 16]   # the lists of a group have one length
 //     ip.clipper.almost_full: [2, 4, 14]
 //   metrics: [frames_per_s, bounding_stage, stages.clipper.stall_out_cycles]
+//
+// A '*' in a key stands for one whole part of the path and sets every
+// schema key it matches to the same value: `ip.*.fifo_depth: [2, 16]` gives
+// every stage's input FIFO 2 entries, then 16 (one column, ip.*.fifo_depth).
 //   repeat: 3                             # optional: runs per point (median wall time)
 //   time_limit_s: 120                     # optional: per run; default 600
 //   timing_reference: at                  # optional: for timing_error_pct; default cycle
@@ -31,7 +35,8 @@ namespace gfx::sweep {
 // A key and its values; each value as YAML flow text ("30", "float18",
 // "[0, 0, 5]"), which is also what `vp run --set key=value` takes.
 struct SweptKey {
-  std::string key;
+  std::string key;                   // as written (may hold '*')
+  std::vector<std::string> targets;  // the config keys it sets
   std::vector<std::string> values;
   std::vector<int> value_lines;  // line of each value in the sweep file
   int line = 0;                  // line of the key
@@ -47,6 +52,7 @@ struct Dimension {
 
 struct FixedOverride {
   std::string key, value;
+  std::vector<std::string> targets;
   int line = 0;
 };
 
@@ -67,8 +73,8 @@ struct SweepFile {
 
   // Every swept key in column order (dimension by dimension).
   std::vector<std::string> swept_keys() const;
-  // The line in the sweep file where `key` is set (swept or fixed), or 0.
-  int line_of(const std::string& key) const;
+  // The config keys that sweep key `key` (swept or fixed) sets.
+  std::vector<std::string> targets_of(const std::string& key) const;
 };
 
 // Throws config::InputError on any bad input.
