@@ -43,38 +43,59 @@ Float18 make(bool sign, std::uint32_t exponent, std::uint32_t fraction) {
 
 Float18 canonical_nan() { return Float18::from_bits(Float18::kCanonicalNaN); }
 
-// The exact value of a float18 encoding (see the top of the file).
-double decode(std::uint32_t bits) {
-  const std::uint64_t sign = static_cast<std::uint64_t>(bits & Float18::kSignBit) << (63 - 17);
-  const std::uint32_t e = (bits & Float18::kExponentMask) >> Float18::kFractionBits;
-  std::uint64_t u = sign;
-  if (e != 0) {
-    const std::uint64_t de = e == 31 ? 0x7FFu : e - Float18::kBias + 1023u;
-    u |= de << 52 | static_cast<std::uint64_t>(bits & Float18::kFractionMask) << 40;
-  }
+// Exponent field 1..30: a finite non-zero value (the arithmetic's fast path).
+inline bool is_normal(Float18 x) { return x.exponent_field() - 1u < 30u; }
+
+// The exact value of a normal float18 (no branch).
+inline double decode_normal(std::uint32_t bits) {
+  const std::uint64_t u = static_cast<std::uint64_t>(bits & Float18::kSignBit) << (63 - 17) |
+                          static_cast<std::uint64_t>((bits & 0x1FFFFu) + ((1023u - Float18::kBias) << 12)) << 40;
   double d;
   std::memcpy(&d, &u, sizeof d);
   return d;
 }
 
-// Rounds the magnitude bits `mag` of a finite non-zero IEEE value (fraction
-// `drop + 12` bits wide, exponent bias `bias`) to float18, as explained at
-// the top of the file.
-Float18 round_bits(bool neg, std::uint64_t mag, int drop, int bias, FloatFlags& flags) {
-  const std::uint64_t half_minus_one = (std::uint64_t{1} << (drop - 1)) - 1;
-  const std::uint64_t r = mag + half_minus_one + ((mag >> drop) & 1u);
-  const int fraction_width = drop + Float18::kFractionBits;
-  const int exponent = static_cast<int>(r >> fraction_width) - bias;  // |v| rounded = 1.f * 2^exponent
-  if (exponent > 15) {
+// The exact value of any float18 encoding (see the top of the file).
+inline double decode(std::uint32_t bits) {
+  if (is_normal(Float18::from_bits(bits))) return decode_normal(bits);
+  std::uint64_t u = static_cast<std::uint64_t>(bits & Float18::kSignBit) << (63 - 17);  // exponent 0: +-0
+  if ((bits & Float18::kExponentMask) == Float18::kExponentMask)  // infinity or NaN
+    u |= 0x7FF0000000000000ull | static_cast<std::uint64_t>(bits & Float18::kFractionMask) << 40;
+  double d;
+  std::memcpy(&d, &u, sizeof d);
+  return d;
+}
+
+// Rounds the magnitude bits `mag` of a finite non-zero IEEE value (kDrop +
+// 12 fraction bits, exponent bias kIeeeBias) to float18, as explained at the
+// top of the file.
+template <int kDrop, int kIeeeBias>
+inline Float18 round_bits(bool neg, std::uint64_t mag, FloatFlags& flags) {
+  constexpr std::uint64_t kHalfMinusOne = (std::uint64_t{1} << (kDrop - 1)) - 1;
+  const std::uint64_t r = mag + kHalfMinusOne + ((mag >> kDrop) & 1u);
+  // The rounded value is 1.f * 2^(biased - kIeeeBias); float18's range is
+  // exponents -14..15, biased 1..30.
+  const int biased = static_cast<int>(r >> (kDrop + Float18::kFractionBits)) - kIeeeBias + Float18::kBias;
+  if (biased > 30) {
     ++flags.overflow;
     return make(neg, 31, 0);
   }
-  if (exponent < -14) {
+  if (biased < 1) {
     ++flags.underflow;
     return make(neg, 0, 0);
   }
-  const std::uint32_t fraction = static_cast<std::uint32_t>(r >> drop) & Float18::kFractionMask;
-  return make(neg, static_cast<std::uint32_t>(exponent + Float18::kBias), fraction);
+  const std::uint32_t fraction = static_cast<std::uint32_t>(r >> kDrop) & Float18::kFractionMask;
+  return make(neg, static_cast<std::uint32_t>(biased), fraction);
+}
+
+// A finite double rounded to float18 (zero stays a signed zero).
+inline Float18 encode_finite(double v, FloatFlags& flags) {
+  std::uint64_t u;
+  std::memcpy(&u, &v, sizeof u);
+  const bool neg = (u >> 63) != 0;
+  const std::uint64_t mag = u & 0x7FFFFFFFFFFFFFFFull;
+  if (mag == 0) return make(neg, 0, 0);
+  return round_bits<52 - Float18::kFractionBits, 1023>(neg, mag, flags);
 }
 
 // A double rounded to float18 (see the top of the file).
@@ -93,8 +114,7 @@ Float18 encode(double v, FloatFlags& flags) {
     if (payload == 0) payload = kQuietBit;
     return make(neg, 31, payload);
   }
-  if (mag == 0) return make(neg, 0, 0);
-  return round_bits(neg, mag, 52 - Float18::kFractionBits, 1023, flags);
+  return encode_finite(v, flags);
 }
 
 }  // namespace
@@ -119,10 +139,24 @@ Float18 Float18::from_float(float v, FloatFlags& flags) {
     return make(neg, 31, payload);
   }
   if (mag == 0) return make(neg, 0, 0);
-  return round_bits(neg, mag, 23 - kFractionBits, 127, flags);
+  return round_bits<23 - kFractionBits, 127>(neg, mag, flags);
 }
 
+// The arithmetic: the fast path takes two normal operands, whose exact sum,
+// product or quotient is a finite double (a sum may be zero). Next come
+// finite operands of which one is zero (exponent 0, subnormal encodings
+// included), common in matrices: their results are what the general path
+// would compute in double (x + 0 = x exactly; a product or quotient of zero
+// is a zero with the XOR of the signs; +0 + -0 = +0 and -0 + -0 = -0 under
+// round to nearest), without a flag. Infinities and NaN take the general
+// path.
 Float18 add(Float18 a, Float18 b, FloatFlags& flags) {
+  if (is_normal(a) && is_normal(b)) return encode_finite(decode_normal(a.bits()) + decode_normal(b.bits()), flags);
+  if (a.is_finite() && b.is_finite()) {
+    if (!a.is_zero()) return a;
+    if (!b.is_zero()) return b;
+    return make(a.sign() && b.sign(), 0, 0);
+  }
   if (a.is_nan() || b.is_nan()) return canonical_nan();
   if (a.is_inf() && b.is_inf() && a.sign() != b.sign()) {
     ++flags.invalid;
@@ -132,11 +166,19 @@ Float18 add(Float18 a, Float18 b, FloatFlags& flags) {
 }
 
 Float18 sub(Float18 a, Float18 b, FloatFlags& flags) {
+  if (is_normal(a) && is_normal(b)) return encode_finite(decode_normal(a.bits()) - decode_normal(b.bits()), flags);
+  if (a.is_finite() && b.is_finite()) {
+    if (!a.is_zero()) return a;
+    if (!b.is_zero()) return neg(b);
+    return make(a.sign() && !b.sign(), 0, 0);
+  }
   if (a.is_nan() || b.is_nan()) return canonical_nan();
   return add(a, neg(b), flags);
 }
 
 Float18 mul(Float18 a, Float18 b, FloatFlags& flags) {
+  if (is_normal(a) && is_normal(b)) return encode_finite(decode_normal(a.bits()) * decode_normal(b.bits()), flags);
+  if (a.is_finite() && b.is_finite()) return make(a.sign() != b.sign(), 0, 0);
   if (a.is_nan() || b.is_nan()) return canonical_nan();
   if ((a.is_inf() && b.is_zero()) || (a.is_zero() && b.is_inf())) {
     ++flags.invalid;
@@ -146,6 +188,8 @@ Float18 mul(Float18 a, Float18 b, FloatFlags& flags) {
 }
 
 Float18 div(Float18 a, Float18 b, FloatFlags& flags) {
+  if (is_normal(a) && is_normal(b)) return encode_finite(decode_normal(a.bits()) / decode_normal(b.bits()), flags);
+  if (a.is_zero() && is_normal(b)) return make(a.sign() != b.sign(), 0, 0);
   if (a.is_nan() || b.is_nan()) return canonical_nan();
   if ((a.is_zero() && b.is_zero()) || (a.is_inf() && b.is_inf())) {
     ++flags.invalid;
@@ -160,9 +204,21 @@ Float18 div(Float18 a, Float18 b, FloatFlags& flags) {
 
 Float18 neg(Float18 a) { return Float18::from_bits(a.bits() ^ Float18::kSignBit); }
 
+namespace {
+
+// The order of non-NaN encodings as an integer: the magnitude bits (0 for
+// every exponent-0 encoding, which reads as zero, so +0 == -0) with the sign
+// applied. Magnitude bits grow with the value, infinity above every finite.
+int order_key(Float18 x) {
+  const int mag = x.is_zero() ? 0 : static_cast<int>(x.bits() & (Float18::kExponentMask | Float18::kFractionMask));
+  return x.sign() ? -mag : mag;
+}
+
+}  // namespace
+
 Ordering compare(Float18 a, Float18 b) {
   if (a.is_nan() || b.is_nan()) return Ordering::unordered;
-  const double x = decode(a.bits()), y = decode(b.bits());
+  const int x = order_key(a), y = order_key(b);
   if (x < y) return Ordering::less;
   if (x > y) return Ordering::greater;
   return Ordering::equal;
