@@ -11,3 +11,8 @@ add_subdirectory(tests)
 add_library(gfx_clipper_module INTERFACE)
 target_include_directories(gfx_clipper_module INTERFACE include)
 target_link_libraries(gfx_clipper_module INTERFACE gfx_clipper gfx_pipeline gfx_pipeline_stage)
+
+# Google Benchmark of the core per number format (built when Google Benchmark is found).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -13,3 +13,8 @@ endif()
 add_library(gfx_matrix_unit_module INTERFACE)
 target_include_directories(gfx_matrix_unit_module INTERFACE include)
 target_link_libraries(gfx_matrix_unit_module INTERFACE gfx_matrix_transform gfx_pipeline gfx_pipeline_stage)
+
+# Google Benchmark of the core per number format (built when Google Benchmark is found).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()

@@ -11,3 +11,8 @@ endif()
 add_library(gfx_rasterizer_module INTERFACE)
 target_include_directories(gfx_rasterizer_module INTERFACE include)
 target_link_libraries(gfx_rasterizer_module INTERFACE gfx_rasterizer gfx_pipeline gfx_pipeline_stage gfx_zbt)
+
+# Google Benchmark of the core per number format (built when Google Benchmark is found).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
