@@ -27,6 +27,9 @@ Command register_tradeoff(CLI::App& app);
 // vp sweep SWEEP [--out DIR] [-j N] [--resume] [--list] [--merge DIR...] [--point ID]
 Command register_sweep(CLI::App& app);
 
+// vp bench [--out DIR] [--repeat N] [--levels ...] [--formats ...] [--scenes ...]: wall time and the goals
+Command register_bench(CLI::App& app);
+
 // The path of this vp executable (for commands that run vp in child processes).
 std::string self_path();
 

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
       gfx::vp::register_run(app),
       gfx::vp::register_tradeoff(app),
       gfx::vp::register_sweep(app),
+      gfx::vp::register_bench(app),
   };
 
   try {

@@ -1,0 +1,566 @@
+// `vp bench [--out DIR] [--repeat N] [--levels ...] [--formats ...] [--scenes ...]`:
+// the standard scenes at every fidelity level that is built, in float18 and
+// float32, each run a child `vp run` process (SystemC elaborates once per
+// process), repeated; medians of the wall time, the speed ratio, simulated
+// sys-clock cycles per wall second and frames per second, and the goals of
+// issue 4 as ratios from this one run. Writes DIR/bench.json and DIR/bench.md.
+//
+// Which wall time: `wall_s` is the pipeline run as `vp run` measures it
+// (stats.json: the fidelity level's run, i.e. elaboration, simulation and
+// PNG writing, without loading the config and building the mesh, which every
+// level shares); the goals use it. Each run also records the child process's
+// own wall time (spawn to exit) and CPU time (user + system, from wait4),
+// since other load on the machine stretches wall times but not CPU time.
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "gfx/config/config.h"
+#include "gfx/output/png.h"
+
+extern char** environ;
+
+namespace gfx::vp {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+struct BenchOptions {
+  std::string out_dir = "out/bench";
+  int repeat = 5;
+  std::vector<std::string> levels = {"reference", "lt", "at", "cycle"};
+  std::vector<std::string> formats = {"float18", "float32"};
+  std::vector<std::string> scenes = {"cube", "teapot", "bunny", "sphere70k"};
+  std::vector<std::string> overrides;  // --set, passed to every run
+};
+
+// One child process: exit status, output, and what it cost.
+struct ChildRun {
+  int exit_status = -1;  // -1 if it died of a signal
+  int signal = 0;
+  std::string output;
+  double wall_s = 0;  // spawn to exit
+  double cpu_s = 0;   // user + system
+  long max_rss_kb = 0;
+};
+
+ChildRun run_timed(const std::vector<std::string>& args) {
+  char tmpl[] = "/tmp/gfx_vp_bench_XXXXXX";
+  const int fd = mkstemp(tmpl);
+  if (fd < 0) throw std::runtime_error("cannot create a temporary file for a child's output");
+  const std::string exe = self_path();
+  std::vector<char*> argv{const_cast<char*>(exe.c_str())};
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_adddup2(&fa, fd, STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&fa, fd, STDERR_FILENO);
+  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  ChildRun r;
+  pid_t pid = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc == 0) {
+    int status = 0;
+    rusage ru{};
+    while (wait4(pid, &status, 0, &ru) < 0) {
+    }
+    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.cpu_s = ru.ru_utime.tv_sec + ru.ru_utime.tv_usec * 1e-6 + ru.ru_stime.tv_sec + ru.ru_stime.tv_usec * 1e-6;
+    r.max_rss_kb = ru.ru_maxrss;
+    if (WIFEXITED(status)) r.exit_status = WEXITSTATUS(status);
+    if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
+  }
+  if (std::FILE* f = std::fopen(tmpl, "r")) {
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) r.output.append(buf, n);
+    std::fclose(f);
+  }
+  close(fd);
+  std::remove(tmpl);
+  if (rc != 0) throw std::runtime_error("cannot start " + exe);
+  return r;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string first_line(const std::string& s) {
+  const auto nl = s.find('\n');
+  return nl == std::string::npos ? s : s.substr(0, nl);
+}
+
+// A scene name (configs/scenes/NAME.yaml, looked up from the working
+// directory, then beside the vp executable's source tree) or a config path.
+std::optional<fs::path> find_scene(const std::string& s) {
+  if (s.find('/') != std::string::npos || (s.size() > 5 && s.substr(s.size() - 5) == ".yaml")) {
+    if (fs::exists(s)) return fs::path(s);
+    return std::nullopt;
+  }
+  const fs::path exe_dir = fs::path(self_path()).parent_path();
+  for (const fs::path& root : {fs::current_path(), exe_dir.parent_path(), exe_dir}) {
+    const fs::path p = root / "configs" / "scenes" / (s + ".yaml");
+    if (fs::exists(p)) return p;
+  }
+  return std::nullopt;
+}
+
+std::string trim(std::string s) {
+  const auto b = s.find_first_not_of(" \t");
+  const auto e = s.find_last_not_of(" \t\r\n");
+  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
+}
+
+std::string cpu_model() {
+  if (std::FILE* p = popen("lscpu 2>/dev/null", "r")) {
+    char line[512];
+    std::string model;
+    while (std::fgets(line, sizeof line, p))
+      if (std::string l(line); l.rfind("Model name:", 0) == 0) model = trim(l.substr(11));
+    pclose(p);
+    if (!model.empty()) return model;
+  }
+  std::ifstream f("/proc/cpuinfo");
+  for (std::string l; std::getline(f, l);)
+    if (l.rfind("model name", 0) == 0 && l.find(':') != std::string::npos) return trim(l.substr(l.find(':') + 1));
+  return "unknown";
+}
+
+std::string load_average() {
+  std::ifstream f("/proc/loadavg");
+  std::string a, b, c;
+  f >> a >> b >> c;
+  return a + " " + b + " " + c;
+}
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+bool same_file(const fs::path& a, const fs::path& b) {
+  std::ifstream x(a, std::ios::binary), y(b, std::ios::binary);
+  if (!x || !y) return false;
+  std::ostringstream sx, sy;
+  sx << x.rdbuf();
+  sy << y.rdbuf();
+  return sx.str() == sy.str();
+}
+
+// One point: a scene at a level in a format, and its repeats.
+struct Point {
+  std::string scene, level, format;
+  fs::path config, dir;
+  double sys_mhz = 0;
+  std::vector<double> wall_s, process_wall_s, process_cpu_s;
+  double sim_time_ns = 0;
+  int frames = 0;
+  std::uint64_t lines_in = 0, pixels_written = 0;
+  long max_rss_kb = 0;
+  std::string failure;  // non-empty: a run failed (first line of its output)
+  std::optional<bool> frames_equal_reference;
+
+  bool timed() const { return level != "reference"; }
+  double wall() const { return median(wall_s); }
+  double cpu() const { return median(process_cpu_s); }
+  std::optional<double> speed_ratio() const {
+    if (!timed() || wall() <= 0) return std::nullopt;
+    return sim_time_ns * 1e-9 / wall();
+  }
+  std::optional<double> cycles_per_s() const {
+    if (!timed() || wall() <= 0) return std::nullopt;
+    return sim_time_ns * sys_mhz / 1000.0 / wall();
+  }
+  std::optional<double> frames_per_s() const {
+    if (wall() <= 0) return std::nullopt;
+    return frames / wall();
+  }
+};
+
+Json opt_json(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
+
+// A goal measured on each scene (or on one): value per scene, target, met.
+struct Goal {
+  std::string name, unit, comparison;  // comparison: "<=" or ">="
+  double target = 0;
+  std::string format;
+  std::map<std::string, std::optional<double>> by_scene;  // scene -> value (nullopt: n/a)
+  std::map<std::string, std::optional<double>> by_scene_cpu;  // the same from process CPU time
+  std::string note;  // why n/a
+
+  std::optional<double> worst() const {
+    std::optional<double> w;
+    for (const auto& [s, v] : by_scene)
+      if (v && (!w || (comparison == "<=" ? *v > *w : *v < *w))) w = v;
+    return w;
+  }
+  std::optional<bool> met() const {
+    const auto w = worst();
+    if (!w) return std::nullopt;
+    return comparison == "<=" ? *w <= target : *w >= target;
+  }
+};
+
+Goal make_goal(std::string name, std::string unit, std::string comparison, double target, std::string format) {
+  Goal g;
+  g.name = std::move(name);
+  g.unit = std::move(unit);
+  g.comparison = std::move(comparison);
+  g.target = target;
+  g.format = std::move(format);
+  return g;
+}
+
+// Three significant digits, without exponent notation for ordinary sizes.
+std::string sig3(double v) {
+  if (v == 0) return "0";
+  const double a = std::fabs(v);
+  if (a >= 100) return fmt::format("{:.0f}", v);
+  if (a >= 10) return fmt::format("{:.1f}", v);
+  if (a >= 1) return fmt::format("{:.2f}", v);
+  if (a >= 0.001) return fmt::format("{:.3g}", v);
+  return fmt::format("{:.2e}", v);
+}
+
+std::string sig3_opt(const std::optional<double>& v) { return v ? sig3(*v) : std::string("n/a"); }
+
+int bench(const BenchOptions& o) {
+  static const std::vector<std::string> known_levels = {"reference", "lt", "at", "cycle"};
+  static const std::vector<std::string> known_formats = {"float18", "float32", "double"};
+  for (const auto& l : o.levels)
+    if (std::find(known_levels.begin(), known_levels.end(), l) == known_levels.end()) {
+      std::fprintf(stderr, "vp bench: --levels: unknown level '%s' (reference, lt, at, cycle)\n", l.c_str());
+      return 2;
+    }
+  for (const auto& f : o.formats)
+    if (std::find(known_formats.begin(), known_formats.end(), f) == known_formats.end()) {
+      std::fprintf(stderr, "vp bench: --formats: unknown number format '%s' (float18, float32, double)\n", f.c_str());
+      return 2;
+    }
+  if (o.repeat < 1) {
+    std::fprintf(stderr, "vp bench: --repeat: must be at least 1\n");
+    return 2;
+  }
+
+  const fs::path out(o.out_dir);
+  std::vector<Point> points;
+  std::map<std::string, fs::path> scene_config;
+  std::map<std::string, double> scene_mhz;
+  for (const auto& s : o.scenes) {
+    const auto path = find_scene(s);
+    if (!path) {
+      std::fprintf(stderr, "vp bench: --scenes: no scene '%s' (configs/scenes/%s.yaml or a config path)\n", s.c_str(),
+                   s.c_str());
+      return 2;
+    }
+    try {
+      scene_mhz[s] = config::load_config(path->string(), o.overrides).platform.clocks.sys_mhz;
+    } catch (const config::InputError& e) {
+      std::fprintf(stderr, "%s\n", e.what());
+      return 2;
+    }
+    scene_config[s] = *path;
+  }
+  for (const auto& s : o.scenes)
+    for (const auto& l : o.levels)
+      for (const auto& f : o.formats) {
+        Point p;
+        p.scene = s;
+        p.level = l;
+        p.format = f;
+        p.config = scene_config[s];
+        p.dir = out / "runs" / fs::path(s).stem() / (l + "_" + f);
+        p.sys_mhz = scene_mhz[s];
+        points.push_back(p);
+      }
+  fs::create_directories(out / "runs");
+
+  Json machine;
+  machine["nproc"] = static_cast<int>(std::thread::hardware_concurrency());
+  machine["cpu_model"] = cpu_model();
+  machine["date"] = utc_now();
+  machine["load_average_start"] = load_average();
+  machine["vp"] = self_path();
+
+  // Repeats interleaved (every point once per pass), so a burst of other load
+  // on the machine stretches all points alike instead of one.
+  std::map<std::string, std::string> absent;  // level -> what vp run said
+  const bool tty = isatty(fileno(stderr));
+  const auto t_start = std::chrono::steady_clock::now();
+  const std::size_t total = points.size() * static_cast<std::size_t>(o.repeat);
+  std::size_t done = 0;
+  for (int rep = 0; rep < o.repeat; ++rep) {
+    for (auto& p : points) {
+      ++done;
+      if (absent.count(p.level) || !p.failure.empty()) continue;
+      std::vector<std::string> args = {"run", p.config.string()};
+      for (const auto& s : o.overrides) args.insert(args.end(), {"--set", s});
+      args.insert(args.end(), {"--set", "platform.fidelity=" + p.level, "--set", "platform.number_format=" + p.format,
+                               "--out", p.dir.string()});
+      if (tty) {
+        const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+        std::fprintf(stderr, "\rvp bench: run %zu/%zu (pass %d/%d) %s %s/%s, %.0f s so far          ", done, total,
+                     rep + 1, o.repeat, p.scene.c_str(), p.level.c_str(), p.format.c_str(), el);
+        std::fflush(stderr);
+      }
+      const ChildRun c = run_timed(args);
+      if (c.exit_status == 2 && c.output.find("not built") != std::string::npos) {
+        absent[p.level] = first_line(c.output);
+        continue;
+      }
+      if (c.exit_status != 0) {
+        p.failure = c.signal ? fmt::format("killed by signal {}", c.signal)
+                             : fmt::format("exit {}: {}", c.exit_status, first_line(c.output));
+        std::fprintf(stderr, "%svp bench: %s at %s/%s failed: %s\n", tty ? "\n" : "", p.scene.c_str(),
+                     p.level.c_str(), p.format.c_str(), p.failure.c_str());
+        continue;
+      }
+      std::ifstream f(p.dir / "stats.json");
+      const auto j = nlohmann::json::parse(f);
+      p.wall_s.push_back(j.at("wall_s").get<double>());
+      p.process_wall_s.push_back(c.wall_s);
+      p.process_cpu_s.push_back(c.cpu_s);
+      p.sim_time_ns = j.at("sim_time_ns").get<double>();
+      p.frames = j.at("frames").get<int>();
+      p.lines_in = j.at("lines_in").get<std::uint64_t>();
+      p.pixels_written = j.at("pixels_written").get<std::uint64_t>();
+      p.max_rss_kb = std::max(p.max_rss_kb, c.max_rss_kb);
+    }
+    if (!tty)
+      std::printf("vp bench: pass %d/%d done, %.0f s\n", rep + 1, o.repeat,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count());
+    std::fflush(stdout);
+  }
+  if (tty) std::fputc('\n', stderr);
+  machine["load_average_end"] = load_average();
+  const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+
+  auto find = [&](const std::string& s, const std::string& l, const std::string& f) -> const Point* {
+    for (const auto& p : points)
+      if (p.scene == s && p.level == l && p.format == f && !p.wall_s.empty()) return &p;
+    return nullptr;
+  };
+  for (auto& p : points) {  // the pixels must not depend on the level
+    const Point* ref = find(p.scene, "reference", p.format);
+    if (!ref || p.wall_s.empty() || &p == ref) continue;
+    bool eq = true;
+    for (int k = 0; k < p.frames && eq; ++k)
+      eq = same_file(p.dir / output::frame_file_name(k), ref->dir / output::frame_file_name(k));
+    p.frames_equal_reference = eq;
+  }
+
+  // The goals of issue 4, per format.
+  std::vector<Goal> goals;
+  for (const auto& f : o.formats) {
+    Goal g1 = make_goal("lt wall time / reference wall time", "x", "<=", 3.0, f);
+    Goal g2 = make_goal("lt speed ratio on sphere70k", "sim s / wall s", ">=", 1.0, f);
+    Goal g3 = make_goal("at speed ratio", "sim s / wall s", ">=", 0.1, f);
+    Goal g4 = make_goal("cycle simulated sys-clock cycles per wall second", "cycles/s", ">=", 2e6, f);
+    for (const auto& s : o.scenes) {
+      const Point* ref = find(s, "reference", f);
+      const Point* lt = find(s, "lt", f);
+      const Point* at = find(s, "at", f);
+      const Point* cy = find(s, "cycle", f);
+      if (ref && lt) {
+        g1.by_scene[s] = lt->wall() / ref->wall();
+        g1.by_scene_cpu[s] = lt->cpu() / ref->cpu();
+      }
+      if (lt && fs::path(s).stem() == "sphere70k") {
+        g2.by_scene[s] = lt->speed_ratio();
+        g2.by_scene_cpu[s] = lt->sim_time_ns * 1e-9 / lt->cpu();
+      }
+      if (at) {
+        g3.by_scene[s] = at->speed_ratio();
+        g3.by_scene_cpu[s] = at->sim_time_ns * 1e-9 / at->cpu();
+      }
+      if (cy) {
+        g4.by_scene[s] = cy->cycles_per_s();
+        g4.by_scene_cpu[s] = cy->sim_time_ns * cy->sys_mhz / 1000.0 / cy->cpu();
+      }
+    }
+    for (Goal* g : {&g1, &g2, &g3, &g4}) {
+      for (const auto& [level, why] : absent)
+        if ((g == &g1 && (level == "lt" || level == "reference")) || (g == &g2 && level == "lt") ||
+            (g == &g3 && level == "at") || (g == &g4 && level == "cycle"))
+          g->note = fmt::format("`{}` not built", level);
+      if (g->by_scene.empty() && g->note.empty()) g->note = "not measured in this run";
+      goals.push_back(*g);
+    }
+  }
+
+  // bench.json
+  Json j;
+  j["machine"] = machine;
+  j["repeat"] = o.repeat;
+  j["total_s"] = total_s;
+  j["overrides"] = o.overrides;
+  j["wall_time"] =
+      "wall_s: the pipeline run as vp run measures it (stats.json wall_s: elaboration, simulation and PNG writing; "
+      "config and mesh loading excluded); the goals use it. process_wall_s: the child vp run process, spawn to exit; "
+      "process_cpu_s: its user + system CPU time (robust against other load). Medians over the repeats.";
+  Json absent_j = Json::array();
+  for (const auto& [level, why] : absent) absent_j.push_back({{"level", level}, {"vp_run_said", why}});
+  j["levels_absent"] = absent_j;
+  Json results = Json::array();
+  for (const auto& p : points) {
+    if (absent.count(p.level)) continue;
+    Json r;
+    r["scene"] = p.scene;
+    r["config"] = p.config.string();
+    r["fidelity"] = p.level;
+    r["number_format"] = p.format;
+    if (!p.failure.empty()) r["failure"] = p.failure;
+    r["runs"] = p.wall_s.size();
+    r["frames"] = p.frames;
+    r["lines_in"] = p.lines_in;
+    r["pixels_written"] = p.pixels_written;
+    r["sys_mhz"] = p.sys_mhz;
+    r["wall_s"] = p.wall();
+    r["process_wall_s"] = median(p.process_wall_s);
+    r["process_cpu_s"] = p.cpu();
+    r["sim_time_ns"] = p.sim_time_ns;
+    r["speed_ratio"] = opt_json(p.speed_ratio());
+    r["sim_cycles_per_s"] = opt_json(p.cycles_per_s());
+    r["frames_per_s"] = opt_json(p.frames_per_s());
+    r["max_rss_kb"] = p.max_rss_kb;
+    r["frames_equal_reference"] = p.frames_equal_reference ? Json(*p.frames_equal_reference) : Json(nullptr);
+    r["wall_s_runs"] = p.wall_s;
+    r["process_wall_s_runs"] = p.process_wall_s;
+    r["process_cpu_s_runs"] = p.process_cpu_s;
+    results.push_back(r);
+  }
+  j["results"] = results;
+  Json goals_j = Json::array();
+  for (const auto& g : goals) {
+    Json gj;
+    gj["goal"] = g.name;
+    gj["number_format"] = g.format;
+    gj["unit"] = g.unit;
+    gj["target"] = Json(g.comparison + " " + sig3(g.target));
+    Json by = Json::object(), by_cpu = Json::object();
+    for (const auto& [s, v] : g.by_scene) by[s] = opt_json(v);
+    for (const auto& [s, v] : g.by_scene_cpu) by_cpu[s] = opt_json(v);
+    gj["by_scene"] = by;
+    gj["by_scene_from_process_cpu"] = by_cpu;
+    gj["worst"] = opt_json(g.worst());
+    gj["met"] = g.met() ? Json(*g.met()) : Json(nullptr);
+    if (!g.note.empty()) gj["note"] = g.note;
+    goals_j.push_back(gj);
+  }
+  j["goals"] = goals_j;
+  std::ofstream(out / "bench.json") << j.dump(2) << "\n";
+
+  // bench.md
+  std::ofstream md(out / "bench.md");
+  md << fmt::format("Machine: {} x {}, {} (load average {} at the start, {} at the end). {} repeat(s) a point, "
+                    "interleaved; medians; {:.0f} s in all.\n\n",
+                    machine["nproc"].get<int>(), machine["cpu_model"].get<std::string>(),
+                    machine["date"].get<std::string>(), machine["load_average_start"].get<std::string>(),
+                    machine["load_average_end"].get<std::string>(), o.repeat, total_s);
+  md << "| scene | fidelity | format | frames | wall s | process s | CPU s | sim. time ms | speed ratio | "
+        "sim. Mcycles/s | frames/s | = reference |\n"
+        "|---|---|---|--:|--:|--:|--:|--:|--:|--:|--:|:-:|\n";
+  for (const auto& p : points) {
+    if (absent.count(p.level)) continue;
+    if (!p.failure.empty()) {
+      md << fmt::format("| {} | {} | {} | failed: {} |||||||||\n", p.scene, p.level, p.format, p.failure);
+      continue;
+    }
+    const auto cps = p.cycles_per_s();
+    md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", p.scene, p.level, p.format,
+                      p.frames, sig3(p.wall()), sig3(median(p.process_wall_s)), sig3(p.cpu()),
+                      p.timed() ? sig3(p.sim_time_ns * 1e-6) : "-", p.timed() ? sig3_opt(p.speed_ratio()) : "-",
+                      p.timed() ? sig3_opt(cps ? std::optional<double>(*cps * 1e-6) : std::nullopt) : "-",
+                      sig3_opt(p.frames_per_s()),
+                      p.frames_equal_reference ? (*p.frames_equal_reference ? "yes" : "**no**") : "-");
+  }
+  for (const auto& [level, why] : absent)
+    md << fmt::format("\nLevel `{}` is absent: `vp run` said \"{}\".\n", level, why);
+
+  md << "\nGoals (issue 4), from the wall times above; in brackets the same from the child process's CPU time.\n\n"
+        "| goal | format | target |";
+  for (const auto& s : o.scenes) md << " " << s << " |";
+  md << " met |\n|---|---|---|";
+  for (std::size_t i = 0; i < o.scenes.size(); ++i) md << "--:|";
+  md << ":-:|\n";
+  for (const auto& g : goals) {
+    const bool cycles = g.unit == "cycles/s";
+    auto show = [&](const std::optional<double>& v) {
+      return v ? (cycles ? sig3(*v * 1e-6) + " M" : sig3(*v)) : std::string("n/a");
+    };
+    md << fmt::format("| {} | {} | {} {} |", g.name, g.format, g.comparison,
+                      cycles ? sig3(g.target * 1e-6) + " M" : sig3(g.target));
+    for (const auto& s : o.scenes) {
+      const auto it = g.by_scene.find(s);
+      const auto ic = g.by_scene_cpu.find(s);
+      if (it == g.by_scene.end()) {
+        md << " |";
+        continue;
+      }
+      md << " " << show(it->second);
+      if (ic != g.by_scene_cpu.end() && ic->second) md << " (" << show(ic->second) << ")";
+      md << " |";
+    }
+    const auto met = g.met();
+    md << " " << (met ? (*met ? "yes" : "**no**") : "n/a" + (g.note.empty() ? "" : ": " + g.note)) << " |\n";
+  }
+  md << "\nwall s: the pipeline run as `vp run` measures it (stats.json `wall_s`: elaboration, simulation, PNG "
+        "writing; config and mesh loading excluded). process s / CPU s: the child `vp run` process's wall time and "
+        "CPU time (user + system). speed ratio = simulated seconds per wall second; sim. Mcycles/s = simulated "
+        "sys-clock cycles (sim. time x sys_mhz) per wall second; = reference: the frames are byte-identical to "
+        "`reference`'s in the same format.\n";
+  md.close();
+
+  std::printf("vp bench: %zu point(s), %d repeat(s); wrote %s and %s\n", points.size(), o.repeat,
+              (out / "bench.json").string().c_str(), (out / "bench.md").string().c_str());
+  for (const auto& p : points)
+    if (!p.failure.empty()) return 1;
+  return 0;
+}
+
+}  // namespace
+
+Command register_bench(CLI::App& app) {
+  auto opts = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench", "Wall time, speed ratio and the issue-4 goals: standard scenes x fidelity levels x formats");
+  cmd->add_option("--out", opts->out_dir, "Output directory (bench.json, bench.md, runs/)")->capture_default_str();
+  cmd->add_option("--repeat", opts->repeat, "Runs a point (medians)")->capture_default_str();
+  cmd->add_option("--levels", opts->levels, "Fidelity levels (absent ones are reported)")->capture_default_str();
+  cmd->add_option("--formats", opts->formats, "Number formats")->capture_default_str();
+  cmd->add_option("--scenes", opts->scenes, "Scenes: names in configs/scenes/ or config paths")->capture_default_str();
+  cmd->add_option("--set", opts->overrides, "Override a config key in every run: dotted.key=value (repeatable)");
+  return Command{cmd, [opts] { return bench(*opts); }};
+}
+
+}  // namespace gfx::vp
