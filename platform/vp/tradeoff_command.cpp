@@ -85,7 +85,9 @@ int tradeoff(const TradeoffOptions& o) {
   std::vector<std::string> absent;
   for (const auto& level : kLevels) {
     for (const auto& format : kFormats) {
-      Row r{level, format};
+      Row r;
+      r.level = level;
+      r.format = format;
       r.dir = out / "runs" / (level + "_" + format);
       std::vector<double> walls;
       bool missing = false;
