@@ -6,9 +6,15 @@ target_include_directories(gfx_pipeline INTERFACE include)
 target_link_libraries(gfx_pipeline INTERFACE gfx_numeric gfx_matrix_transform gfx_clipper gfx_float_to_int
                       gfx_rasterizer gfx_frame_buffer)
 
-add_library(gfx_pipeline_stage src/stage_timing.cpp)
+# Plain C++ parts of the timed levels: the clocked core of fidelity cycle
+# (scheduler, FIFOs, stage state machine) and the Chrome trace recorder.
+add_library(gfx_pipeline_cycle src/cycle_scheduler.cpp src/trace_recorder.cpp)
+target_include_directories(gfx_pipeline_cycle PUBLIC include)
+target_link_libraries(gfx_pipeline_cycle PRIVATE nlohmann_json::nlohmann_json)
+
+add_library(gfx_pipeline_stage src/stage_timing.cpp src/cycle_engine.cpp)
 target_include_directories(gfx_pipeline_stage PUBLIC include)
-target_link_libraries(gfx_pipeline_stage PUBLIC PkgConfig::SYSTEMC)
+target_link_libraries(gfx_pipeline_stage PUBLIC PkgConfig::SYSTEMC gfx_pipeline_cycle)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
   add_subdirectory(tests)

@@ -1,4 +1,4 @@
-// The two timing levels of the stage modules, and the one factory.
+// The timing levels of the stage modules, and the one factory.
 #include <algorithm>
 #include <cmath>
 
@@ -75,11 +75,25 @@ class ApproximatelyTimed final : public StageTiming {
   sc_time start_ = sc_core::SC_ZERO_TIME;
 };
 
+// cycle: time is kept by the clocked driver (cycle_stage.h), which calls the
+// module's process() at the cycle it accepts a token and fills the counters;
+// begin() and end() only pass the times through.
+class CycleLevel final : public StageTiming {
+ public:
+  using StageTiming::StageTiming;
+  TimingLevel level() const override { return TimingLevel::cycle; }
+  std::size_t batch_tokens() const override { return 1; }
+  sc_time begin(const sc_time& arrival, std::uint64_t) override { return arrival; }
+  void end(const sc_time&) override {}
+  sc_time local_time() const override { return sc_core::sc_time_stamp(); }
+};
+
 }  // namespace
 
 std::unique_ptr<StageTiming> make_stage_timing(TimingLevel level, const StageParams& params) {
   switch (level) {
     case TimingLevel::lt: return std::make_unique<LooselyTimed>(params);
+    case TimingLevel::cycle: return std::make_unique<CycleLevel>(params);
     case TimingLevel::at: break;
   }
   return std::make_unique<ApproximatelyTimed>(params);

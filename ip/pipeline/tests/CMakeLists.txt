@@ -9,3 +9,5 @@ target_link_libraries(gfx_stage_bench INTERFACE gfx_numeric gfx_pipeline_stage P
 
 gfx_add_test(stage_timing_test SOURCES stage_timing_test.cpp LIBS gfx_stage_bench)
 gfx_add_test(stage_module_test SOURCES stage_module_test.cpp LIBS gfx_stage_bench)
+# The clocked core of fidelity cycle alone (no SystemC kernel, plain gtest main).
+gfx_add_test(cycle_stage_test SOURCES cycle_stage_test.cpp LIBS gfx_pipeline_cycle)

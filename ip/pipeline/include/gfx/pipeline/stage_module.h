@@ -3,6 +3,11 @@
 // (on_item / on_frame_start / on_frame_end), and puts what the stage emitted
 // into its output TLM FIFO. Time comes only from the StageTiming the stage
 // was given, so one module serves every timed fidelity level.
+//
+// At fidelity `cycle` there is no thread: a clocked driver (cycle_stage.h)
+// keeps the FIFOs and the per-cycle state and calls process() on the cycle
+// the stage accepts a token; the stage's work (on_item, on_frame_*) is the
+// same code at every level.
 #pragma once
 
 #include <algorithm>
@@ -15,6 +20,7 @@
 
 #include "gfx/pipeline/stage_timing.h"
 #include "gfx/pipeline/token.h"
+#include "gfx/pipeline/trace_recorder.h"
 
 namespace gfx::pipeline {
 
@@ -28,12 +34,33 @@ class StageModule : public sc_core::sc_module {
   SC_HAS_PROCESS(StageModule);
   StageModule(sc_core::sc_module_name name, std::unique_ptr<StageTiming> timing)
       : sc_core::sc_module(name), in("in"), out("out"), timing_(std::move(timing)) {
-    SC_THREAD(run);
+    if (timing_->level() != TimingLevel::cycle) SC_THREAD(run);
   }
 
   StageTiming& timing() { return *timing_; }
   const StageTiming& timing() const { return *timing_; }
   const StageCounters& counters() const { return timing_->counters; }
+
+  // Fidelity cycle: the stage's work on one token it accepts at `start`.
+  // What it emitted (stamped with ready times) is appended to `emitted`;
+  // returns the time the stage is busy until (>= start).
+  sc_core::sc_time process(const Token<In>& token, const sc_core::sc_time& start, Batch<Out>& emitted) {
+    const sc_core::sc_time busy_until = dispatch(token, start);
+    if (emitted.empty()) {
+      emitted.swap(pending_);
+    } else {
+      for (Token<Out>& t : pending_) emitted.push_back(std::move(t));
+    }
+    pending_.clear();
+    return std::max(busy_until, start);
+  }
+
+  // Fidelity at: record busy and stall intervals on `tid` of `recorder`
+  // (vp run --trace). Null stops recording.
+  void set_trace(TraceRecorder* recorder, int tid) {
+    trace_ = recorder;
+    trace_tid_ = tid;
+  }
 
  protected:
   // The stage's work on one item, started at `start`. It emits results with
@@ -72,15 +99,34 @@ class StageModule : public sc_core::sc_module {
   }
 
  private:
+  static double us(const sc_core::sc_time& t) { return t.to_seconds() * 1e6; }
+
   void flush() {
+    if (timing_->level() == TimingLevel::cycle) return;  // process() hands the results over
     if (pending_.empty() || out.size() == 0) {
       pending_.clear();
       return;
     }
     const sc_core::sc_time before = sc_core::sc_time_stamp();
     out->put(pending_);
-    if (sc_core::sc_time_stamp() > before) timing_->add_stall_out(sc_core::sc_time_stamp() - before);
+    if (sc_core::sc_time_stamp() > before) {
+      const sc_core::sc_time blocked = sc_core::sc_time_stamp() - before;
+      timing_->add_stall_out(blocked);
+      if (trace_) trace_->stall_out(trace_tid_, us(before), us(blocked), timing_->to_cycles(blocked));
+    }
     pending_.clear();
+  }
+
+  // The stage's work on one token (every level).
+  sc_core::sc_time dispatch(const Token<In>& token, const sc_core::sc_time& start) {
+    switch (token.kind) {
+      case TokenKind::item:
+        ++timing_->counters.items_in;
+        return on_item(token, start);
+      case TokenKind::frame_start: return on_frame_start(token, start);
+      case TokenKind::frame_end: return on_frame_end(token, start);
+    }
+    return start;
   }
 
   void run() {
@@ -92,16 +138,11 @@ class StageModule : public sc_core::sc_module {
         timing_->add_stall_in(sc_core::sc_time_stamp() - before);
       for (const Token<In>& token : batch) {
         const sc_core::sc_time start = timing_->begin(token.t, queued == 0 ? 1 : queued);
-        sc_core::sc_time busy_until = start;
-        switch (token.kind) {
-          case TokenKind::item:
-            ++timing_->counters.items_in;
-            busy_until = on_item(token, start);
-            break;
-          case TokenKind::frame_start: busy_until = on_frame_start(token, start); break;
-          case TokenKind::frame_end: busy_until = on_frame_end(token, start); break;
-        }
+        const sc_core::sc_time busy_until = dispatch(token, start);
         timing_->end(busy_until);
+        if (trace_ && busy_until > start)
+          trace_->busy(trace_tid_, token_kind_name(token.kind), us(start), us(busy_until - start),
+                       timing_->to_cycles(busy_until - start));
         if (pending_.size() >= timing_->batch_tokens()) flush();
       }
       flush();
@@ -111,6 +152,8 @@ class StageModule : public sc_core::sc_module {
   std::unique_ptr<StageTiming> timing_;
   Batch<Out> pending_;
   sc_core::sc_time last_ready_ = sc_core::SC_ZERO_TIME;  // the latest stamp emit() gave
+  TraceRecorder* trace_ = nullptr;
+  int trace_tid_ = 0;
 };
 
 }  // namespace gfx::pipeline

@@ -12,6 +12,10 @@
 //       the stage's next free time); nothing waits, batches move whole.
 //   at: begin() waits until the token's stamp; end() waits the busy time;
 //       FIFO puts block when the next stage's FIFO is full (back-pressure).
+//   cycle: the stage has no thread; a clocked driver (cycle_stage.h) calls
+//       StageModule::process() on the cycle it accepts a token and keeps
+//       the per-cycle state itself. begin() and end() are not used; the
+//       timing gives the stage its params, cycles() and counters.
 #pragma once
 
 #include <cstdint>
@@ -23,7 +27,7 @@
 
 namespace gfx::pipeline {
 
-enum class TimingLevel { lt, at };
+enum class TimingLevel { lt, at, cycle };
 
 struct StageParams {
   std::string name;

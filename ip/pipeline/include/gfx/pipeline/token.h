@@ -24,6 +24,16 @@ struct Token {
 template <class Item>
 using Batch = std::vector<Token<Item>>;
 
+// A token's kind as traces name it.
+inline const char* token_kind_name(TokenKind k) {
+  switch (k) {
+    case TokenKind::item: return "item";
+    case TokenKind::frame_start: return "frame_start";
+    case TokenKind::frame_end: return "frame_end";
+  }
+  return "?";
+}
+
 template <class Item>
 Token<Item> marker(TokenKind kind, sc_core::sc_time t, std::uint64_t background_word = 0) {
   Token<Item> m;
