@@ -19,6 +19,7 @@ platform:
     clipper_mhz: 176  # clock: clipper -- the clipper alone (thesis: 176 MHz)
     raster_mhz: 170  # clock: raster -- the rasterizer alone (thesis: 170 MHz)
   quantum_ns: 1000  # lt: temporal-decoupling quantum of the CPU
+  cycle_skip_idle: true  # cycle: skip edges where nothing can change (exact; false evaluates every edge)
   resolution:
     width: 320  # frame width in pixels
     height: 240  # frame height in pixels

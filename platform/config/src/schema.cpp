@@ -113,6 +113,9 @@ std::vector<KeySpec> build() {
                  [](auto& c) -> auto& { return c.platform.clocks.raster_mhz; }));
   positive(t.add("platform.quantum_ns", KeyType::real, "lt: temporal-decoupling quantum of the CPU",
                  [](auto& c) -> auto& { return c.platform.quantum_ns; }));
+  t.add("platform.cycle_skip_idle", KeyType::boolean,
+        "cycle: skip edges where nothing can change (exact; false evaluates every edge)",
+        [](auto& c) -> auto& { return c.platform.cycle_skip_idle; });
   between(t.add("platform.resolution.width", KeyType::integer, "frame width in pixels",
                 [](auto& c) -> auto& { return c.platform.resolution.width; }),
           1, 512, "the rasterizer's x port is 9 bits");

@@ -55,6 +55,9 @@ struct Platform {
   numeric::Format number_format = numeric::Format::float18;
   Clocks clocks;
   double quantum_ns = 1000.0;  // lt: temporal-decoupling quantum
+  // cycle: skip clock edges at which nothing can change (exact: the same
+  // results as evaluating every edge, faster).
+  bool cycle_skip_idle = true;
   Resolution resolution;
   std::uint32_t register_base = 0x80000000u;
   Cpu cpu;
