@@ -21,6 +21,9 @@ struct Command {
 // vp run CONFIG [--set key=value]... [--out DIR] [--log-regs]
 Command register_run(CLI::App& app);
 
+// vp unit-bench CONFIG --stage S [--items N] [--line-pixels L] (hidden): one unit alone at cycle, JSON
+Command register_unit_bench(CLI::App& app);
+
 // vp tradeoff CONFIG [--out DIR]: every fidelity x number format, cost and error
 Command register_tradeoff(CLI::App& app);
 

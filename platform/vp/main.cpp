@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
 
   const std::vector<gfx::vp::Command> commands = {
       gfx::vp::register_run(app),
+      gfx::vp::register_unit_bench(app),
       gfx::vp::register_tradeoff(app),
       gfx::vp::register_sweep(app),
       gfx::vp::register_bench(app),

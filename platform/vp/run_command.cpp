@@ -1,9 +1,13 @@
 // `vp run`: load the config and scene, build the scene program, run it at the
 // configured fidelity, write one PNG per frame and stats.json.
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -27,6 +31,9 @@ struct RunOptions {
   std::vector<std::string> overrides;  // --set key=value
   std::string out_dir = "out";
   bool log_registers = false;  // --log-regs
+  std::string vcd;             // --vcd FILE (cycle)
+  std::string trace;           // --trace FILE.json (at, cycle)
+  std::size_t trace_max_events = pipeline::TraceRecorder::kDefaultMaxEvents;
 };
 
 output::RgbImage to_image(const frame_buffer::FrameBuffer& fb) {
@@ -54,12 +61,30 @@ int run_command(const RunOptions& o) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   }
+  const config::Fidelity level = cfg.platform.fidelity;
+  if (!o.vcd.empty() && level != config::Fidelity::cycle) {
+    std::fprintf(stderr, "vp run: --vcd needs platform.fidelity=cycle (the handshake signals exist only there); it is %s\n",
+                 config::fidelity_name(level).c_str());
+    return 2;
+  }
+  if (!o.trace.empty() && level != config::Fidelity::at && level != config::Fidelity::cycle) {
+    std::fprintf(stderr, "vp run: --trace needs platform.fidelity=at or cycle (a per-stage timeline); it is %s\n",
+                 config::fidelity_name(level).c_str());
+    return 2;
+  }
 
-  std::error_code ec;
+  // --out is command-line input: a folder that cannot be made or written is
+  // bad input (exit 2), found before any simulation time is spent. A write
+  // that fails later (a full disk) is exit 1.
+  std::error_code ec, ec_dir;
   std::filesystem::create_directories(o.out_dir, ec);
+  if (!ec && !std::filesystem::is_directory(o.out_dir, ec_dir))
+    ec = ec_dir ? ec_dir : std::make_error_code(std::errc::not_a_directory);
+  if (!ec && ::access(o.out_dir.c_str(), W_OK | X_OK) != 0) ec = std::error_code(errno, std::generic_category());
   if (ec) {
-    std::fprintf(stderr, "vp: %s: cannot create output directory: %s\n", o.out_dir.c_str(), ec.message().c_str());
-    return 1;
+    std::fprintf(stderr, "vp run: --out %s: cannot create output directory: %s\n", o.out_dir.c_str(),
+                 ec.message().c_str());
+    return 2;
   }
 
   const program::SceneProgram prog = program::build_program(cfg, mesh);
@@ -73,13 +98,12 @@ int run_command(const RunOptions& o) {
   output::RunStats stats;
   if (cfg.platform.fidelity == config::Fidelity::reference) {
     stats = reference::run_reference(prog, cfg.platform.number_format, write_frame);
-  } else if (cfg.platform.fidelity == config::Fidelity::cycle) {
-    std::fprintf(stderr, "%s: platform.fidelity: cycle is not built yet (reference, lt and at are)\n",
-                 o.config.c_str());
-    return 2;
   } else {
     top::PlatformOptions po;
     po.log_registers = o.log_registers;
+    po.vcd_path = o.vcd;
+    po.trace_path = o.trace;
+    po.trace_max_events = o.trace_max_events;
     try {
       stats = top::run_platform(cfg, prog, po, [&](int k, const top::CapturedFrame& f) {
         output::write_png((std::filesystem::path(o.out_dir) / output::frame_file_name(k)).string(), to_image(f));
@@ -111,6 +135,15 @@ Command register_run(CLI::App& app) {
   cmd->add_option("--set", opts->overrides, "Override a config key: dotted.key=value (repeatable)");
   cmd->add_option("--out", opts->out_dir, "Output directory")->capture_default_str();
   cmd->add_flag("--log-regs", opts->log_registers, "Log every register access: time, register, value");
+  cmd->add_option("--vcd", opts->vcd,
+                  "fidelity cycle: write valid/ready, FIFO levels, ZBT grants and DVI syncs as VCD (FILE.vcd; "
+                  "evaluates every clock edge)");
+  cmd->add_option("--trace", opts->trace,
+                  "fidelity at or cycle: write per-stage busy/stall intervals and FIFO levels as Chrome trace-event "
+                  "JSON (open in Perfetto)");
+  cmd->add_option("--trace-max-events", opts->trace_max_events,
+                  "--trace: stop recording after this many events (the file says it was truncated)")
+      ->capture_default_str();
   return Command{cmd, [opts] { return run_command(*opts); }};
 }
 

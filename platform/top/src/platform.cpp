@@ -1,6 +1,7 @@
 #include "gfx/top/platform.h"
 
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
@@ -16,10 +17,10 @@ pipeline::TimingLevel timing_level(config::Fidelity f) {
   switch (f) {
     case config::Fidelity::lt: return pipeline::TimingLevel::lt;
     case config::Fidelity::at: return pipeline::TimingLevel::at;
-    case config::Fidelity::reference:
-    case config::Fidelity::cycle: break;
+    case config::Fidelity::cycle: return pipeline::TimingLevel::cycle;
+    case config::Fidelity::reference: break;
   }
-  throw std::invalid_argument("the SystemC platform runs fidelity lt and at");
+  throw std::invalid_argument("the SystemC platform runs fidelity lt, at and cycle");
 }
 
 namespace {
@@ -81,7 +82,16 @@ output::RunStats run_format(const config::Config& cfg, const program::SceneProgr
   bank_opts.base = cfg.platform.register_base;
   bank_opts.log_registers = options.log_registers;
 
-  Accelerator<T> accel("accelerator", cfg, level);
+  std::unique_ptr<pipeline::TraceRecorder> trace;
+  if (!options.trace_path.empty()) {
+    if (level == pipeline::TimingLevel::lt)
+      throw cfg.error_at("platform.fidelity", "--trace needs fidelity at or cycle (lt moves batches, not a timeline)");
+    trace = std::make_unique<pipeline::TraceRecorder>(options.trace_max_events);
+  }
+  AcceleratorOptions accel_opts;
+  accel_opts.trace = trace.get();
+  accel_opts.cycle_skip_idle = cfg.platform.cycle_skip_idle;
+  Accelerator<T> accel("accelerator", cfg, level, accel_opts);
   register_bank::RegisterBank bank("register_bank", accel, bank_opts);
   cpu::Cpu cpu("cpu", cpu_opts);
   sc_core::sc_signal<bool> irq("irq");
@@ -103,8 +113,23 @@ output::RunStats run_format(const config::Config& cfg, const program::SceneProgr
     return firmware_status;
   });
 
+  sc_core::sc_trace_file* vcd = nullptr;
+  if (!options.vcd_path.empty()) {
+    if (level != pipeline::TimingLevel::cycle)
+      throw cfg.error_at("platform.fidelity", "--vcd needs fidelity cycle (the signals exist only at the cycle level)");
+    std::string base = options.vcd_path;  // SystemC appends .vcd
+    if (base.size() > 4 && base.compare(base.size() - 4, 4, ".vcd") == 0) base.resize(base.size() - 4);
+    vcd = sc_core::sc_create_vcd_trace_file(base.c_str());
+    vcd->set_time_unit(1, sc_core::SC_PS);
+    accel.trace_vcd(vcd);
+  }
+
   sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);  // e.g. "stopped by user"
   sc_core::sc_start();
+  accel.end_of_run();
+  if (vcd) sc_core::sc_close_vcd_trace_file(vcd);
+  if (trace && !trace->write(options.trace_path))
+    throw std::runtime_error(options.trace_path + ": cannot write the trace");
   if (firmware_status != 0)
     throw std::runtime_error("the firmware (draw_scene) returned " + std::to_string(firmware_status));
 

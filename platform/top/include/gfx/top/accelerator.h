@@ -3,6 +3,12 @@
 // register bank drives. Host vertices enter the input converter's FIFO; frame
 // start and end travel in band as marker tokens; the rasterizer writes the
 // ZBT; a finished frame is captured from the ZBT and reported to the bank.
+//
+// Fidelity lt and at: each stage module runs its own thread on TLM FIFOs.
+// Fidelity cycle: the same modules without threads, each behind a clocked
+// CycleStage (ip/pipeline/cycle_stage.h) with its input FIFO, driven by a
+// CycleEngine at the stages' clocks; the CPU's vertex writes wait for
+// pix_ready at the input's clock edges; a ZBT monitor follows the ZBT clock.
 #pragma once
 
 #include <functional>
@@ -21,6 +27,7 @@
 #include "gfx/matrix_transform/matrix_unit_module.h"
 #include "gfx/output/stats.h"
 #include "gfx/pipeline/stage_timing.h"
+#include "gfx/pipeline/trace_recorder.h"
 #include "gfx/rasterizer/rasterizer_module.h"
 #include "gfx/register_bank/accelerator_port.h"
 #include "gfx/zbt/zbt.h"
@@ -33,12 +40,22 @@ struct CapturedFrame {
   std::vector<std::uint32_t> rgb666;
 };
 
+struct AcceleratorOptions {
+  // vp run --trace: per-stage activity (fidelity at and cycle).
+  pipeline::TraceRecorder* trace = nullptr;
+  // Fidelity cycle: skip edges where nothing can change (platform.cycle_skip_idle).
+  bool cycle_skip_idle = true;
+};
+
 template <class T>
 class Accelerator : public sc_core::sc_module, public register_bank::AcceleratorPort {
  public:
   using Vtx = pipeline::Vertex<T>;
 
-  Accelerator(sc_core::sc_module_name name, const config::Config& cfg, pipeline::TimingLevel level);
+  SC_HAS_PROCESS(Accelerator);
+  Accelerator(sc_core::sc_module_name name, const config::Config& cfg, pipeline::TimingLevel level,
+              const AcceleratorOptions& options = {});
+  ~Accelerator() override;
 
   // Frame done (after capture): the platform passes it to the register bank.
   std::function<void()> on_frame_done;
@@ -56,17 +73,29 @@ class Accelerator : public sc_core::sc_module, public register_bank::Accelerator
   std::uint64_t zbt_read(std::uint32_t addr, sc_core::sc_time& delay) override;
   void zbt_write(std::uint32_t addr, std::uint64_t data, unsigned lanes, sc_core::sc_time& delay) override;
 
+  // After sc_start: the cycle model accounts its cycles up to the end of
+  // the run, open trace intervals are closed. Before fill_stats.
+  void end_of_run();
   // The run's counters in stats.json form (fills stages, lines, pixels, zbt).
   void fill_stats(output::RunStats& stats) const;
   std::vector<std::string> modules() const;
+  // Fidelity cycle: handshakes (valid/ready), FIFO levels, busy/stall per
+  // stage, the CPU's pending write, ZBT grants and port accesses, the DVI's
+  // syncs; before sc_start. Runs every clock edge (no idle skip) from then on.
+  void trace_vcd(sc_core::sc_trace_file* tf);
 
  private:
+  struct CycleModel;  // fidelity cycle only (accelerator_impl.h)
+
   template <class Item>
   using Fifo = tlm::tlm_fifo<pipeline::Batch<Item>>;
 
   pipeline::StageParams params(const std::string& stage) const;
   void put_input(pipeline::Token<pipeline::HostVertex> token, bool flush);
   void frame_finished();
+  void build_cycle_model();
+  void setup_trace();
+  void sample_fifos();  // at: FIFO levels for the trace
 
   const config::Config& cfg_;
   pipeline::TimingLevel level_;
@@ -83,6 +112,10 @@ class Accelerator : public sc_core::sc_module, public register_bank::Accelerator
   float_to_int::FloatToIntModule<T> float_to_int_;
   rasterizer::RasterizerModule rasterizer_;
   std::unique_ptr<dvi::DviController> dvi_;  // display.mode: timed only
+  AcceleratorOptions options_;
+  std::unique_ptr<CycleModel> cycle_;
+  std::vector<int> fifo_tids_;
+  std::vector<int> fifo_levels_;
 
   pipeline::Batch<pipeline::HostVertex> input_batch_;
   bool frame_open_ = false;

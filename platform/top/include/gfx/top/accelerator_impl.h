@@ -3,9 +3,13 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
+#include "gfx/pipeline/cycle_engine.h"
 #include "gfx/top/accelerator.h"
+#include "gfx/top/zbt_monitor.h"
 
 namespace gfx::top {
 
@@ -20,14 +24,12 @@ inline int fifo_capacity(pipeline::TimingLevel level, const config::StageTiming&
   return level == pipeline::TimingLevel::at ? std::max(1, s.almost_full) : 4;
 }
 
-}  // namespace detail
-
-template <class T>
-pipeline::StageParams Accelerator<T>::params(const std::string& stage) const {
-  const config::StageTiming& s = cfg_.ip.stage(stage);
+// A stage's timing parameters from the config (its clock, latency, ii, FIFO).
+inline pipeline::StageParams stage_params(const config::Config& cfg, const std::string& stage) {
+  const config::StageTiming& s = cfg.ip.stage(stage);
   pipeline::StageParams p;
   p.name = stage;
-  p.period = detail::period_of(cfg_.platform.clocks.mhz(s.clock));
+  p.period = period_of(cfg.platform.clocks.mhz(s.clock));
   p.latency_cycles = static_cast<unsigned>(s.latency_cycles);
   p.ii_cycles = static_cast<unsigned>(s.ii_cycles);
   p.fifo_depth = static_cast<unsigned>(s.fifo_depth);
@@ -35,8 +37,56 @@ pipeline::StageParams Accelerator<T>::params(const std::string& stage) const {
   return p;
 }
 
+}  // namespace detail
+
+// Fidelity cycle: each stage's FIFO and clocked driver, the CPU as the bus
+// master of the input FIFO, the ZBT monitor, and the engine, in the
+// scheduler's order (downstream first; the monitor last, so it sees what
+// the rasterizer booked at the same edge).
 template <class T>
-Accelerator<T>::Accelerator(sc_core::sc_module_name name, const config::Config& cfg, pipeline::TimingLevel level)
+struct Accelerator<T>::CycleModel {
+  template <class Item>
+  using Fifo = pipeline::CycleFifo<pipeline::Token<Item>>;
+  template <class In, class Out>
+  using Stage = std::unique_ptr<pipeline::ModuleCycleStage<In, Out>>;
+
+  pipeline::CycleScheduler scheduler;
+  Fifo<pipeline::HostVertex> f_input;
+  Fifo<Vtx> f_world, f_view, f_clipper, f_projection, f_screen, f_float_to_int;
+  Fifo<pipeline::ScreenLine> f_rasterizer;
+  Stage<pipeline::HostVertex, Vtx> input;
+  Stage<Vtx, Vtx> world, view, clipper, projection, screen;
+  Stage<Vtx, pipeline::ScreenLine> float_to_int;
+  Stage<pipeline::ScreenLine, int> rasterizer;
+  std::unique_ptr<pipeline::CycleSource<pipeline::Token<pipeline::HostVertex>>> cpu;
+  std::unique_ptr<ZbtMonitor> zbt;
+  std::unique_ptr<pipeline::CycleEngine> engine;
+
+  template <class Item>
+  static Fifo<Item> make_fifo(const config::Config& cfg, const std::string& s) {
+    const auto& p = cfg.ip.stage(s);
+    return Fifo<Item>(s, static_cast<unsigned>(p.fifo_depth), static_cast<unsigned>(p.almost_full));
+  }
+
+  explicit CycleModel(const config::Config& cfg)
+      : f_input(make_fifo<pipeline::HostVertex>(cfg, "input")),
+        f_world(make_fifo<Vtx>(cfg, "world")),
+        f_view(make_fifo<Vtx>(cfg, "view")),
+        f_clipper(make_fifo<Vtx>(cfg, "clipper")),
+        f_projection(make_fifo<Vtx>(cfg, "projection")),
+        f_screen(make_fifo<Vtx>(cfg, "screen")),
+        f_float_to_int(make_fifo<Vtx>(cfg, "float_to_int")),
+        f_rasterizer(make_fifo<pipeline::ScreenLine>(cfg, "rasterizer")) {}
+};
+
+template <class T>
+pipeline::StageParams Accelerator<T>::params(const std::string& stage) const {
+  return detail::stage_params(cfg_, stage);
+}
+
+template <class T>
+Accelerator<T>::Accelerator(sc_core::sc_module_name name, const config::Config& cfg, pipeline::TimingLevel level,
+                            const AcceleratorOptions& options)
     : sc_core::sc_module(name),
       cfg_(cfg),
       level_(level),
@@ -92,6 +142,7 @@ Accelerator<T>::Accelerator(sc_core::sc_module_name name, const config::Config& 
 
   if (cfg.display.mode == config::DisplayMode::timed) {
     dvi::DviConfig d;
+    d.drive_signals = level == pipeline::TimingLevel::cycle;  // hsync_n, vsync_n, data_en at their pixel-clock edges
     d.timing.pixel_clock_hz = static_cast<std::uint64_t>(cfg.platform.clocks.vga_mhz * 1e6 + 0.5);
     d.timing.source_width = static_cast<std::uint32_t>(cfg.platform.resolution.width);
     d.timing.source_height = static_cast<std::uint32_t>(cfg.platform.resolution.height);
@@ -101,6 +152,176 @@ Accelerator<T>::Accelerator(sc_core::sc_module_name name, const config::Config& 
       throw cfg.error_at("display.mode", std::string("timed scan-out at 640 x 480 needs a resolution that divides it: ") +
                                              e.what());
     }
+  }
+  options_ = options;
+  if (level_ == pipeline::TimingLevel::cycle) build_cycle_model();
+  if (options_.trace) setup_trace();
+}
+
+template <class T>
+Accelerator<T>::~Accelerator() = default;
+
+template <class T>
+void Accelerator<T>::build_cycle_model() {
+  cycle_ = std::make_unique<CycleModel>(cfg_);
+  CycleModel& m = *cycle_;
+  using pipeline::make_cycle_stage;
+  m.input = make_cycle_stage(input_, m.f_input, &m.f_world);
+  m.world = make_cycle_stage(world_, m.f_world, &m.f_view);
+  m.view = make_cycle_stage(view_, m.f_view, &m.f_clipper);
+  m.clipper = make_cycle_stage(clipper_, m.f_clipper, &m.f_projection);
+  m.projection = make_cycle_stage(projection_, m.f_projection, &m.f_screen);
+  m.screen = make_cycle_stage(screen_, m.f_screen, &m.f_float_to_int);
+  m.float_to_int = make_cycle_stage(float_to_int_, m.f_float_to_int, &m.f_rasterizer);
+  m.rasterizer = make_cycle_stage<pipeline::ScreenLine, int>(rasterizer_, m.f_rasterizer, nullptr);
+  m.cpu = std::make_unique<pipeline::CycleSource<pipeline::Token<pipeline::HostVertex>>>(
+      "cpu", input_.timing().params().period.value(), m.f_input);
+  m.zbt = std::make_unique<ZbtMonitor>(zbt_.clock_period().value(), zbt_.arbiter());
+
+  m.f_input.connect(m.cpu.get(), m.input.get());
+  m.f_world.connect(m.input.get(), m.world.get());
+  m.f_view.connect(m.world.get(), m.view.get());
+  m.f_clipper.connect(m.view.get(), m.clipper.get());
+  m.f_projection.connect(m.clipper.get(), m.projection.get());
+  m.f_screen.connect(m.projection.get(), m.screen.get());
+  m.f_float_to_int.connect(m.screen.get(), m.float_to_int.get());
+  m.f_rasterizer.connect(m.float_to_int.get(), m.rasterizer.get());
+
+  m.scheduler.set_skip_idle(options_.cycle_skip_idle);
+  for (pipeline::Clocked* c : std::initializer_list<pipeline::Clocked*>{
+           m.rasterizer.get(), m.float_to_int.get(), m.screen.get(), m.projection.get(), m.clipper.get(),
+           m.view.get(), m.world.get(), m.input.get(), m.cpu.get(), m.zbt.get()})
+    m.scheduler.add(*c);
+  m.engine = std::make_unique<pipeline::CycleEngine>("cycle_engine", m.scheduler);
+  pipeline::CycleEngine* engine = m.engine.get();
+  m.cpu->on_pushed = [engine](std::uint64_t) { engine->pushed(); };
+}
+
+template <class T>
+void Accelerator<T>::setup_trace() {
+  pipeline::TraceRecorder& r = *options_.trace;
+  const std::vector<std::string> stages = {"input",      "world",  "view",         "clipper",
+                                           "projection", "screen", "float_to_int", "rasterizer"};
+  std::vector<int> stage_tids;
+  for (const std::string& s : stages) stage_tids.push_back(r.add_stage_track(s));
+  for (const std::string& s : stages) fifo_tids_.push_back(r.add_fifo_track(s));
+  r.note("fidelity", level_ == pipeline::TimingLevel::cycle ? "cycle" : "at");
+  for (std::size_t k = 0; k < stages.size(); ++k) {
+    const auto& p = cfg_.ip.stage(stages[k]);
+    r.note(stages[k] + "_clock_mhz", std::to_string(cfg_.platform.clocks.mhz(p.clock)));
+  }
+  if (level_ == pipeline::TimingLevel::cycle) {
+    CycleModel& m = *cycle_;
+    pipeline::CycleTrace ct{&r, sc_core::sc_get_time_resolution().to_seconds() * 1e6};
+    auto stage_trace = [&](auto& stage, std::size_t k) {
+      using Tok = std::decay_t<decltype(stage->input().front())>;
+      stage->trace_to(ct, stage_tids[k], [](const Tok& t) { return pipeline::token_kind_name(t.kind); });
+      stage->input().trace_to(ct, fifo_tids_[k]);
+    };
+    stage_trace(m.input, 0);
+    stage_trace(m.world, 1);
+    stage_trace(m.view, 2);
+    stage_trace(m.clipper, 3);
+    stage_trace(m.projection, 4);
+    stage_trace(m.screen, 5);
+    stage_trace(m.float_to_int, 6);
+    stage_trace(m.rasterizer, 7);
+    return;
+  }
+  if (level_ != pipeline::TimingLevel::at) return;  // lt: stamps, not a timeline
+  input_.set_trace(&r, stage_tids[0]);
+  world_.set_trace(&r, stage_tids[1]);
+  view_.set_trace(&r, stage_tids[2]);
+  clipper_.set_trace(&r, stage_tids[3]);
+  projection_.set_trace(&r, stage_tids[4]);
+  screen_.set_trace(&r, stage_tids[5]);
+  float_to_int_.set_trace(&r, stage_tids[6]);
+  rasterizer_.set_trace(&r, stage_tids[7]);
+  fifo_levels_.assign(stages.size(), 0);
+  for (int tid : fifo_tids_) r.fifo_level(tid, 0.0, 0);
+  SC_METHOD(sample_fifos);
+  sensitive << f_input_.ok_to_get() << f_input_.ok_to_put() << f_world_.ok_to_get() << f_world_.ok_to_put()
+            << f_view_.ok_to_get() << f_view_.ok_to_put() << f_clipper_.ok_to_get() << f_clipper_.ok_to_put()
+            << f_projection_.ok_to_get() << f_projection_.ok_to_put() << f_screen_.ok_to_get()
+            << f_screen_.ok_to_put() << f_float_to_int_.ok_to_get() << f_float_to_int_.ok_to_put()
+            << f_rasterizer_.ok_to_get() << f_rasterizer_.ok_to_put();
+  dont_initialize();
+}
+
+template <class T>
+void Accelerator<T>::sample_fifos() {
+  const int used[] = {f_input_.used(),      f_world_.used(),  f_view_.used(),         f_clipper_.used(),
+                      f_projection_.used(), f_screen_.used(), f_float_to_int_.used(), f_rasterizer_.used()};
+  const double now_us = sc_core::sc_time_stamp().to_seconds() * 1e6;
+  for (std::size_t k = 0; k < fifo_levels_.size(); ++k) {
+    if (used[k] == fifo_levels_[k]) continue;
+    fifo_levels_[k] = used[k];
+    options_.trace->fifo_level(fifo_tids_[k], now_us, static_cast<std::uint64_t>(std::max(0, used[k])));
+  }
+}
+
+template <class T>
+void Accelerator<T>::end_of_run() {
+  if (!cycle_) return;
+  CycleModel& m = *cycle_;
+  m.engine->finish();
+  if (std::getenv("GFX_CYCLE_DEBUG"))
+    std::fprintf(stderr, "cycle: %llu activations, %llu passes, %llu evaluations\n",
+                 static_cast<unsigned long long>(m.engine->activations()),
+                 static_cast<unsigned long long>(m.scheduler.passes()),
+                 static_cast<unsigned long long>(m.scheduler.evaluations()));
+  const std::uint64_t end = sc_core::sc_time_stamp().value();
+  for (auto* s : {m.world.get(), m.view.get(), m.clipper.get(), m.projection.get(), m.screen.get()}) s->close_trace(end);
+  m.input->close_trace(end);
+  m.float_to_int->close_trace(end);
+  m.rasterizer->close_trace(end);
+  pipeline::publish_counters(*m.input, input_);
+  pipeline::publish_counters(*m.world, world_);
+  pipeline::publish_counters(*m.view, view_);
+  pipeline::publish_counters(*m.clipper, clipper_);
+  pipeline::publish_counters(*m.projection, projection_);
+  pipeline::publish_counters(*m.screen, screen_);
+  pipeline::publish_counters(*m.float_to_int, float_to_int_);
+  pipeline::publish_counters(*m.rasterizer, rasterizer_);
+  auto occupancy = [](auto& module, const auto& fifo) { module.timing().counters.max_fifo_occupancy = fifo.max_level(); };
+  occupancy(input_, m.f_input);
+  occupancy(world_, m.f_world);
+  occupancy(view_, m.f_view);
+  occupancy(clipper_, m.f_clipper);
+  occupancy(projection_, m.f_projection);
+  occupancy(screen_, m.f_screen);
+  occupancy(float_to_int_, m.f_float_to_int);
+  occupancy(rasterizer_, m.f_rasterizer);
+}
+
+template <class T>
+void Accelerator<T>::trace_vcd(sc_core::sc_trace_file* tf) {
+  if (!cycle_) throw std::logic_error("VCD tracing needs fidelity cycle");
+  CycleModel& m = *cycle_;
+  m.scheduler.set_skip_idle(false);  // the signals as they are at every edge
+  auto stage = [&](const auto& st, const auto& fifo, const std::string& n) {
+    sc_core::sc_trace(tf, fifo.probe().level, n + ".fifo_level");
+    sc_core::sc_trace(tf, fifo.probe().ready, n + ".in_ready");
+    sc_core::sc_trace(tf, st->probe().valid, n + ".out_valid");
+    sc_core::sc_trace(tf, st->probe().busy, n + ".busy");
+    sc_core::sc_trace(tf, st->probe().stall_out, n + ".stall_out");
+  };
+  stage(m.input, m.f_input, "input");
+  stage(m.world, m.f_world, "world");
+  stage(m.view, m.f_view, "view");
+  stage(m.clipper, m.f_clipper, "clipper");
+  stage(m.projection, m.f_projection, "projection");
+  stage(m.screen, m.f_screen, "screen");
+  stage(m.float_to_int, m.f_float_to_int, "float_to_int");
+  stage(m.rasterizer, m.f_rasterizer, "rasterizer");
+  sc_core::sc_trace(tf, m.cpu->pending_flag(), "cpu.pix_valid");
+  sc_core::sc_trace(tf, m.zbt->granted(), "zbt.granted");
+  for (zbt::Port p : zbt::kAllPorts)
+    sc_core::sc_trace(tf, m.zbt->accesses()[static_cast<std::size_t>(p)], std::string("zbt.") + zbt::to_string(p) + "_accesses");
+  if (dvi_) {
+    sc_core::sc_trace(tf, dvi_->hsync_n, "dvi.hsync_n");
+    sc_core::sc_trace(tf, dvi_->vsync_n, "dvi.vsync_n");
+    sc_core::sc_trace(tf, dvi_->data_en, "dvi.data_en");
   }
 }
 
@@ -148,6 +369,11 @@ void Accelerator<T>::frame_start(const register_bank::FrameConfig& c) {
 
 template <class T>
 void Accelerator<T>::put_input(pipeline::Token<pipeline::HostVertex> token, bool flush) {
+  if (cycle_) {  // a bus write: waits for pix_ready at the input's clock edges
+    const sc_core::sc_time at = token.t;
+    cycle_->engine->post_and_wait(*cycle_->cpu, std::move(token), at);
+    return;
+  }
   input_batch_.push_back(std::move(token));
   const std::size_t limit = level_ == pipeline::TimingLevel::at ? 1 : 512;
   if (flush || input_batch_.size() >= limit) {
@@ -172,8 +398,11 @@ void Accelerator<T>::push_vertex(const register_bank::HostVertex& v, sc_core::sc
 template <class T>
 void Accelerator<T>::frame_end(sc_core::sc_time& delay) {
   frame_open_ = false;
-  put_input(pipeline::marker<pipeline::HostVertex>(pipeline::TokenKind::frame_end, sc_core::sc_time_stamp() + delay),
-            true);
+  const sc_core::sc_time before = sc_core::sc_time_stamp();
+  put_input(pipeline::marker<pipeline::HostVertex>(pipeline::TokenKind::frame_end, before + delay), true);
+  // cycle: the write waited for its edge, which is the end of the bus access.
+  const sc_core::sc_time after = sc_core::sc_time_stamp();
+  if (cycle_ && after > before) delay = std::max(sc_core::SC_ZERO_TIME, delay - (after - before));
 }
 
 template <class T>
@@ -198,6 +427,11 @@ template <class T>
 register_bank::Status Accelerator<T>::status() const {
   register_bank::Status s;
   s.busy = drawing_;
+  if (cycle_) {
+    s.fifo_level = static_cast<unsigned>(cycle_->f_input.level());
+    s.fifo_full = !cycle_->f_input.ready();
+    return s;
+  }
   s.fifo_level = static_cast<unsigned>(std::max(0, f_input_.used()));
   s.fifo_full = f_input_.used() >= f_input_.size();
   return s;
@@ -294,6 +528,10 @@ void Accelerator<T>::fill_stats(output::RunStats& s) const {
   if (dvi_) {
     const dvi::DviStats d = dvi_->stats();
     s.dvi = output::DviStats{d.frames, d.underruns};
+  }
+  if (cycle_) {
+    s.extra["cycle"] = {{"zbt_granted_cycles", cycle_->zbt->busy_cycles()},
+                        {"cpu_write_stall_cycles", cycle_->cpu->stall_cycles()}};
   }
 }
 

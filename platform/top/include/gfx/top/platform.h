@@ -1,10 +1,11 @@
-// Fidelity `lt` and `at`: the whole virtual platform elaborated from a config
+// Fidelity `lt`, `at` and `cycle`: the whole virtual platform elaborated from a config
 // — the MicroBlaze-like CPU running the example firmware through the HAL, the
 // register bank, the accelerator (stage modules on TLM FIFOs), the ZBT — run
 // to the end of the firmware.
 #pragma once
 
 #include <functional>
+#include <string>
 
 #include "gfx/config/config.h"
 #include "gfx/output/stats.h"
@@ -15,6 +16,9 @@ namespace gfx::top {
 
 struct PlatformOptions {
   bool log_registers = false;  // vp run --log-regs: one line per register access
+  std::string vcd_path;        // vp run --vcd FILE (fidelity cycle; FILE without .vcd is given to SystemC)
+  std::string trace_path;      // vp run --trace FILE.json (fidelity at and cycle)
+  std::size_t trace_max_events = pipeline::TraceRecorder::kDefaultMaxEvents;
 };
 
 using CapturedFrameSink = std::function<void(int frame, const CapturedFrame& f)>;

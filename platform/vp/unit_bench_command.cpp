@@ -1,0 +1,67 @@
+// `vp unit-bench CONFIG --stage S [--items N] [--line-pixels L] [--set k=v]...`
+// (hidden; for vp reproduce-thesis, which runs it in a child process: one
+// SystemC elaboration per process). Elaborates the one stage at fidelity
+// cycle at its configured clock, feeds it back to back and prints its
+// measured throughput as one JSON object on stdout.
+#include <cstdio>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "gfx/config/config.h"
+#include "gfx/top/unit_bench.h"
+
+namespace gfx::vp {
+
+namespace {
+
+struct UnitBenchOptions {
+  std::string config;
+  std::vector<std::string> overrides;
+  std::string stage;
+  std::size_t items = 10000;
+  int line_pixels = 1;
+};
+
+int unit_bench_command(const UnitBenchOptions& o) {
+  top::UnitThroughput u;
+  try {
+    const config::Config cfg = config::load_config(o.config, o.overrides);
+    u = top::measure_unit_alone(cfg, o.stage, o.items, o.line_pixels);
+  } catch (const config::InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
+  const nlohmann::json j = {{"stage", u.stage},
+                            {"clock", u.clock},
+                            {"clock_mhz", u.clock_mhz},
+                            {"items", u.items},
+                            {"results", u.results},
+                            {"pixels", u.pixels},
+                            {"line_pixels", o.line_pixels},
+                            {"cycles", u.cycles},
+                            {"sim_seconds", u.sim_seconds},
+                            {"items_per_second", u.items_per_second()},
+                            {"pixels_per_second", u.pixels_per_second()}};
+  std::printf("%s\n", j.dump().c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command register_unit_bench(CLI::App& app) {
+  auto opts = std::make_shared<UnitBenchOptions>();
+  CLI::App* cmd = app.add_subcommand("unit-bench", "One unit alone at fidelity cycle, back to back; JSON on stdout");
+  cmd->group("");  // hidden: a building block of vp reproduce-thesis
+  cmd->add_option("config", opts->config, "Platform config (YAML)")->required();
+  cmd->add_option("--set", opts->overrides, "Override a config key: dotted.key=value (repeatable)");
+  cmd->add_option("--stage", opts->stage, "input, world, view, clipper, projection, screen, float_to_int, rasterizer")
+      ->required();
+  cmd->add_option("--items", opts->items, "Tokens to feed (vertices; lines for the rasterizer)")->capture_default_str();
+  cmd->add_option("--line-pixels", opts->line_pixels, "rasterizer: pixels per line (1 = one-pixel lines)")
+      ->capture_default_str();
+  return Command{cmd, [opts] { return unit_bench_command(*opts); }};
+}
+
+}  // namespace gfx::vp
