@@ -1,5 +1,6 @@
 // Integration: the whole platform (CPU running the firmware through the HAL,
-// register bank, stage modules on TLM FIFOs, ZBT) at fidelity lt and at, on
+// register bank, stage modules on TLM FIFOs or clocked drivers, ZBT) at
+// fidelity lt, at and cycle, on
 // the cube, teapot and bunny scenes in every number format. Its frames must
 // equal the reference pipeline's bit for bit, and every run's books must
 // balance. Each run is its own `vp` process: SystemC elaborates once.
@@ -81,7 +82,8 @@ TEST_P(PlatformTest, FramesEqualReferenceAndBooksBalance) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, PlatformTest,
-                         ::testing::Combine(::testing::Values("cube", "teapot", "bunny"), ::testing::Values("lt", "at"),
+                         ::testing::Combine(::testing::Values("cube", "teapot", "bunny"),
+                                            ::testing::Values("lt", "at", "cycle"),
                                             ::testing::Values("float18", "float32", "double")),
                          [](const auto& i) {
                            return std::get<0>(i.param) + "_" + std::get<1>(i.param) + "_" + std::get<2>(i.param);
@@ -96,7 +98,7 @@ TEST(PlatformTest, ClippedAnimatedSceneMatchesReference) {
   const VpRun ref = run_scene_vp("cube", "reference", "float18", "clip", extra);
   EXPECT_GT(ref.stats.at("lines_clipped").get<int>(), 0);
   EXPECT_GT(ref.stats.at("lines_rejected").get<int>(), 0);
-  for (const char* fidelity : {"lt", "at"}) {
+  for (const char* fidelity : {"lt", "at", "cycle"}) {
     const VpRun t = run_scene_vp("cube", fidelity, "float18", "clip", extra);
     expect_conserved(t.stats);
     EXPECT_EQ(t.stats.at("lines_rejected_by_reason"), ref.stats.at("lines_rejected_by_reason")) << fidelity;
@@ -114,7 +116,7 @@ TEST(PlatformTest, ClippedAnimatedSceneMatchesReference) {
 TEST(PlatformTest, InitiationIntervalsMoveTheBottleneck) {
   const std::string units = "--set ip.world.ii_cycles=1 --set ip.view.ii_cycles=1 "
                             "--set ip.projection.ii_cycles=1 --set ip.screen.ii_cycles=1";
-  for (const char* fidelity : {"lt", "at"}) {
+  for (const char* fidelity : {"lt", "at", "cycle"}) {
     const auto sim = [&](const char* tag, const std::string& extra) {
       return run_scene_vp("bunny", fidelity, "float18", tag, extra).stats.at("sim_time_ns").get<double>();
     };
