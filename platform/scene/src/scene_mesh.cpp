@@ -18,7 +18,9 @@ Mesh load_scene_mesh(const config::Config& c) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw c.error_at("scene.model", std::filesystem::exists(path, ec)
-                                        ? fmt::format("{} is not a file", path)
+                                        ? (std::filesystem::is_directory(path, ec)
+                                               ? fmt::format("{} is a folder, not an OBJ file", path)
+                                               : fmt::format("{} is not a regular file", path))
                                         : fmt::format("no OBJ file {} (the path is relative to the config's folder; "
                                                       "built-ins: cube, grid, sphere)",
                                                       path));

@@ -61,6 +61,17 @@ TEST(SceneMesh, MissingObjIsReportedAtTheConfigKey) {
       InputError);
 }
 
+TEST(SceneMesh, AFolderIsNotAnObjFile) {
+  const config::Config c = config::parse_config("scene:\n  model: models\n", kConfigs + "x.yaml");
+  try {
+    load_scene_mesh(c);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              kConfigs + "x.yaml:2: scene.model: " + kConfigs + "models is a folder, not an OBJ file");
+  }
+}
+
 TEST(SceneMesh, ObjErrorsNameTheObjFile) {
   const config::Config c = config::parse_config(
       "scene: {model: ../platform/scene/tests/data/missing_vertex.obj}", kConfigs + "x.yaml");
