@@ -75,16 +75,22 @@ struct IeeeFormat {
     return r;
   }
   static double to_double(F v) { return static_cast<double>(v); }
+  // Each operation first asks whether its result is normal (finite, non-zero,
+  // at least the smallest normal): then no flag can apply (NaN, infinity,
+  // underflow and a division by zero all give other results), and the
+  // operand checks are skipped.
   static F add(F a, F b, FloatFlags& f) { return check_sum(a, b, a + b, f); }
   static F sub(F a, F b, FloatFlags& f) { return check_sum(a, b, a - b, f); }
   static F mul(F a, F b, FloatFlags& f) {
     F r = a * b;
+    if (is_normal_result(r)) return r;
     note(a, b, r, f);
     if (r == F(0) && a != F(0) && b != F(0) && std::isfinite(a) && std::isfinite(b)) ++f.underflow;
     return r;
   }
   static F div(F a, F b, FloatFlags& f) {
     F r = a / b;
+    if (is_normal_result(r)) return r;
     if (b == F(0) && a != F(0) && std::isfinite(a)) {
       ++f.div_by_zero;
       return r;
@@ -118,8 +124,12 @@ struct IeeeFormat {
     if (r != F(0) && std::isfinite(r) && std::fabs(r) < std::numeric_limits<F>::min()) ++f.underflow;
   }
   static F check_sum(F a, F b, F r, FloatFlags& f) {
-    note(a, b, r, f);
+    if (!is_normal_result(r)) note(a, b, r, f);
     return r;
+  }
+  static bool is_normal_result(F r) {
+    const F m = std::fabs(r);
+    return m >= std::numeric_limits<F>::min() && m <= std::numeric_limits<F>::max();
   }
 };
 
