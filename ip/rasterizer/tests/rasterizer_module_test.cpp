@@ -184,7 +184,8 @@ TEST(RasterizerModule, ABusyZbtDelaysThePixelsAndCountsTheConflict) {
   Station& s = world().busy_zbt_at;
   ASSERT_EQ(s.frames_done.size(), 1u);
   EXPECT_EQ(s.frames_done[0], ns(525));
-  const auto& port = s.zbt.stats().ports[std::size_t(zbt::Port::rasterizer)];
+  const zbt::ZbtStats stats = s.zbt.stats();  // by value: stats() returns a temporary
+  const auto& port = stats.ports[std::size_t(zbt::Port::rasterizer)];
   EXPECT_EQ(port.writes, 5u);
   EXPECT_EQ(port.conflict_cycles, 80u);
   EXPECT_EQ(s.word(17), zbt::pack_pixels(kC1, kC1));
