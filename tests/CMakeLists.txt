@@ -18,6 +18,7 @@ gfx_add_test(platform_run_test SOURCES platform/platform_run_test.cpp
 gfx_add_test(cycle_run_test SOURCES platform/cycle_run_test.cpp
   LIBS gfx_vp_runner gfx_output nlohmann_json::nlohmann_json fmt::fmt)
 gfx_add_test(vp_tradeoff_test SOURCES vp/tradeoff_test.cpp LIBS gfx_vp_runner fmt::fmt)
+gfx_add_test(vp_reproduce_thesis_test SOURCES vp/reproduce_thesis_test.cpp LIBS gfx_vp_runner fmt::fmt)
 
 # Fuzz targets: libFuzzer binaries with GFX_FUZZ, corpus replays otherwise.
 add_subdirectory(fuzz)

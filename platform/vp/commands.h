@@ -33,6 +33,9 @@ Command register_sweep(CLI::App& app);
 // vp bench [--out DIR] [--repeat N] [--levels ...] [--formats ...] [--scenes ...]: wall time and the goals
 Command register_bench(CLI::App& app);
 
+// vp reproduce-thesis [--config FILE] [--scene FILE] [--out DIR]: the thesis's figures at cycle
+Command register_reproduce_thesis(CLI::App& app);
+
 // The path of this vp executable (for commands that run vp in child processes).
 std::string self_path();
 

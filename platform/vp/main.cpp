@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
       gfx::vp::register_tradeoff(app),
       gfx::vp::register_sweep(app),
       gfx::vp::register_bench(app),
+      gfx::vp::register_reproduce_thesis(app),
   };
 
   try {
