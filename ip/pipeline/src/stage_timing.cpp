@@ -14,7 +14,8 @@ std::uint64_t StageTiming::to_cycles(const sc_time& t) const {
 
 namespace {
 
-// lt: timestamp algebra. start_i = max(a_i, free); free = busy_until.
+// lt: timestamp algebra. start_i = max(a_i, free); free = busy_until, or
+// later if the output could not be put (hold_output_until).
 // Items arrive in order, so the input FIFO's occupancy when item i arrives
 // is the number of earlier items not yet started by a_i (a sliding window of
 // start times).
@@ -39,6 +40,11 @@ class LooselyTimed final : public StageTiming {
     free_ = until;
   }
   sc_time local_time() const override { return free_; }
+  void hold_output_until(const sc_time& t) override {
+    if (t <= free_) return;
+    add_stall_out(t - free_);
+    free_ = t;
+  }
 
  private:
   sc_time free_ = sc_core::SC_ZERO_TIME;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gfx/pipeline/lt_link.h"
 #include "gfx/pipeline/stage_timing.h"
 #include "gfx/pipeline/testing/stage_bench.h"
 
@@ -121,6 +122,39 @@ TEST(ApproximatelyTimed, BeginWaitsForTheStampAndEndWaitsTheBusyTime) {
   EXPECT_EQ(p.t->counters.busy_cycles, 3u + 0u + 2u + 1u);
   EXPECT_EQ(p.t->counters.max_fifo_occupancy, 5u);  // the largest `queued` seen
   EXPECT_EQ(p.t->local_time(), sc_core::sc_time_stamp());
+}
+
+// Bounded lt: a FIFO of capacity 2. Token n may enter once the consumer
+// took token n - 2; the consumer takes a token when free, not before it was put.
+TEST(LtLink, TokenEntersOnceTheOneCapacityBeforeWasTaken) {
+  LtLink link(2);
+  EXPECT_TRUE(link.room_known(0));
+  EXPECT_TRUE(link.room_known(1));
+  EXPECT_FALSE(link.room_known(2)) << "nothing taken yet";
+  link.put(ns(10));
+  link.put(ns(20));
+  EXPECT_EQ(link.take(ns(5)), ns(10)) << "not before it was put";
+  EXPECT_TRUE(link.room_known(2));
+  EXPECT_EQ(link.room_at(2), ns(10));
+  EXPECT_FALSE(link.room_known(3));
+  link.put(ns(30));
+  EXPECT_EQ(link.take(ns(100)), ns(100)) << "when the consumer is free";
+  EXPECT_EQ(link.room_at(3), ns(100));
+  EXPECT_EQ(link.take(ns(110)), ns(110));
+  EXPECT_EQ(link.consumed(), 3u);
+  EXPECT_EQ(link.produced(), 3u);
+}
+
+TEST(LtLink, AHeldOutputDelaysTheStageAndCountsAsStallOut) {
+  const auto lt = make_stage_timing(TimingLevel::lt, params_10ns(2, 2));
+  EXPECT_EQ(lt->begin(ns(0), 1), ns(0));
+  lt->end(ns(20));
+  lt->hold_output_until(ns(15));  // earlier than free: nothing
+  EXPECT_EQ(lt->local_time(), ns(20));
+  lt->hold_output_until(ns(50));
+  EXPECT_EQ(lt->local_time(), ns(50));
+  EXPECT_EQ(lt->counters.stall_out_cycles, 3u);
+  EXPECT_EQ(lt->begin(ns(30), 1), ns(50)) << "the next item starts once the output left";
 }
 
 }  // namespace

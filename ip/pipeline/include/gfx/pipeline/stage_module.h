@@ -18,6 +18,7 @@
 #include <systemc>
 #include <tlm>
 
+#include "gfx/pipeline/lt_link.h"
 #include "gfx/pipeline/stage_timing.h"
 #include "gfx/pipeline/token.h"
 #include "gfx/pipeline/trace_recorder.h"
@@ -54,6 +55,11 @@ class StageModule : public sc_core::sc_module {
     pending_.clear();
     return std::max(busy_until, start);
   }
+
+  // Fidelity lt: the bounds of the FIFO into this stage and of the one out
+  // of it (lt_link.h); without them lt FIFOs are unbounded in time.
+  void set_lt_in(std::shared_ptr<LtLink> link) { lt_in_ = std::move(link); }
+  void set_lt_out(std::shared_ptr<LtLink> link) { lt_out_ = std::move(link); }
 
   // Fidelity at: record busy and stall intervals on `tid` of `recorder`
   // (vp run --trace). Null stops recording.
@@ -95,26 +101,64 @@ class StageModule : public sc_core::sc_module {
   }
   void forward_marker(const Token<In>& token, const sc_core::sc_time& t) {
     pending_.push_back(marker<Out>(token.kind, std::max(t, last_ready_), token.background_word));
-    flush();  // markers end a transfer, so a frame is never held back
+    // Markers end a transfer, so a frame is never held back (bounded lt:
+    // once the marker's put time is known, after the stage's end()).
+    if (lt_out_) {
+      flush_after_item_ = true;
+    } else {
+      flush();
+    }
   }
 
  private:
   static double us(const sc_core::sc_time& t) { return t.to_seconds() * 1e6; }
 
-  void flush() {
+  void flush() { flush_first(pending_.size()); }
+
+  // Puts the first n pending tokens into the output FIFO.
+  void flush_first(std::size_t n) {
     if (timing_->level() == TimingLevel::cycle) return;  // process() hands the results over
-    if (pending_.empty() || out.size() == 0) {
-      pending_.clear();
+    if (n == 0 || out.size() == 0) {
+      pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
       return;
     }
     const sc_core::sc_time before = sc_core::sc_time_stamp();
-    out->put(pending_);
+    if (n == pending_.size()) {
+      out->put(pending_);
+    } else {
+      out->put(Batch<Out>(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n)));
+    }
     if (sc_core::sc_time_stamp() > before) {
       const sc_core::sc_time blocked = sc_core::sc_time_stamp() - before;
       timing_->add_stall_out(blocked);
       if (trace_) trace_->stall_out(trace_tid_, us(before), us(blocked), timing_->to_cycles(blocked));
     }
-    pending_.clear();
+    if (n == pending_.size()) {
+      pending_.clear();
+    } else {
+      pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
+    }
+  }
+
+  // Bounded lt: the tokens the last item emitted (pending_ from `first`)
+  // enter the next FIFO in order, each once the consumer took the token
+  // `capacity` before it; a later entry holds the stage and the token.
+  void bound_outputs(std::size_t first) {
+    for (std::size_t k = first; k < pending_.size(); ++k) {
+      const std::uint64_t n = lt_out_->next();
+      if (!lt_out_->room_known(n)) {
+        // The consumer has not got that far: hand it what is ready, then
+        // wait (zero time) until it has simulated the take.
+        flush_first(k);
+        k = 0;
+        lt_out_->wait_for_room(n);
+      }
+      const sc_core::sc_time room = lt_out_->room_at(n);
+      timing_->hold_output_until(room);
+      const sc_core::sc_time put = timing_->local_time();
+      pending_[k].t = std::max(pending_[k].t, put);
+      lt_out_->put(put);
+    }
   }
 
   // The stage's work on one token (every level).
@@ -137,13 +181,19 @@ class StageModule : public sc_core::sc_module {
       if (timing_->level() == TimingLevel::at && sc_core::sc_time_stamp() > before)
         timing_->add_stall_in(sc_core::sc_time_stamp() - before);
       for (const Token<In>& token : batch) {
+        if (lt_in_) lt_in_->take(timing_->local_time());
         const sc_core::sc_time start = timing_->begin(token.t, queued == 0 ? 1 : queued);
+        const std::size_t first_out = pending_.size();
         const sc_core::sc_time busy_until = dispatch(token, start);
         timing_->end(busy_until);
         if (trace_ && busy_until > start)
           trace_->busy(trace_tid_, token_kind_name(token.kind), us(start), us(busy_until - start),
                        timing_->to_cycles(busy_until - start));
-        if (pending_.size() >= timing_->batch_tokens()) flush();
+        if (lt_out_) bound_outputs(first_out);
+        if (pending_.size() >= timing_->batch_tokens() || flush_after_item_) {
+          flush_after_item_ = false;
+          flush();
+        }
       }
       flush();
     }
@@ -151,6 +201,8 @@ class StageModule : public sc_core::sc_module {
 
   std::unique_ptr<StageTiming> timing_;
   Batch<Out> pending_;
+  std::shared_ptr<LtLink> lt_in_, lt_out_;  // bounded lt only
+  bool flush_after_item_ = false;           // bounded lt: a marker is pending
   sc_core::sc_time last_ready_ = sc_core::SC_ZERO_TIME;  // the latest stamp emit() gave
   TraceRecorder* trace_ = nullptr;
   int trace_tid_ = 0;

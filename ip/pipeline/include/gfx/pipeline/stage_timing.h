@@ -9,7 +9,9 @@
 // set-up plus one cycle a pixel). The token's result is stamped start +
 // latency cycles.
 //   lt: begin() and end() are arithmetic on the stamps: start = max(arrival,
-//       the stage's next free time); nothing waits, batches move whole.
+//       the stage's next free time); nothing waits in simulated time,
+//       batches move whole. FIFO bounds are arithmetic too (lt_link.h):
+//       a full next FIFO holds the stage (hold_output_until()).
 //   at: begin() waits until the token's stamp; end() waits the busy time;
 //       FIFO puts block when the next stage's FIFO is full (back-pressure).
 //   cycle: the stage has no thread; a clocked driver (cycle_stage.h) calls
@@ -68,6 +70,9 @@ class StageTiming {
   virtual void end(const sc_core::sc_time& busy_until) = 0;
   // The time the stage has reached (lt: its local time; at: now).
   virtual sc_core::sc_time local_time() const = 0;
+  // lt: the stage's output could only be put at `t` (the next FIFO was
+  // full): it is not free before then, and the wait is stall_out.
+  virtual void hold_output_until(const sc_core::sc_time&) {}
   // Charge time spent blocked putting into a full FIFO (at).
   void add_stall_out(const sc_core::sc_time& t) { counters.stall_out_cycles += to_cycles(t); }
   void add_stall_in(const sc_core::sc_time& t) { counters.stall_in_cycles += to_cycles(t); }

@@ -19,7 +19,8 @@ inline sc_core::sc_time period_of(double mhz) { return sc_core::sc_time(1000.0 /
 
 // FIFO capacity seen by the producer: at `at` the FIFO holds tokens and the
 // producer stops at almost_full (pix_ready = not almost_full); at `lt` it
-// holds batches, and a few are enough to keep every stage busy.
+// holds batches, and a few are enough to keep every stage busy (the bound
+// in time is the stamps' business: link_lt).
 inline int fifo_capacity(pipeline::TimingLevel level, const config::StageTiming& s) {
   return level == pipeline::TimingLevel::at ? std::max(1, s.almost_full) : 4;
 }
@@ -35,6 +36,15 @@ inline pipeline::StageParams stage_params(const config::Config& cfg, const std::
   p.fifo_depth = static_cast<unsigned>(s.fifo_depth);
   p.almost_full = static_cast<unsigned>(s.almost_full);
   return p;
+}
+
+// Fidelity lt: the timestamp bound of the FIFO from `producer` into
+// `consumer` (the consumer's almost_full, as at `at`).
+template <class P, class C>
+void link_lt(P& producer, C& consumer, const config::StageTiming& s) {
+  auto link = std::make_shared<pipeline::LtLink>(static_cast<unsigned>(std::max(1, s.almost_full)));
+  producer.set_lt_out(link);
+  consumer.set_lt_in(std::move(link));
 }
 
 }  // namespace detail
@@ -128,6 +138,15 @@ Accelerator<T>::Accelerator(sc_core::sc_module_name name, const config::Config& 
   float_to_int_.in(f_float_to_int_);
   float_to_int_.out(f_rasterizer_);
   rasterizer_.in(f_rasterizer_);
+  if (level == pipeline::TimingLevel::lt) {
+    detail::link_lt(input_, world_, cfg.ip.stage("world"));
+    detail::link_lt(world_, view_, cfg.ip.stage("view"));
+    detail::link_lt(view_, clipper_, cfg.ip.stage("clipper"));
+    detail::link_lt(clipper_, projection_, cfg.ip.stage("projection"));
+    detail::link_lt(projection_, screen_, cfg.ip.stage("screen"));
+    detail::link_lt(screen_, float_to_int_, cfg.ip.stage("float_to_int"));
+    detail::link_lt(float_to_int_, rasterizer_, cfg.ip.stage("rasterizer"));
+  }
 
   for (auto* unit : {&world_, &view_, &projection_, &screen_})
     unit->divide_latency_cycles = static_cast<unsigned>(cfg.ip.stage(unit->basename()).divide_latency_cycles);
