@@ -23,6 +23,7 @@ platform:
   resolution:
     width: 320  # frame width in pixels
     height: 240  # frame height in pixels
+  elaborate: scene  # scene: only the units the scene uses; minimal: no clipper either where none is needed; all (same frames)
   register_base: 0x80000000  # bus address of the register bank
   cpu:
     bus_cycles_per_access: 2  # CPU clock cycles per bus access
@@ -96,7 +97,7 @@ display:
 
 # What the firmware draws: the low-resolution Stanford bunny, turning slowly.
 scene:
-  model: models/bunny.obj  # cube, grid, sphere, or an OBJ file relative to this config
+  model: models/bunny.obj  # cube, grid, sphere, none, or an OBJ file relative to this config
   model_params:
     sphere:
       triangles: 2000  # triangles of the built-in UV sphere (exact when even)
@@ -113,8 +114,11 @@ scene:
     fov_y_deg: 45  # vertical field of view, as gluPerspective
     near: 1  # near plane distance (> 0)
     far: 10  # far plane distance (> near)
+    projection: perspective  # perspective (thesis Table 3.2 volume) or parallel (Table 3.1; no divide by w)
   color: [255, 255, 255]  # line colour [r, g, b], 0-255
   background: [0, 0, 0]  # background colour [r, g, b], 0-255
   frames: 2  # frames to draw
   animation:
     rotate_deg_per_frame: [0, 5, 0]  # frame k adds k * this to rotate_deg
+  lines_2d: []  # 2D lines [[x0, y0, x1, y1], ...] in pixels, drawn in 2D mode
+  color_2d: [255, 255, 255]  # colour of the 2D lines [r, g, b], 0-255

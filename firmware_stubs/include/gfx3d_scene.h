@@ -29,6 +29,7 @@ struct gfx3d_frame_params {
   uint32_t background;    /* RGB 6:6:6 the frame is cleared to */
   uint32_t clip_volume;   /* GFX3D_CLIP_PARALLEL / _PERSPECTIVE / _HOMOGENEOUS */
   float clip_zmin;        /* Foley's z_min of the perspective volume (CLIP_ZMIN) */
+  uint32_t color_2d;      /* RGB 6:6:6 of the 2D lines */
 };
 
 struct gfx3d_scene_image {
@@ -39,6 +40,11 @@ struct gfx3d_scene_image {
   const float* positions;   /* vertex_count x {x, y, z} (w = 1 is implied) */
   const uint32_t* edges;    /* edge_count x {a, b}: indices into positions */
   const struct gfx3d_frame_params* frames; /* frame_count entries */
+  /* 2D lines in screen space, drawn in 2D mode (CONTROL.MODE_2D: window
+   * clip, float to integer, rasterizer; the 3D units are bypassed) after the
+   * frame's 3D edges. */
+  uint32_t line2d_count;
+  const float* lines_2d;    /* line2d_count x {x0, y0, x1, y1}, pixels */
 };
 
 #ifdef __cplusplus

@@ -97,7 +97,8 @@ int run_command(const RunOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   output::RunStats stats;
   if (cfg.platform.fidelity == config::Fidelity::reference) {
-    stats = reference::run_reference(prog, cfg.platform.number_format, write_frame);
+    stats = reference::run_reference(prog, cfg.platform.number_format, write_frame, program::plan_elaboration(cfg, prog));
+    stats.extra["elaborate"] = std::string(config::elaborate_name(cfg.platform.elaborate));
   } else {
     top::PlatformOptions po;
     po.log_registers = o.log_registers;

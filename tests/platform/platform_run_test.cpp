@@ -1,7 +1,8 @@
 // Integration: the whole platform (CPU running the firmware through the HAL,
 // register bank, stage modules on TLM FIFOs or clocked drivers, ZBT) at
 // fidelity lt, at and cycle, on
-// the cube, teapot and bunny scenes in every number format. Its frames must
+// the cube, teapot and bunny scenes, the cube in parallel projection and a
+// 2D-only scene, in every number format. Its frames must
 // equal the reference pipeline's bit for bit, and every run's books must
 // balance. Each run is its own `vp` process: SystemC elaborates once.
 #include <gtest/gtest.h>
@@ -52,8 +53,14 @@ void expect_conserved(const json& s) {
   for (const auto& [reason, n] : s.at("lines_rejected_by_reason").items()) by_reason += n.get<std::uint64_t>();
   EXPECT_EQ(by_reason, u("lines_rejected"));
   EXPECT_EQ(stage_field(s, "input", "items_in"), u("vertices_in"));
-  EXPECT_EQ(stage_field(s, "clipper", "items_in"), u("vertices_in"));
-  EXPECT_EQ(stage_field(s, "clipper", "items_out"), 2 * u("lines_drawn"));
+  bool clipper = false;  // platform.elaborate: minimal may leave it out
+  for (const auto& st : s.at("stages")) clipper = clipper || st.at("name") == "clipper";
+  if (clipper) {
+    EXPECT_EQ(stage_field(s, "clipper", "items_in"), u("vertices_in"));
+    EXPECT_EQ(stage_field(s, "clipper", "items_out"), 2 * u("lines_drawn"));
+  } else {
+    EXPECT_EQ(u("lines_in"), u("lines_drawn"));
+  }
   EXPECT_EQ(stage_field(s, "rasterizer", "items_in"), u("lines_drawn"));
   EXPECT_EQ(stage_field(s, "rasterizer", "items_out"), u("pixels_written"));
   EXPECT_FALSE(s.contains("vertices_unpaired"));
@@ -82,7 +89,7 @@ TEST_P(PlatformTest, FramesEqualReferenceAndBooksBalance) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, PlatformTest,
-                         ::testing::Combine(::testing::Values("cube", "teapot", "bunny"),
+                         ::testing::Combine(::testing::Values("cube", "teapot", "bunny", "cube_parallel", "lines_2d"),
                                             ::testing::Values("lt", "at", "cycle"),
                                             ::testing::Values("float18", "float32", "double")),
                          [](const auto& i) {

@@ -87,4 +87,10 @@ std::string display_mode_name(DisplayMode m) {
   return "off";
 }
 
+std::string projection_name(Projection p) { return p == Projection::parallel ? "parallel" : "perspective"; }
+
+std::string elaborate_name(Elaborate e) {
+  return e == Elaborate::all ? "all" : e == Elaborate::minimal ? "minimal" : "scene";
+}
+
 }  // namespace gfx::config

@@ -41,6 +41,14 @@ void emit_value(YAML::Emitter& out, const KeySpec& k, const Value& v) {
     }
   } else if (auto c = std::get_if<Rgb>(&v)) {
     out << YAML::Flow << YAML::BeginSeq << c->r << c->g << c->b << YAML::EndSeq;
+  } else if (auto l = std::get_if<Lines2d>(&v)) {
+    out << YAML::Flow << YAML::BeginSeq;
+    for (const auto& line : *l) {
+      out << YAML::Flow << YAML::BeginSeq;
+      for (double x : line) out << number(x);
+      out << YAML::EndSeq;
+    }
+    out << YAML::EndSeq;
   }
 }
 
@@ -88,6 +96,10 @@ nlohmann::json to_json(const Config& c) {
     else if (auto s = std::get_if<std::string>(&v)) *node = *s;
     else if (auto v3 = std::get_if<glm::dvec3>(&v)) *node = {v3->x, v3->y, v3->z};
     else if (auto rgb = std::get_if<Rgb>(&v)) *node = {rgb->r, rgb->g, rgb->b};
+    else if (auto l = std::get_if<Lines2d>(&v)) {
+      *node = nlohmann::json::array();
+      for (const auto& line : *l) node->push_back({line[0], line[1], line[2], line[3]});
+    }
   }
   return j;
 }

@@ -19,6 +19,9 @@ Value to_value(const glm::dvec3& v) { return v; }
 Value to_value(const Rgb& v) { return v; }
 Value to_value(Fidelity v) { return fidelity_name(v); }
 Value to_value(DisplayMode v) { return display_mode_name(v); }
+Value to_value(Projection v) { return projection_name(v); }
+Value to_value(Elaborate v) { return elaborate_name(v); }
+Value to_value(const Lines2d& v) { return v; }
 Value to_value(numeric::Format v) { return std::string(numeric::format_name(v)); }
 
 void from_value(const Value& v, bool& out) { out = std::get<bool>(v); }
@@ -40,6 +43,14 @@ void from_value(const Value& v, DisplayMode& out) {
   for (DisplayMode m : {DisplayMode::frame, DisplayMode::timed, DisplayMode::off})
     if (display_mode_name(m) == s) out = m;
 }
+void from_value(const Value& v, Projection& out) {
+  out = std::get<std::string>(v) == "parallel" ? Projection::parallel : Projection::perspective;
+}
+void from_value(const Value& v, Elaborate& out) {
+  const std::string& s = std::get<std::string>(v);
+  out = s == "all" ? Elaborate::all : s == "minimal" ? Elaborate::minimal : Elaborate::scene;
+}
+void from_value(const Value& v, Lines2d& out) { out = std::get<Lines2d>(v); }
 void from_value(const Value& v, numeric::Format& out) {
   numeric::parse_format(std::get<std::string>(v), out);
 }
@@ -122,6 +133,10 @@ std::vector<KeySpec> build() {
   between(t.add("platform.resolution.height", KeyType::integer, "frame height in pixels",
                 [](auto& c) -> auto& { return c.platform.resolution.height; }),
           1, 256, "the rasterizer's y port is 8 bits");
+  choices(t.add("platform.elaborate", KeyType::choice,
+                "scene: only the units the scene uses; minimal: no clipper either where none is needed; all (same frames)",
+                [](auto& c) -> auto& { return c.platform.elaborate; }),
+          {"scene", "minimal", "all"});
   {
     KeySpec& k = t.add("platform.register_base", KeyType::integer, "bus address of the register bank",
                        [](auto& c) -> auto& { return c.platform.register_base; });
@@ -171,7 +186,7 @@ std::vector<KeySpec> build() {
   t.add("display.double_buffer", KeyType::boolean, "draw into one buffer while the other is shown",
         [](auto& c) -> auto& { return c.display.double_buffer; });
 
-  t.add("scene.model", KeyType::string, "cube, grid, sphere, or an OBJ file relative to this config",
+  t.add("scene.model", KeyType::string, "cube, grid, sphere, none, or an OBJ file relative to this config",
         [](auto& c) -> auto& { return c.scene.model; });
   between(t.add("scene.model_params.sphere.triangles", KeyType::integer,
                 "triangles of the built-in UV sphere (exact when even)",
@@ -202,6 +217,10 @@ std::vector<KeySpec> build() {
                  [](auto& c) -> auto& { return c.scene.camera.near; }));
   positive(t.add("scene.camera.far", KeyType::real, "far plane distance (> near)",
                  [](auto& c) -> auto& { return c.scene.camera.far; }));
+  choices(t.add("scene.camera.projection", KeyType::choice,
+                "perspective (thesis Table 3.2 volume) or parallel (Table 3.1; no divide by w)",
+                [](auto& c) -> auto& { return c.scene.camera.projection; }),
+          {"perspective", "parallel"});
   t.add("scene.color", KeyType::rgb, "line colour [r, g, b], 0-255",
         [](auto& c) -> auto& { return c.scene.color; });
   t.add("scene.background", KeyType::rgb, "background colour [r, g, b], 0-255",
@@ -211,6 +230,10 @@ std::vector<KeySpec> build() {
           1, 1000000);
   t.add("scene.animation.rotate_deg_per_frame", KeyType::vec3, "frame k adds k * this to rotate_deg",
         [](auto& c) -> auto& { return c.scene.animation.rotate_deg_per_frame; });
+  t.add("scene.lines_2d", KeyType::lines2d, "2D lines [[x0, y0, x1, y1], ...] in pixels, drawn in 2D mode",
+        [](auto& c) -> auto& { return c.scene.lines_2d; });
+  t.add("scene.color_2d", KeyType::rgb, "colour of the 2D lines [r, g, b], 0-255",
+        [](auto& c) -> auto& { return c.scene.color_2d; });
   return std::move(t.keys);
 }
 

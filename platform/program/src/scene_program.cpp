@@ -1,5 +1,7 @@
 #include "gfx/program/scene_program.h"
 
+#include <cmath>
+
 #include <glm/glm.hpp>
 
 #include "gfx/config/config.h"
@@ -44,8 +46,23 @@ SceneProgram build_program(const config::Config& cfg, const scene::Mesh& mesh) {
   const double aspect = static_cast<double>(p.width) / static_cast<double>(p.height);
   const double z_min = mt::perspective_z_min(cam);
   p.z_min = static_cast<float>(z_min);
-  const FloatRows view = mt::to_float_rows(mt::normalize_perspective(cam, aspect));
-  const FloatRows projection = mt::to_float_rows(mt::perspective_to_parallel(z_min));
+  FloatRows view = mt::to_float_rows(mt::normalize_perspective(cam, aspect));
+  FloatRows projection = mt::to_float_rows(mt::perspective_to_parallel(z_min));
+  if (s.camera.projection == config::Projection::parallel) {
+    // The frustum's cross-section at the target, from near to far.
+    mt::ParallelView pv;
+    pv.eye = cam.eye;
+    pv.target = cam.target;
+    pv.up = cam.up;
+    pv.half_height = glm::length(cam.target - cam.eye) * std::tan(glm::radians(cam.fov_y_deg) / 2.0);
+    pv.half_width = aspect * pv.half_height;
+    pv.near = cam.near;
+    pv.far = cam.far;
+    view = mt::to_float_rows(mt::normalize_parallel(pv));
+    projection = mt::to_float_rows(glm::dmat4(1.0));
+    p.clip = ClipKind::parallel;
+    p.normalize_projection = false;
+  }
   const FloatRows screen = mt::to_float_rows(mt::viewport(p.width, p.height));
 
   for (int k = 0; k < s.frames; ++k) {
@@ -57,8 +74,12 @@ SceneProgram build_program(const config::Config& cfg, const scene::Mesh& mesh) {
     f.screen = screen;
     f.color = rgb666(s.color);
     f.background = rgb666(s.background);
+    f.color_2d = rgb666(s.color_2d);
     p.frames.push_back(f);
   }
+  for (const auto& l : s.lines_2d)
+    p.lines_2d.push_back(Line2d{static_cast<float>(l[0]), static_cast<float>(l[1]), static_cast<float>(l[2]),
+                                static_cast<float>(l[3])});
   return p;
 }
 

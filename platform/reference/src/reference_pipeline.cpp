@@ -1,6 +1,7 @@
 #include "gfx/reference/reference_pipeline.h"
 
 #include <string>
+#include <tuple>
 
 #include "gfx/pipeline/kernels.h"
 #include "gfx/rasterizer/draw_line.h"
@@ -26,84 +27,133 @@ clipper::ClipVolume<T> make_volume(const program::SceneProgram& p, FloatFlags& f
   return v;
 }
 
+// The 2D mode's clip window: the screen, closed at width and height (where
+// float to integer puts the last pixel, uncounted).
 template <class T>
-RunStats run_format(const program::SceneProgram& p, const FrameSink& sink) {
+clipper::ClipWindow<T> screen_window(int width, int height, FloatFlags& flags) {
+  using N = numeric::NumberFormat<T>;
+  return {N::zero(), N::zero(), N::from_double(width, flags), N::from_double(height, flags)};
+}
+
+template <class T>
+RunStats run_format(const program::SceneProgram& p, const program::ElaborationPlan& plan, const FrameSink& sink) {
   using namespace pipeline;
   RunStats stats;
   stats.number_format = std::string(numeric::NumberFormat<T>::name);
   stats.fidelity = "reference";
   stats.timed = false;
-  const char* names[] = {"input", "world", "view", "clipper", "projection", "screen", "float_to_int", "rasterizer"};
-  for (const char* n : names) stats.stage(n);
+  for (const std::string& n : plan.stages()) stats.stage(n);
+  stats.modules_elaborated = plan.stages();
+  StageStats none;  // the counters of a unit the plan leaves out (not reported)
+  auto stage = [&](const char* n) -> StageStats& { return plan.has(n) ? stats.stage(n) : none; };
   StageStats& s_input = stats.stage("input");
-  StageStats& s_world = stats.stage("world");
-  StageStats& s_view = stats.stage("view");
-  StageStats& s_clip = stats.stage("clipper");
-  StageStats& s_proj = stats.stage("projection");
-  StageStats& s_screen = stats.stage("screen");
+  StageStats& s_world = stage("world");
+  StageStats& s_view = stage("view");
+  StageStats& s_clip = stage("clipper");
+  StageStats& s_proj = stage("projection");
+  StageStats& s_screen = stage("screen");
   StageStats& s_f2i = stats.stage("float_to_int");
   StageStats& s_rast = stats.stage("rasterizer");
 
   const float_to_int::Resolution res{p.width, p.height};
   frame_buffer::FrameBuffer fb(p.width, p.height);
   float_to_int::SaturationCounts sat;
+  FloatFlags window_flags;  // constants: exact, raise nothing
+  const clipper::ClipWindow<T> window = screen_window<T>(p.width, p.height, window_flags);
+
+  auto draw = [&](const Line<T>& l) {
+    s_f2i.items_in += 2;
+    const ScreenLine sl = to_screen_line(res, l, sat, s_f2i.float_exceptions);
+    ++s_f2i.items_out;  // one integer line for two endpoints
+    ++s_rast.items_in;
+    const std::size_t n =
+        rasterizer::draw_line(sl.x0, sl.y0, sl.x1, sl.y1, [&](int x, int y) { fb.write_pixel(x, y, sl.color); });
+    stats.pixels_written += n;
+    ++stats.lines_drawn;
+    s_rast.items_out += n;  // the rasterizer's output items are pixels
+  };
 
   for (std::size_t k = 0; k < p.frames.size(); ++k) {
     const program::FrameSetup& f = p.frames[k];
-    const auto world = matrix_transform::matrix_from_rows<T>(f.world, s_input.float_exceptions);
-    const auto view = matrix_transform::matrix_from_rows<T>(f.view, s_input.float_exceptions);
-    const auto proj = matrix_transform::matrix_from_rows<T>(f.projection, s_input.float_exceptions);
-    const auto screen = matrix_transform::matrix_from_rows<T>(f.screen, s_input.float_exceptions);
-    // As the firmware does at each frame start: CLIP_ZMIN through the converter.
-    const auto volume = make_volume<T>(p, s_clip.float_exceptions);
     fb.clear(f.background);
-    LineAssembler<T> assembler(false);
+    if (p.has_3d()) {
+      const auto world = matrix_transform::matrix_from_rows<T>(f.world, s_input.float_exceptions);
+      const auto view = matrix_transform::matrix_from_rows<T>(f.view, s_input.float_exceptions);
+      const auto proj = matrix_transform::matrix_from_rows<T>(f.projection, s_input.float_exceptions);
+      const auto screen = matrix_transform::matrix_from_rows<T>(f.screen, s_input.float_exceptions);
+      // As the firmware does at each frame start: CLIP_ZMIN through the converter.
+      const auto volume = make_volume<T>(p, s_clip.float_exceptions);
+      LineAssembler<T> assembler(false);
 
-    auto feed = [&](const glm::vec3& pos) {
-      ++stats.vertices_in;
-      ++s_input.items_in;
-      const Vertex<T> v0 = convert_input<T>(HostVertex{pos.x, pos.y, pos.z, 1.0f, f.color}, s_input.float_exceptions);
-      ++s_input.items_out;
-      ++s_world.items_in;
-      const Vertex<T> v1 = transform_vertex(world, false, v0, s_world.float_exceptions);
-      ++s_world.items_out;
-      ++s_view.items_in;
-      const Vertex<T> v2 = transform_vertex(view, false, v1, s_view.float_exceptions);
-      ++s_view.items_out;
-      ++s_clip.items_in;
-      const auto line = assembler.push(v2);
-      if (!line) return;
-      ++stats.lines_in;
-      const auto c = clip(volume, *line, s_clip.float_exceptions);
-      if (!c.line) {
-        stats.count_rejection(std::string(c.reject_reason));
-        return;
+      auto feed = [&](const glm::vec3& pos) {
+        ++stats.vertices_in;
+        ++s_input.items_in;
+        Vertex<T> v = convert_input<T>(HostVertex{pos.x, pos.y, pos.z, 1.0f, f.color}, s_input.float_exceptions);
+        ++s_input.items_out;
+        for (auto [on, st, m] : {std::tuple{plan.world, &s_world, &world}, std::tuple{plan.view, &s_view, &view}}) {
+          if (!on) continue;
+          ++st->items_in;
+          v = transform_vertex(*m, false, v, st->float_exceptions);
+          ++st->items_out;
+        }
+        if (plan.clipper) ++s_clip.items_in;
+        const auto line = assembler.push(v);
+        if (!line) return;
+        ++stats.lines_in;
+        Line<T> l = *line;
+        if (plan.clipper) {
+          const auto c = clip(volume, *line, s_clip.float_exceptions);
+          if (!c.line) {
+            stats.count_rejection(std::string(c.reject_reason));
+            return;
+          }
+          s_clip.items_out += 2;  // the two endpoints of the accepted line
+          if (c.clipped) ++stats.lines_clipped;
+          l = *c.line;
+        }
+        for (auto [on, st, m, norm] : {std::tuple{plan.projection, &s_proj, &proj, p.normalize_projection},
+                                       std::tuple{plan.screen, &s_screen, &screen, false}}) {
+          if (!on) continue;
+          st->items_in += 2;
+          l.p0 = transform_vertex(*m, norm, Vertex<T>{l.p0, l.color}, st->float_exceptions).v;
+          l.p1 = transform_vertex(*m, norm, Vertex<T>{l.p1, l.color}, st->float_exceptions).v;
+          st->items_out += 2;
+        }
+        draw(l);
+      };
+
+      for (const auto& e : p.edges) {  // line list: both endpoints of every edge
+        feed(p.positions[e[0]]);
+        feed(p.positions[e[1]]);
       }
-      s_clip.items_out += 2;  // the two endpoints of the accepted line
-      if (c.clipped) ++stats.lines_clipped;
-      Line<T> l = *c.line;
-      s_proj.items_in += 2;
-      l.p0 = transform_vertex(proj, p.normalize_projection, Vertex<T>{l.p0, l.color}, s_proj.float_exceptions).v;
-      l.p1 = transform_vertex(proj, p.normalize_projection, Vertex<T>{l.p1, l.color}, s_proj.float_exceptions).v;
-      s_proj.items_out += 2;
-      s_screen.items_in += 2;
-      l.p0 = transform_vertex(screen, false, Vertex<T>{l.p0, l.color}, s_screen.float_exceptions).v;
-      l.p1 = transform_vertex(screen, false, Vertex<T>{l.p1, l.color}, s_screen.float_exceptions).v;
-      s_screen.items_out += 2;
-      s_f2i.items_in += 2;
-      const ScreenLine sl = to_screen_line(res, l, sat, s_f2i.float_exceptions);
-      ++s_f2i.items_out;  // one integer line for two endpoints
-      ++s_rast.items_in;
-      const std::size_t n =
-          rasterizer::draw_line(sl.x0, sl.y0, sl.x1, sl.y1, [&](int x, int y) { fb.write_pixel(x, y, sl.color); });
-      stats.pixels_written += n;
-      ++stats.lines_drawn;
-      s_rast.items_out += n;  // the rasterizer's output items are pixels
-    };
-
-    for (const auto& e : p.edges) {  // line list: both endpoints of every edge
-      feed(p.positions[e[0]]);
-      feed(p.positions[e[1]]);
+    }
+    // 2D mode: input -> window clip -> float to integer -> rasterizer; the
+    // matrix units (if elaborated) pass the vertices through untouched.
+    for (const program::Line2d& l2 : p.lines_2d) {
+      Vertex<T> v[2];
+      const float xy[2][2] = {{l2.x0, l2.y0}, {l2.x1, l2.y1}};
+      for (int e = 0; e < 2; ++e) {
+        ++stats.vertices_in;
+        ++s_input.items_in;
+        v[e] = convert_input<T>(HostVertex{xy[e][0], xy[e][1], 0.0f, 1.0f, f.color_2d}, s_input.float_exceptions);
+        ++s_input.items_out;
+        for (auto* st : {&s_world, &s_view}) ++st->items_in, ++st->items_out;
+        if (plan.clipper) ++s_clip.items_in;
+      }
+      ++stats.lines_in;
+      Line<T> l{v[0].v, v[1].v, f.color_2d};
+      if (plan.clipper) {
+        const auto c = clip_2d(window, l, s_clip.float_exceptions);
+        if (!c.line) {
+          stats.count_rejection(std::string(c.reject_reason));
+          continue;
+        }
+        s_clip.items_out += 2;
+        if (c.clipped) ++stats.lines_clipped;
+        l = *c.line;
+      }
+      for (auto* st : {&s_proj, &s_screen}) st->items_in += 2, st->items_out += 2;
+      draw(l);
     }
     if (sink) sink(static_cast<int>(k), fb);
   }
@@ -116,9 +166,14 @@ RunStats run_format(const program::SceneProgram& p, const FrameSink& sink) {
 }  // namespace
 
 RunStats run_reference(const program::SceneProgram& program, numeric::Format format, const FrameSink& sink) {
+  return run_reference(program, format, sink, program::ElaborationPlan{});
+}
+
+RunStats run_reference(const program::SceneProgram& program, numeric::Format format, const FrameSink& sink,
+                       const program::ElaborationPlan& plan) {
   return numeric::dispatch_format(format, [&](auto tag) {
     using T = typename decltype(tag)::type;
-    return run_format<T>(program, sink);
+    return run_format<T>(program, plan, sink);
   });
 }
 

@@ -11,6 +11,8 @@ bool is_builtin_model(const std::string& model) { return model == "cube" || mode
 
 Mesh load_scene_mesh(const config::Config& c) {
   const config::Scene& s = c.scene;
+  // No 3D geometry: `none`, or no scene.model in a scene of 2D lines.
+  if (s.model == "none" || (!c.origins.count("scene.model") && !s.lines_2d.empty())) return Mesh{};
   if (s.model == "cube") return make_cube();
   if (s.model == "grid") return make_grid(s.model_params.grid_cells);
   if (s.model == "sphere") return make_sphere(s.model_params.sphere_triangles);

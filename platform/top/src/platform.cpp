@@ -30,6 +30,7 @@ struct SceneImage {
   std::vector<float> positions;
   std::vector<std::uint32_t> edges;
   std::vector<gfx3d_frame_params> frames;
+  std::vector<float> lines_2d;
   gfx3d_scene_image image{};
 
   explicit SceneImage(const program::SceneProgram& p) {
@@ -53,8 +54,12 @@ struct SceneImage {
         case program::ClipKind::homogeneous: fp.clip_volume = GFX3D_CLIP_HOMOGENEOUS; break;
       }
       fp.clip_zmin = p.z_min;
+      fp.color_2d = f.color_2d;
       frames.push_back(fp);
     }
+    for (const auto& l : p.lines_2d) lines_2d.insert(lines_2d.end(), {l.x0, l.y0, l.x1, l.y1});
+    image.line2d_count = static_cast<std::uint32_t>(p.lines_2d.size());
+    image.lines_2d = lines_2d.data();
     image.frame_count = static_cast<std::uint32_t>(frames.size());
     image.vertex_count = static_cast<std::uint32_t>(p.positions.size());
     image.edge_count = static_cast<std::uint32_t>(p.edges.size());
@@ -91,6 +96,7 @@ output::RunStats run_format(const config::Config& cfg, const program::SceneProgr
   AcceleratorOptions accel_opts;
   accel_opts.trace = trace.get();
   accel_opts.cycle_skip_idle = cfg.platform.cycle_skip_idle;
+  accel_opts.plan = program::plan_elaboration(cfg, program);
   Accelerator<T> accel("accelerator", cfg, level, accel_opts);
   register_bank::RegisterBank bank("register_bank", accel, bank_opts);
   cpu::Cpu cpu("cpu", cpu_opts);
@@ -145,6 +151,8 @@ output::RunStats run_format(const config::Config& cfg, const program::SceneProgr
   if (!stats.dvi) stats.dvi = output::DviStats{static_cast<std::uint64_t>(frame), 0};
   stats.modules_elaborated.insert(stats.modules_elaborated.begin(), {"cpu", "register_bank"});
   stats.extra["display_mode"] = std::string(config::display_mode_name(cfg.display.mode));
+  stats.extra["elaborate"] = std::string(config::elaborate_name(cfg.platform.elaborate));
+  stats.extra["units_left_out"] = accel_opts.plan.left_out;
   const auto& cs = cpu.stats();
   stats.extra["cpu"] = {{"reads", cs.reads}, {"writes", cs.writes}, {"bus_errors", cs.bus_errors},
                         {"irq_waits", cs.irq_waits}, {"syncs", cs.syncs}};

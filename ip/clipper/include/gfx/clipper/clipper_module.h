@@ -3,13 +3,15 @@
 // list or line strip), clips each line (clip_line.h) and passes the two
 // endpoints of every accepted line on. Each vertex accepted costs the
 // stage's initiation interval (thesis: 30 cycles, 176/30 = 5.87 M vertices/s).
-// Every line in is counted drawn, or rejected under its reason.
+// Every line in is counted drawn, or rejected under its reason. In 2D mode
+// the same stage clips x, y against the screen window (clip_line_2d.h).
 #pragma once
 
 #include <map>
 #include <string>
 
 #include "gfx/clipper/clip_line.h"
+#include "gfx/clipper/clip_line_2d.h"
 #include "gfx/numeric/float_flags.h"
 #include "gfx/pipeline/kernels.h"
 #include "gfx/pipeline/stage_module.h"
@@ -32,6 +34,10 @@ class ClipperModule : public pipeline::StageModule<pipeline::Vertex<T>, pipeline
   numeric::FloatFlags flags;
   ClipVolume<T> volume{Volume::perspective, numeric::NumberFormat<T>::zero()};
   bool line_strip = false;
+  // 2D mode (CONTROL.MODE_2D): lines clipped against `window` (the screen)
+  // with the 2D Cohen-Sutherland clipper instead of the volume.
+  bool mode_2d = false;
+  ClipWindow<T> window{};
   ClipperCounters lines;
 
   ClipperModule(sc_core::sc_module_name name, std::unique_ptr<pipeline::StageTiming> timing)
@@ -42,7 +48,7 @@ class ClipperModule : public pipeline::StageModule<pipeline::Vertex<T>, pipeline
     const auto line = assembler_.push(token.item);
     if (line) {
       ++lines.lines_in;
-      const auto c = pipeline::clip(volume, *line, flags);
+      const auto c = mode_2d ? pipeline::clip_2d(window, *line, flags) : pipeline::clip(volume, *line, flags);
       if (c.line) {
         ++lines.lines_drawn;
         if (c.clipped) ++lines.lines_clipped;

@@ -2,7 +2,8 @@
 // Appendix A): the world, view, projection and screen units are four
 // instances. The matrix is written row by row from the register bank
 // (matrix_sel, matrix_waddr, matrix_wdata); normalisation by w adds the
-// divider's latency (the VHDL LATENCY generic) when it is on.
+// divider's latency (the VHDL LATENCY generic) when it is on. In 2D mode the
+// unit is bypassed.
 #pragma once
 
 #include <array>
@@ -23,6 +24,9 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
   Mat4<T> matrix{};
   bool normalize = false;
   unsigned divide_latency_cycles = 16;
+  // 2D mode (CONTROL.MODE_2D): the unit is bypassed; a vertex passes
+  // untouched, one cycle through the bypass multiplexer.
+  bool bypass = false;
 
   MatrixUnitModule(sc_core::sc_module_name name, std::unique_ptr<pipeline::StageTiming> timing)
       : Base(name, std::move(timing)) {
@@ -37,6 +41,11 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
 
  protected:
   sc_core::sc_time on_item(const pipeline::Token<pipeline::Vertex<T>>& token, const sc_core::sc_time& start) override {
+    if (bypass) {
+      const sc_core::sc_time next = start + this->timing().cycles(1);
+      this->emit(token.item, next);
+      return next;
+    }
     const unsigned extra = normalize ? divide_latency_cycles : 0;
     this->emit(pipeline::transform_vertex(matrix, normalize, token.item, flags),
                this->ready_after_latency(start) + this->timing().cycles(extra));

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "gfx/clipper/clip_line.h"
+#include "gfx/clipper/clip_line_2d.h"
 #include "gfx/float_to_int/float_to_int.h"
 #include "gfx/matrix_transform/matrix_unit.h"
 #include "gfx/numeric/float_flags.h"
@@ -71,6 +72,27 @@ ClipOutcome<T> clip(const clipper::ClipVolume<T>& volume, const Line<T>& in, num
   ClipOutcome<T> out;
   if (clipper::is_drawn(r.status)) {
     out.line = Line<T>{r.p0, r.p1, in.color};
+    out.clipped = r.status == clipper::ClipStatus::clipped;
+  } else {
+    out.reject_reason = clipper::reason_name(r.status);
+  }
+  return out;
+}
+
+// Block 3 in 2D mode (CONTROL.MODE_2D): the line's x, y clipped against the
+// screen window; z and w pass through (0 and 1 as the host sent them).
+template <class T>
+ClipOutcome<T> clip_2d(const clipper::ClipWindow<T>& window, const Line<T>& in, numeric::FloatFlags& flags) {
+  const auto r = clipper::clip_line_2d(clipper::Vec2<T>{in.p0.x, in.p0.y}, clipper::Vec2<T>{in.p1.x, in.p1.y}, window,
+                                       flags);
+  ClipOutcome<T> out;
+  if (clipper::is_drawn(r.status)) {
+    Line<T> l = in;
+    l.p0.x = r.p0.x;
+    l.p0.y = r.p0.y;
+    l.p1.x = r.p1.x;
+    l.p1.y = r.p1.y;
+    out.line = l;
     out.clipped = r.status == clipper::ClipStatus::clipped;
   } else {
     out.reject_reason = clipper::reason_name(r.status);

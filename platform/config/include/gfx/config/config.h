@@ -11,6 +11,7 @@
 //   scene.camera.eye                   -> Config::scene.camera.eye
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -25,6 +26,10 @@ namespace gfx::config {
 
 enum class Fidelity { reference, lt, at, cycle };
 enum class DisplayMode { frame, timed, off };
+// scene.camera.projection: Foley's perspective or parallel (orthographic) view.
+enum class Projection { perspective, parallel };
+// platform.elaborate: the modules the scene needs (scene) or every module (all).
+enum class Elaborate { scene, all, minimal };
 
 // Clock domains a stage can run in: "sys", "zbt", "vga", "cpu", and the
 // thesis's per-unit clocks "matrix" (309 MHz), "clipper" (176), "raster" (170).
@@ -59,6 +64,12 @@ struct Platform {
   // results as evaluating every edge, faster).
   bool cycle_skip_idle = true;
   Resolution resolution;
+  // scene: elaborate only the units the scene uses (a 2D-only scene has no
+  // world, view, projection or screen unit; a parallel one no projection);
+  // minimal: also no clipper where no line can leave the clip volume (this
+  // changes the modelled hardware's timing); all: every unit. The frames are
+  // the same in all three (gfx/program/elaboration_plan.h).
+  Elaborate elaborate = Elaborate::scene;
   std::uint32_t register_base = 0x80000000u;
   Cpu cpu;
 };
@@ -125,6 +136,10 @@ struct Camera {
   double fov_y_deg = 45.0;
   double near = 1.0;
   double far = 10.0;
+  // parallel: the view box is the frustum's cross-section at the target
+  // (half height = |target - eye| * tan(fov_y / 2), half width = aspect * that)
+  // from near to far; the canonical parallel volume (thesis Table 3.1).
+  Projection projection = Projection::perspective;
 };
 
 struct ModelParams {
@@ -136,8 +151,13 @@ struct Animation {
   glm::dvec3 rotate_deg_per_frame{0.0, 0.0, 0.0};  // frame k adds k * this to rotate_deg
 };
 
+// 2D lines in screen space (pixels, origin top left): {x0, y0, x1, y1} each.
+using Lines2d = std::vector<std::array<double, 4>>;
+
 struct Scene {
-  std::string model = "cube";  // built-in (cube, grid, sphere) or OBJ path relative to the config
+  // built-in (cube, grid, sphere), an OBJ path relative to the config, or
+  // none (no 3D geometry; also when absent from a scene that has lines_2d)
+  std::string model = "cube";
   ModelParams model_params;
   Transform transform;
   Camera camera;
@@ -145,6 +165,8 @@ struct Scene {
   Rgb background{0, 0, 0};
   int frames = 1;
   Animation animation;
+  Lines2d lines_2d;               // drawn in the accelerator's 2D mode, every frame
+  Rgb color_2d{255, 255, 255};    // their colour
 };
 
 // Where a key's value came from: a config file and line, or a --set override
@@ -193,6 +215,8 @@ std::string dump_yaml(const Config& c, bool with_docs = false);
 // Names used in YAML for the enums ("reference", "float18", "double", ...).
 std::string fidelity_name(Fidelity f);
 std::string display_mode_name(DisplayMode m);
+std::string projection_name(Projection p);
+std::string elaborate_name(Elaborate e);
 // (number formats: numeric::format_name / numeric::parse_format)
 
 }  // namespace gfx::config

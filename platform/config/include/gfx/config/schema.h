@@ -25,10 +25,11 @@ enum class KeyType {
   vec3,     // [x, y, z]
   scale,    // a number s (= [s, s, s]) or [x, y, z]
   rgb,      // [r, g, b], integers 0-255
+  lines2d,  // a list of [x0, y0, x1, y1] (numbers), possibly empty
 };
 
 // A key's value once validated.
-using Value = std::variant<bool, long long, double, std::string, glm::dvec3, Rgb>;
+using Value = std::variant<bool, long long, double, std::string, glm::dvec3, Rgb, Lines2d>;
 
 struct KeySpec {
   std::string path;  // "platform.clocks.sys_mhz"

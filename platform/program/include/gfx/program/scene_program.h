@@ -29,6 +29,13 @@ struct FrameSetup {
   FloatRows world{}, view{}, projection{}, screen{};
   std::uint32_t color = 0;       // RGB 6:6:6
   std::uint32_t background = 0;  // RGB 6:6:6
+  std::uint32_t color_2d = 0;    // RGB 6:6:6 of the 2D lines
+};
+
+// A 2D line in screen space (pixels, origin top left, y down), as the host
+// streams it in the accelerator's 2D mode: two vertices {x, y, 0, 1}.
+struct Line2d {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
 };
 
 struct SceneProgram {
@@ -40,8 +47,13 @@ struct SceneProgram {
   bool normalize_projection = true;  // divide by w after the projection matrix
   int width = 320;
   int height = 240;
+  // Drawn after the 3D edges of every frame, in 2D mode (CONTROL.MODE_2D):
+  // input -> 2D window clip -> float to integer -> rasterizer.
+  std::vector<Line2d> lines_2d;
 
-  std::uint64_t vertices_per_frame() const { return 2 * edges.size(); }  // line list
+  std::uint64_t vertices_per_frame() const { return 2 * edges.size() + 2 * lines_2d.size(); }  // line list
+  bool has_3d() const { return !edges.empty(); }
+  bool has_2d() const { return !lines_2d.empty(); }
 };
 
 // Builds the program of a configured scene: per frame k, world = model

@@ -28,6 +28,7 @@
 #include "gfx/output/stats.h"
 #include "gfx/pipeline/stage_timing.h"
 #include "gfx/pipeline/trace_recorder.h"
+#include "gfx/program/elaboration_plan.h"
 #include "gfx/rasterizer/rasterizer_module.h"
 #include "gfx/register_bank/accelerator_port.h"
 #include "gfx/zbt/zbt.h"
@@ -45,6 +46,8 @@ struct AcceleratorOptions {
   pipeline::TraceRecorder* trace = nullptr;
   // Fidelity cycle: skip edges where nothing can change (platform.cycle_skip_idle).
   bool cycle_skip_idle = true;
+  // The units to elaborate (gfx/program/elaboration_plan.h); default: all.
+  program::ElaborationPlan plan;
 };
 
 template <class T>
@@ -89,6 +92,13 @@ class Accelerator : public sc_core::sc_module, public register_bank::Accelerator
 
   template <class Item>
   using Fifo = tlm::tlm_fifo<pipeline::Batch<Item>>;
+  using VertexStage = pipeline::StageModule<Vtx, Vtx>;
+  // An elaborated unit between the input converter and float to integer.
+  struct Link {
+    std::string name;
+    VertexStage* module;
+    Fifo<Vtx>* fifo;  // its input FIFO (lt, at)
+  };
 
   pipeline::StageParams params(const std::string& stage) const;
   void put_input(pipeline::Token<pipeline::HostVertex> token, bool flush);
@@ -106,14 +116,18 @@ class Accelerator : public sc_core::sc_module, public register_bank::Accelerator
   Fifo<Vtx> f_world_, f_view_, f_clipper_, f_projection_, f_screen_, f_float_to_int_;
   Fifo<pipeline::ScreenLine> f_rasterizer_;
   input_converter::InputConverterModule<T> input_;
-  matrix_transform::MatrixUnitModule<T> world_, view_;
-  clipper::ClipperModule<T> clipper_;
-  matrix_transform::MatrixUnitModule<T> projection_, screen_;
+  // Null when the plan leaves the unit out.
+  std::unique_ptr<matrix_transform::MatrixUnitModule<T>> world_, view_;
+  std::unique_ptr<clipper::ClipperModule<T>> clipper_;
+  std::unique_ptr<matrix_transform::MatrixUnitModule<T>> projection_, screen_;
+  std::vector<Link> links_;  // the elaborated ones, in pipeline order
   float_to_int::FloatToIntModule<T> float_to_int_;
   rasterizer::RasterizerModule rasterizer_;
   std::unique_ptr<dvi::DviController> dvi_;  // display.mode: timed only
   AcceleratorOptions options_;
   std::unique_ptr<CycleModel> cycle_;
+  std::vector<matrix_transform::MatrixUnitModule<T>*> matrix_units() const;
+  clipper::ClipperCounters line_counts() const;  // from the clipper, or counted after it
   std::vector<int> fifo_tids_;
   std::vector<int> fifo_levels_;
 

@@ -116,25 +116,31 @@ Accelerator<T>::Accelerator(sc_core::sc_module_name name, const config::Config& 
       f_float_to_int_("float_to_int_fifo", detail::fifo_capacity(level, cfg.ip.stage("float_to_int"))),
       f_rasterizer_("rasterizer_fifo", detail::fifo_capacity(level, cfg.ip.stage("rasterizer"))),
       input_("input", pipeline::make_stage_timing(level, params("input"))),
-      world_("world", pipeline::make_stage_timing(level, params("world"))),
-      view_("view", pipeline::make_stage_timing(level, params("view"))),
-      clipper_("clipper", pipeline::make_stage_timing(level, params("clipper"))),
-      projection_("projection", pipeline::make_stage_timing(level, params("projection"))),
-      screen_("screen", pipeline::make_stage_timing(level, params("screen"))),
       float_to_int_("float_to_int", pipeline::make_stage_timing(level, params("float_to_int"))),
       rasterizer_("rasterizer", pipeline::make_stage_timing(level, params("rasterizer")), zbt_) {
+  // Elaborate the units of the plan and chain them: each one's output is the
+  // input FIFO of the next unit elaborated.
+  const program::ElaborationPlan& plan = options.plan;
+  auto matrix_unit = [&](bool on, const char* n, Fifo<Vtx>& fifo, std::unique_ptr<matrix_transform::MatrixUnitModule<T>>& u) {
+    if (!on) return;
+    u = std::make_unique<matrix_transform::MatrixUnitModule<T>>(n, pipeline::make_stage_timing(level, params(n)));
+    u->divide_latency_cycles = static_cast<unsigned>(cfg.ip.stage(n).divide_latency_cycles);
+    links_.push_back(Link{n, u.get(), &fifo});
+  };
+  matrix_unit(plan.world, "world", f_world_, world_);
+  matrix_unit(plan.view, "view", f_view_, view_);
+  if (plan.clipper) {
+    clipper_ = std::make_unique<clipper::ClipperModule<T>>("clipper", pipeline::make_stage_timing(level, params("clipper")));
+    links_.push_back(Link{"clipper", clipper_.get(), &f_clipper_});
+  }
+  matrix_unit(plan.projection, "projection", f_projection_, projection_);
+  matrix_unit(plan.screen, "screen", f_screen_, screen_);
   input_.in(f_input_);
-  input_.out(f_world_);
-  world_.in(f_world_);
-  world_.out(f_view_);
-  view_.in(f_view_);
-  view_.out(f_clipper_);
-  clipper_.in(f_clipper_);
-  clipper_.out(f_projection_);
-  projection_.in(f_projection_);
-  projection_.out(f_screen_);
-  screen_.in(f_screen_);
-  screen_.out(f_float_to_int_);
+  input_.out(links_.empty() ? f_float_to_int_ : *links_.front().fifo);
+  for (std::size_t k = 0; k < links_.size(); ++k) {
+    links_[k].module->in(*links_[k].fifo);
+    links_[k].module->out(k + 1 < links_.size() ? *links_[k + 1].fifo : f_float_to_int_);
+  }
   float_to_int_.in(f_float_to_int_);
   float_to_int_.out(f_rasterizer_);
   rasterizer_.in(f_rasterizer_);
@@ -148,8 +154,6 @@ Accelerator<T>::Accelerator(sc_core::sc_module_name name, const config::Config& 
     detail::link_lt(float_to_int_, rasterizer_, cfg.ip.stage("rasterizer"));
   }
 
-  for (auto* unit : {&world_, &view_, &projection_, &screen_})
-    unit->divide_latency_cycles = static_cast<unsigned>(cfg.ip.stage(unit->basename()).divide_latency_cycles);
   float_to_int_.resolution = float_to_int::Resolution{cfg.platform.resolution.width, cfg.platform.resolution.height};
   rasterizer_.width = cfg.platform.resolution.width;
   rasterizer_.height = cfg.platform.resolution.height;
@@ -185,12 +189,24 @@ void Accelerator<T>::build_cycle_model() {
   cycle_ = std::make_unique<CycleModel>(cfg_);
   CycleModel& m = *cycle_;
   using pipeline::make_cycle_stage;
-  m.input = make_cycle_stage(input_, m.f_input, &m.f_world);
-  m.world = make_cycle_stage(world_, m.f_world, &m.f_view);
-  m.view = make_cycle_stage(view_, m.f_view, &m.f_clipper);
-  m.clipper = make_cycle_stage(clipper_, m.f_clipper, &m.f_projection);
-  m.projection = make_cycle_stage(projection_, m.f_projection, &m.f_screen);
-  m.screen = make_cycle_stage(screen_, m.f_screen, &m.f_float_to_int);
+  // The elaborated units in order, each with its cycle FIFO and driver slot.
+  struct CycleLink {
+    VertexStage* module;
+    typename CycleModel::template Fifo<Vtx>* fifo;
+    typename CycleModel::template Stage<Vtx, Vtx>* stage;
+  };
+  std::vector<CycleLink> chain;
+  for (const Link& l : links_) {
+    if (l.name == "world") chain.push_back({l.module, &m.f_world, &m.world});
+    if (l.name == "view") chain.push_back({l.module, &m.f_view, &m.view});
+    if (l.name == "clipper") chain.push_back({l.module, &m.f_clipper, &m.clipper});
+    if (l.name == "projection") chain.push_back({l.module, &m.f_projection, &m.projection});
+    if (l.name == "screen") chain.push_back({l.module, &m.f_screen, &m.screen});
+  }
+  auto next_fifo = [&](std::size_t k) { return k < chain.size() ? chain[k].fifo : &m.f_float_to_int; };
+  m.input = make_cycle_stage(input_, m.f_input, next_fifo(0));
+  for (std::size_t k = 0; k < chain.size(); ++k)
+    *chain[k].stage = make_cycle_stage(*chain[k].module, *chain[k].fifo, next_fifo(k + 1));
   m.float_to_int = make_cycle_stage(float_to_int_, m.f_float_to_int, &m.f_rasterizer);
   m.rasterizer = make_cycle_stage<pipeline::ScreenLine, int>(rasterizer_, m.f_rasterizer, nullptr);
   m.cpu = std::make_unique<pipeline::CycleSource<pipeline::Token<pipeline::HostVertex>>>(
@@ -198,18 +214,19 @@ void Accelerator<T>::build_cycle_model() {
   m.zbt = std::make_unique<ZbtMonitor>(zbt_.clock_period().value(), zbt_.arbiter());
 
   m.f_input.connect(m.cpu.get(), m.input.get());
-  m.f_world.connect(m.input.get(), m.world.get());
-  m.f_view.connect(m.world.get(), m.view.get());
-  m.f_clipper.connect(m.view.get(), m.clipper.get());
-  m.f_projection.connect(m.clipper.get(), m.projection.get());
-  m.f_screen.connect(m.projection.get(), m.screen.get());
-  m.f_float_to_int.connect(m.screen.get(), m.float_to_int.get());
+  pipeline::Clocked* producer = m.input.get();
+  for (const CycleLink& l : chain) {
+    l.fifo->connect(producer, l.stage->get());
+    producer = l.stage->get();
+  }
+  m.f_float_to_int.connect(producer, m.float_to_int.get());
   m.f_rasterizer.connect(m.float_to_int.get(), m.rasterizer.get());
 
   m.scheduler.set_skip_idle(options_.cycle_skip_idle);
-  for (pipeline::Clocked* c : std::initializer_list<pipeline::Clocked*>{
-           m.rasterizer.get(), m.float_to_int.get(), m.screen.get(), m.projection.get(), m.clipper.get(),
-           m.view.get(), m.world.get(), m.input.get(), m.cpu.get(), m.zbt.get()})
+  m.scheduler.add(*m.rasterizer);
+  m.scheduler.add(*m.float_to_int);
+  for (auto it = chain.rbegin(); it != chain.rend(); ++it) m.scheduler.add(**it->stage);  // downstream first
+  for (pipeline::Clocked* c : std::initializer_list<pipeline::Clocked*>{m.input.get(), m.cpu.get(), m.zbt.get()})
     m.scheduler.add(*c);
   m.engine = std::make_unique<pipeline::CycleEngine>("cycle_engine", m.scheduler);
   pipeline::CycleEngine* engine = m.engine.get();
@@ -219,8 +236,9 @@ void Accelerator<T>::build_cycle_model() {
 template <class T>
 void Accelerator<T>::setup_trace() {
   pipeline::TraceRecorder& r = *options_.trace;
-  const std::vector<std::string> stages = {"input",      "world",  "view",         "clipper",
-                                           "projection", "screen", "float_to_int", "rasterizer"};
+  std::vector<std::string> stages{"input"};
+  for (const Link& l : links_) stages.push_back(l.name);
+  stages.insert(stages.end(), {"float_to_int", "rasterizer"});
   std::vector<int> stage_tids;
   for (const std::string& s : stages) stage_tids.push_back(r.add_stage_track(s));
   for (const std::string& s : stages) fifo_tids_.push_back(r.add_fifo_track(s));
@@ -237,40 +255,35 @@ void Accelerator<T>::setup_trace() {
       stage->trace_to(ct, stage_tids[k], [](const Tok& t) { return pipeline::token_kind_name(t.kind); });
       stage->input().trace_to(ct, fifo_tids_[k]);
     };
-    stage_trace(m.input, 0);
-    stage_trace(m.world, 1);
-    stage_trace(m.view, 2);
-    stage_trace(m.clipper, 3);
-    stage_trace(m.projection, 4);
-    stage_trace(m.screen, 5);
-    stage_trace(m.float_to_int, 6);
-    stage_trace(m.rasterizer, 7);
+    std::size_t k = 0;
+    stage_trace(m.input, k++);
+    for (auto* st : {&m.world, &m.view, &m.clipper, &m.projection, &m.screen})
+      if (*st) stage_trace(*st, k++);
+    stage_trace(m.float_to_int, k++);
+    stage_trace(m.rasterizer, k++);
     return;
   }
   if (level_ != pipeline::TimingLevel::at) return;  // lt: stamps, not a timeline
-  input_.set_trace(&r, stage_tids[0]);
-  world_.set_trace(&r, stage_tids[1]);
-  view_.set_trace(&r, stage_tids[2]);
-  clipper_.set_trace(&r, stage_tids[3]);
-  projection_.set_trace(&r, stage_tids[4]);
-  screen_.set_trace(&r, stage_tids[5]);
-  float_to_int_.set_trace(&r, stage_tids[6]);
-  rasterizer_.set_trace(&r, stage_tids[7]);
+  std::size_t k = 0;
+  input_.set_trace(&r, stage_tids[k++]);
+  for (const Link& l : links_) l.module->set_trace(&r, stage_tids[k++]);
+  float_to_int_.set_trace(&r, stage_tids[k++]);
+  rasterizer_.set_trace(&r, stage_tids[k++]);
   fifo_levels_.assign(stages.size(), 0);
   for (int tid : fifo_tids_) r.fifo_level(tid, 0.0, 0);
   SC_METHOD(sample_fifos);
-  sensitive << f_input_.ok_to_get() << f_input_.ok_to_put() << f_world_.ok_to_get() << f_world_.ok_to_put()
-            << f_view_.ok_to_get() << f_view_.ok_to_put() << f_clipper_.ok_to_get() << f_clipper_.ok_to_put()
-            << f_projection_.ok_to_get() << f_projection_.ok_to_put() << f_screen_.ok_to_get()
-            << f_screen_.ok_to_put() << f_float_to_int_.ok_to_get() << f_float_to_int_.ok_to_put()
-            << f_rasterizer_.ok_to_get() << f_rasterizer_.ok_to_put();
+  sensitive << f_input_.ok_to_get() << f_input_.ok_to_put();
+  for (const Link& l : links_) sensitive << l.fifo->ok_to_get() << l.fifo->ok_to_put();
+  sensitive << f_float_to_int_.ok_to_get() << f_float_to_int_.ok_to_put() << f_rasterizer_.ok_to_get()
+            << f_rasterizer_.ok_to_put();
   dont_initialize();
 }
 
 template <class T>
 void Accelerator<T>::sample_fifos() {
-  const int used[] = {f_input_.used(),      f_world_.used(),  f_view_.used(),         f_clipper_.used(),
-                      f_projection_.used(), f_screen_.used(), f_float_to_int_.used(), f_rasterizer_.used()};
+  std::vector<int> used{f_input_.used()};
+  for (const Link& l : links_) used.push_back(l.fifo->used());
+  used.insert(used.end(), {f_float_to_int_.used(), f_rasterizer_.used()});
   const double now_us = sc_core::sc_time_stamp().to_seconds() * 1e6;
   for (std::size_t k = 0; k < fifo_levels_.size(); ++k) {
     if (used[k] == fifo_levels_[k]) continue;
@@ -290,27 +303,25 @@ void Accelerator<T>::end_of_run() {
                  static_cast<unsigned long long>(m.scheduler.passes()),
                  static_cast<unsigned long long>(m.scheduler.evaluations()));
   const std::uint64_t end = sc_core::sc_time_stamp().value();
-  for (auto* s : {m.world.get(), m.view.get(), m.clipper.get(), m.projection.get(), m.screen.get()}) s->close_trace(end);
+  for (auto* s : {m.world.get(), m.view.get(), m.clipper.get(), m.projection.get(), m.screen.get()})
+    if (s) s->close_trace(end);
   m.input->close_trace(end);
   m.float_to_int->close_trace(end);
   m.rasterizer->close_trace(end);
-  pipeline::publish_counters(*m.input, input_);
-  pipeline::publish_counters(*m.world, world_);
-  pipeline::publish_counters(*m.view, view_);
-  pipeline::publish_counters(*m.clipper, clipper_);
-  pipeline::publish_counters(*m.projection, projection_);
-  pipeline::publish_counters(*m.screen, screen_);
-  pipeline::publish_counters(*m.float_to_int, float_to_int_);
-  pipeline::publish_counters(*m.rasterizer, rasterizer_);
   auto occupancy = [](auto& module, const auto& fifo) { module.timing().counters.max_fifo_occupancy = fifo.max_level(); };
-  occupancy(input_, m.f_input);
-  occupancy(world_, m.f_world);
-  occupancy(view_, m.f_view);
-  occupancy(clipper_, m.f_clipper);
-  occupancy(projection_, m.f_projection);
-  occupancy(screen_, m.f_screen);
-  occupancy(float_to_int_, m.f_float_to_int);
-  occupancy(rasterizer_, m.f_rasterizer);
+  auto publish = [&](auto& stage, auto* module, const auto& fifo) {
+    if (!module) return;
+    pipeline::publish_counters(*stage, *module);
+    occupancy(*module, fifo);
+  };
+  publish(m.input, &input_, m.f_input);
+  publish(m.world, world_.get(), m.f_world);
+  publish(m.view, view_.get(), m.f_view);
+  publish(m.clipper, clipper_.get(), m.f_clipper);
+  publish(m.projection, projection_.get(), m.f_projection);
+  publish(m.screen, screen_.get(), m.f_screen);
+  publish(m.float_to_int, &float_to_int_, m.f_float_to_int);
+  publish(m.rasterizer, &rasterizer_, m.f_rasterizer);
 }
 
 template <class T>
@@ -326,11 +337,11 @@ void Accelerator<T>::trace_vcd(sc_core::sc_trace_file* tf) {
     sc_core::sc_trace(tf, st->probe().stall_out, n + ".stall_out");
   };
   stage(m.input, m.f_input, "input");
-  stage(m.world, m.f_world, "world");
-  stage(m.view, m.f_view, "view");
-  stage(m.clipper, m.f_clipper, "clipper");
-  stage(m.projection, m.f_projection, "projection");
-  stage(m.screen, m.f_screen, "screen");
+  if (m.world) stage(m.world, m.f_world, "world");
+  if (m.view) stage(m.view, m.f_view, "view");
+  if (m.clipper) stage(m.clipper, m.f_clipper, "clipper");
+  if (m.projection) stage(m.projection, m.f_projection, "projection");
+  if (m.screen) stage(m.screen, m.f_screen, "screen");
   stage(m.float_to_int, m.f_float_to_int, "float_to_int");
   stage(m.rasterizer, m.f_rasterizer, "rasterizer");
   sc_core::sc_trace(tf, m.cpu->pending_flag(), "cpu.pix_valid");
@@ -345,8 +356,16 @@ void Accelerator<T>::trace_vcd(sc_core::sc_trace_file* tf) {
 }
 
 template <class T>
+std::vector<matrix_transform::MatrixUnitModule<T>*> Accelerator<T>::matrix_units() const {
+  std::vector<matrix_transform::MatrixUnitModule<T>*> u;
+  for (auto* p : {world_.get(), view_.get(), projection_.get(), screen_.get()})
+    if (p) u.push_back(p);
+  return u;
+}
+
+template <class T>
 void Accelerator<T>::soft_reset() {
-  for (auto* unit : {&world_, &view_, &projection_, &screen_}) {
+  for (auto* unit : matrix_units()) {
     unit->matrix = {};
     for (int r = 0; r < 4; ++r) unit->matrix[r][r] = numeric::NumberFormat<T>::one();
     unit->normalize = false;
@@ -355,28 +374,45 @@ void Accelerator<T>::soft_reset() {
 
 template <class T>
 void Accelerator<T>::load_matrix_row(register_bank::MatrixSel matrix, unsigned row, const std::array<float, 4>& values) {
+  // A unit that is not elaborated takes no rows (its converters are not
+  // there either); the scene does not use it.
+  matrix_transform::MatrixUnitModule<T>* unit = nullptr;
   switch (matrix) {
-    case register_bank::MatrixSel::world: world_.load_row(row, values, matrix_conversion_flags_); break;
-    case register_bank::MatrixSel::view: view_.load_row(row, values, matrix_conversion_flags_); break;
-    case register_bank::MatrixSel::projection: projection_.load_row(row, values, matrix_conversion_flags_); break;
-    case register_bank::MatrixSel::screen: screen_.load_row(row, values, matrix_conversion_flags_); break;
+    case register_bank::MatrixSel::world: unit = world_.get(); break;
+    case register_bank::MatrixSel::view: unit = view_.get(); break;
+    case register_bank::MatrixSel::projection: unit = projection_.get(); break;
+    case register_bank::MatrixSel::screen: unit = screen_.get(); break;
   }
+  if (unit) unit->load_row(row, values, matrix_conversion_flags_);
 }
 
 template <class T>
 void Accelerator<T>::frame_start(const register_bank::FrameConfig& c) {
   using register_bank::MatrixSel;
-  world_.normalize = c.normalize[static_cast<unsigned>(MatrixSel::world)];
-  view_.normalize = c.normalize[static_cast<unsigned>(MatrixSel::view)];
-  projection_.normalize = c.normalize[static_cast<unsigned>(MatrixSel::projection)];
-  screen_.normalize = c.normalize[static_cast<unsigned>(MatrixSel::screen)];
-  clipper_.line_strip = c.line_strip;
-  switch (c.clip_volume) {
-    case register_bank::ClipVolume::parallel: clipper_.volume.kind = clipper::Volume::parallel; break;
-    case register_bank::ClipVolume::perspective: clipper_.volume.kind = clipper::Volume::perspective; break;
-    case register_bank::ClipVolume::homogeneous: clipper_.volume.kind = clipper::Volume::homogeneous; break;
+  using N = numeric::NumberFormat<T>;
+  const std::pair<matrix_transform::MatrixUnitModule<T>*, MatrixSel> units[] = {
+      {world_.get(), MatrixSel::world},
+      {view_.get(), MatrixSel::view},
+      {projection_.get(), MatrixSel::projection},
+      {screen_.get(), MatrixSel::screen}};
+  for (const auto& [unit, sel] : units) {
+    if (!unit) continue;
+    unit->normalize = c.normalize[static_cast<unsigned>(sel)];
+    unit->bypass = c.mode_2d;  // 2D mode bypasses the 3D units
   }
-  clipper_.volume.z_min = numeric::NumberFormat<T>::from_float(c.clip_zmin, clipper_.flags);
+  if (clipper_) {
+    clipper_->line_strip = c.line_strip;
+    clipper_->mode_2d = c.mode_2d;
+    numeric::FloatFlags window_flags;  // exact constants
+    clipper_->window = {N::zero(), N::zero(), N::from_double(cfg_.platform.resolution.width, window_flags),
+                        N::from_double(cfg_.platform.resolution.height, window_flags)};
+    switch (c.clip_volume) {
+      case register_bank::ClipVolume::parallel: clipper_->volume.kind = clipper::Volume::parallel; break;
+      case register_bank::ClipVolume::perspective: clipper_->volume.kind = clipper::Volume::perspective; break;
+      case register_bank::ClipVolume::homogeneous: clipper_->volume.kind = clipper::Volume::homogeneous; break;
+    }
+    clipper_->volume.z_min = N::from_float(c.clip_zmin, clipper_->flags);
+  }
   const bool back = cfg_.display.double_buffer && (frames_done_ % 2 == 1);
   rasterizer_.frame_base_word = back ? rasterizer_.words_per_frame() : 0;
   background_ = c.background;
@@ -460,18 +496,16 @@ template <class T>
 register_bank::Counters Accelerator<T>::counters() const {
   register_bank::Counters c;
   c.vertices_in = vertices_in_;
-  c.lines_in = clipper_.lines.lines_in;
-  c.lines_drawn = clipper_.lines.lines_drawn;
-  c.lines_clipped = clipper_.lines.lines_clipped;
-  for (const auto& [reason, n] : clipper_.lines.rejected_by_reason) c.lines_rejected += n;
+  const clipper::ClipperCounters l = line_counts();
+  c.lines_in = l.lines_in;
+  c.lines_drawn = l.lines_drawn;
+  c.lines_clipped = l.lines_clipped;
+  for (const auto& [reason, n] : l.rejected_by_reason) c.lines_rejected += n;
   c.pixels_written = rasterizer_.pixels_written;
   numeric::FloatFlags all = matrix_conversion_flags_;
   all += input_.flags;
-  all += world_.flags;
-  all += view_.flags;
-  all += clipper_.flags;
-  all += projection_.flags;
-  all += screen_.flags;
+  for (auto* u : matrix_units()) all += u->flags;
+  if (clipper_) all += clipper_->flags;
   all += float_to_int_.flags;
   c.float_overflow = all.overflow;
   c.float_underflow = all.underflow;
@@ -502,9 +536,20 @@ void Accelerator<T>::zbt_write(std::uint32_t addr, std::uint64_t data, unsigned 
 }
 
 template <class T>
+clipper::ClipperCounters Accelerator<T>::line_counts() const {
+  if (clipper_) return clipper_->lines;
+  // No clipper: every line the input forms is drawn as it is (the plan
+  // elaborates none only where no line can leave the volume).
+  clipper::ClipperCounters l;
+  l.lines_in = l.lines_drawn = float_to_int_.counters().items_out;
+  return l;
+}
+
+template <class T>
 std::vector<std::string> Accelerator<T>::modules() const {
-  std::vector<std::string> m{"input", "world", "view", "clipper", "projection", "screen", "float_to_int",
-                             "rasterizer", "zbt"};
+  std::vector<std::string> m{"input"};
+  for (const Link& l : links_) m.push_back(l.name);
+  m.insert(m.end(), {"float_to_int", "rasterizer", "zbt"});
   if (dvi_) m.push_back("dvi");
   return m;
 }
@@ -524,25 +569,34 @@ void Accelerator<T>::fill_stats(output::RunStats& s) const {
   numeric::FloatFlags input_flags = input_.flags;
   input_flags += matrix_conversion_flags_;  // the 32-to-18-bit converters of the matrix rows too
   stage("input", input_.counters(), input_flags);
-  stage("world", world_.counters(), world_.flags);
-  stage("view", view_.counters(), view_.flags);
-  stage("clipper", clipper_.counters(), clipper_.flags);
-  stage("projection", projection_.counters(), projection_.flags);
-  stage("screen", screen_.counters(), screen_.flags);
+  for (auto* u : {world_.get(), view_.get()})
+    if (u) stage(u->basename(), u->counters(), u->flags);
+  if (clipper_) stage("clipper", clipper_->counters(), clipper_->flags);
+  for (auto* u : {projection_.get(), screen_.get()})
+    if (u) stage(u->basename(), u->counters(), u->flags);
   stage("float_to_int", float_to_int_.counters(), float_to_int_.flags);
   stage("rasterizer", rasterizer_.counters(), numeric::FloatFlags{});
   s.vertices_in = vertices_in_;
-  s.lines_in = clipper_.lines.lines_in;
-  s.lines_drawn = clipper_.lines.lines_drawn;
-  s.lines_clipped = clipper_.lines.lines_clipped;
-  for (const auto& [reason, n] : clipper_.lines.rejected_by_reason) s.count_rejection(reason, n);
+  const clipper::ClipperCounters l = line_counts();
+  s.lines_in = l.lines_in;
+  s.lines_drawn = l.lines_drawn;
+  s.lines_clipped = l.lines_clipped;
+  for (const auto& [reason, n] : l.rejected_by_reason) s.count_rejection(reason, n);
   s.pixels_written = rasterizer_.pixels_written;
   s.coordinates_saturated = float_to_int_.saturation.total();
-  if (clipper_.lines.vertices_unpaired) s.extra["vertices_unpaired"] = clipper_.lines.vertices_unpaired;
+  if (l.vertices_unpaired) s.extra["vertices_unpaired"] = l.vertices_unpaired;
   s.float_exceptions = {};
   for (const auto& st : s.stages) s.float_exceptions += st.float_exceptions;
   const zbt::ZbtStats z = zbt_.stats();
   s.zbt = output::ZbtStats{z.reads, z.writes, z.conflict_cycles};
+  // Storage is allocated on first touch (ip/zbt): what the run used of the
+  // modelled SRAM.
+  const zbt::ZbtStorage& st = zbt_.storage();
+  s.extra["zbt_storage"] = {{"words", st.words()},
+                            {"page_words", st.page_words()},
+                            {"pages_allocated", st.pages_allocated()},
+                            {"bytes_allocated", st.bytes_allocated()},
+                            {"bytes_if_allocated_whole", st.words() * sizeof(std::uint64_t)}};
   s.modules_elaborated = modules();
   if (dvi_) {
     const dvi::DviStats d = dvi_->stats();
