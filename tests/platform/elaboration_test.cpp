@@ -21,19 +21,19 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using Modules = std::vector<std::string>;
 
-struct Run {
+struct VpRun {
   json stats;
   fs::path dir;
 };
 
-Run run(const std::string& scene, const std::string& fidelity, const std::string& elaborate, const std::string& extra = "") {
+VpRun run_scene(const std::string& scene, const std::string& fidelity, const std::string& elaborate, const std::string& extra = "") {
   const fs::path dir = scratch_dir(fmt::format("elab_{}_{}_{}", scene, fidelity, elaborate));
   const VpResult r = run_vp(fmt::format("run '{}' --set platform.fidelity={} --set platform.elaborate={} {} --out '{}'",
                                         repo_path("configs/scenes/" + scene + ".yaml"), fidelity, elaborate, extra,
                                         (dir / "o").string()),
                             dir);
   EXPECT_EQ(r.status, 0) << r.err;
-  return Run{json::parse(slurp(dir / "o" / "stats.json")), dir / "o"};
+  return VpRun{json::parse(slurp(dir / "o" / "stats.json")), dir / "o"};
 }
 
 Modules stage_names(const json& s) {
@@ -42,7 +42,7 @@ Modules stage_names(const json& s) {
   return m;
 }
 
-void expect_same_frames(const Run& a, const Run& b, const std::string& what) {
+void expect_same_frames(const VpRun& a, const VpRun& b, const std::string& what) {
   const int frames = a.stats.at("frames").get<int>();
   ASSERT_GT(frames, 0);
   ASSERT_EQ(b.stats.at("frames").get<int>(), frames);
@@ -79,8 +79,8 @@ TEST_P(Elaboration, ModulesFollowTheSceneAndFramesEqualFullElaboration) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.scene + " " + c.elaborate + " " + fidelity);
-    const Run part = run(c.scene, fidelity, c.elaborate);
-    const Run full = run(c.scene, fidelity, "all");
+    const VpRun part = run_scene(c.scene, fidelity, c.elaborate);
+    const VpRun full = run_scene(c.scene, fidelity, "all");
     EXPECT_EQ(part.stats.at("modules_elaborated").get<Modules>(), c.modules);
     EXPECT_EQ(full.stats.at("modules_elaborated").get<Modules>(), kFull);
     // stages: the pipeline units elaborated, nothing else
@@ -88,7 +88,7 @@ TEST_P(Elaboration, ModulesFollowTheSceneAndFramesEqualFullElaboration) {
     EXPECT_EQ(stage_names(part.stats), units);
     expect_same_frames(part, full, c.scene + " " + c.elaborate + " vs all");
     // The reference follows the same plan.
-    const Run ref = run(c.scene, "reference", c.elaborate);
+    const VpRun ref = run_scene(c.scene, "reference", c.elaborate);
     EXPECT_EQ(ref.stats.at("modules_elaborated").get<Modules>(), units);
     expect_same_frames(part, ref, c.scene + " vs reference");
   }
@@ -99,7 +99,7 @@ INSTANTIATE_TEST_SUITE_P(Levels, Elaboration, ::testing::Values("lt", "at", "cyc
 // The 2D scene: every line counted; some clipped at the frame edge, the two
 // outside rejected; a timed display adds the DVI.
 TEST(Elaboration, TwoDLinesAreCountedAndTimedDisplayAddsTheDvi) {
-  const Run r = run("lines_2d", "at", "scene", "--set display.mode=timed");
+  const VpRun r = run_scene("lines_2d", "at", "scene", "--set display.mode=timed");
   const json& s = r.stats;
   EXPECT_EQ(s.at("lines_in").get<int>() * 2, s.at("vertices_in").get<int>());
   EXPECT_EQ(s.at("lines_in").get<int>(), s.at("lines_drawn").get<int>() + s.at("lines_rejected").get<int>());

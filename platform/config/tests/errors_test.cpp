@@ -233,10 +233,10 @@ const SetCase kSetCases[] = {
      "--set ip.clipper.almost_full=17: ip.clipper.almost_full: ip.clipper.almost_full (17) must not exceed "
      "ip.clipper.fifo_depth (16)"},
     {"section_needs_mapping", "scene.camera=5",
-     "--set scene.camera=5: scene.camera: expected a mapping (keys eye, target, up, fov_y_deg, near, far), got 5"},
+     "--set scene.camera=5: scene.camera: expected a mapping (keys eye, target, up, fov_y_deg, near, far, projection), got 5"},
     {"inside_section_value", "scene.camera={eye: [0, 0, 5], fov: 30}",
      "--set scene.camera={eye: [0, 0, 5], fov: 30}: scene.camera.fov: unknown key (expected one of eye, target, "
-     "up, fov_y_deg, near, far under scene.camera)"},
+     "up, fov_y_deg, near, far, projection under scene.camera)"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Loader, SetErrors, ::testing::ValuesIn(kSetCases),

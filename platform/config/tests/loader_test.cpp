@@ -80,6 +80,11 @@ TEST(Defaults, EverySchemaKeyReadsBackFromConfig) {
     else if (auto s = std::get_if<std::string>(&v)) v = k.choices.empty() ? *s + "x" : (k.choices.back() == *s ? k.choices.front() : k.choices.back());
     else if (auto v3 = std::get_if<glm::dvec3>(&v)) v = *v3 + glm::dvec3(1, 2, 3);
     else if (auto rgb = std::get_if<Rgb>(&v)) v = Rgb{rgb->r ^ 1, rgb->g ^ 2, rgb->b ^ 3};
+    else if (auto l = std::get_if<Lines2d>(&v)) {
+      Lines2d more = *l;
+      more.push_back({1, 2, 3, 4});
+      v = more;
+    }
     k.set(c, v);
     EXPECT_EQ(k.get(c), v) << k.path;
     EXPECT_NE(dump_yaml(c), dump_yaml(Config{})) << k.path << " changed nothing";
