@@ -145,12 +145,15 @@ Accelerator<T>::Accelerator(sc_core::sc_module_name name, const config::Config& 
   float_to_int_.out(f_rasterizer_);
   rasterizer_.in(f_rasterizer_);
   if (level == pipeline::TimingLevel::lt) {
-    detail::link_lt(input_, world_, cfg.ip.stage("world"));
-    detail::link_lt(world_, view_, cfg.ip.stage("view"));
-    detail::link_lt(view_, clipper_, cfg.ip.stage("clipper"));
-    detail::link_lt(clipper_, projection_, cfg.ip.stage("projection"));
-    detail::link_lt(projection_, screen_, cfg.ip.stage("screen"));
-    detail::link_lt(screen_, float_to_int_, cfg.ip.stage("float_to_int"));
+    // Along the elaborated chain: each link bounded by its consumer's FIFO.
+    if (links_.empty()) {
+      detail::link_lt(input_, float_to_int_, cfg.ip.stage("float_to_int"));
+    } else {
+      detail::link_lt(input_, *links_.front().module, cfg.ip.stage(links_.front().name));
+      for (std::size_t k = 0; k + 1 < links_.size(); ++k)
+        detail::link_lt(*links_[k].module, *links_[k + 1].module, cfg.ip.stage(links_[k + 1].name));
+      detail::link_lt(*links_.back().module, float_to_int_, cfg.ip.stage("float_to_int"));
+    }
     detail::link_lt(float_to_int_, rasterizer_, cfg.ip.stage("rasterizer"));
   }
 
