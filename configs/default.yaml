@@ -21,8 +21,11 @@ platform:
   quantum_ns: 1000  # lt: temporal-decoupling quantum of the CPU
   cycle_skip_idle: true  # cycle: skip edges where nothing can change (exact; false evaluates every edge)
   resolution:
-    width: 320  # frame width in pixels
-    height: 240  # frame height in pixels
+    width: 320  # frame width in pixels (<= 2^ports.x_bits)
+    height: 240  # frame height in pixels (<= 2^ports.y_bits)
+  ports:
+    x_bits: 9  # width of the rasterizer's x port (thesis: 9 bits)
+    y_bits: 8  # width of the rasterizer's y port (thesis: 8 bits)
   elaborate: scene  # scene: only the units the scene uses; minimal: no clipper either where none is needed; all (same frames)
   register_base: 0x80000000  # bus address of the register bank
   cpu:

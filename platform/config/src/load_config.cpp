@@ -178,7 +178,7 @@ std::string number_text(double v, bool integer, bool hex) {
   return fmt::format("{}", v);
 }
 
-// "an integer in [1, 512] (the rasterizer's x port is 9 bits)", "a number > 0"
+// "an integer in [1, 262144] (zbt_addr is 18 bits)", "a number > 0"
 std::string expectation(const KeySpec& k, bool integer) {
   std::string what = integer ? "an integer" : "a number";
   if (!integer) what = "a finite number";
@@ -379,6 +379,33 @@ std::vector<Rule> rules() {
                    return fmt::format("{} ({}) must not exceed {} ({})", af, t.almost_full, depth, t.fifo_depth);
                  }});
   }
+  // A coordinate 0 .. size-1 must fit the rasterizer's unsigned port.
+  for (const char* axis : {"x", "y"}) {
+    const bool x = axis[0] == 'x';
+    const std::string size = x ? "platform.resolution.width" : "platform.resolution.height";
+    const std::string bits = std::string("platform.ports.") + axis + "_bits";
+    r.push_back({{size, bits}, [x, axis, size, bits](const Config& c) -> std::optional<std::string> {
+                   const int n = x ? c.platform.resolution.width : c.platform.resolution.height;
+                   const int b = x ? c.platform.ports.x_bits : c.platform.ports.y_bits;
+                   if (n <= (1 << b)) return std::nullopt;
+                   return fmt::format("{} ({}) does not fit the rasterizer's {}-bit {} port ({} = {}: at most {}); "
+                                      "widen the port or lower the resolution",
+                                      size, n, b, axis, bits, b, 1 << b);
+                 }});
+  }
+  // The frame buffer(s) live in the ZBT, two pixels a word (at every level:
+  // the reference level has no ZBT but must not draw a frame that cannot fit).
+  r.push_back({{"ip.zbt.words", "platform.resolution.width", "platform.resolution.height", "display.double_buffer"},
+               [](const Config& c) -> std::optional<std::string> {
+                 const Resolution& res = c.platform.resolution;
+                 const long long buffers = c.display.double_buffer ? 2 : 1;
+                 const long long need = buffers * ((static_cast<long long>(res.width) * res.height + 1) / 2);
+                 if (need <= static_cast<long long>(c.ip.zbt.words)) return std::nullopt;
+                 return fmt::format("{} frame buffer{} of {} x {} need {} words (two pixels a word), more than "
+                                    "ip.zbt.words ({})",
+                                    buffers == 2 ? "two" : "one", buffers == 2 ? "s" : "", res.width, res.height, need,
+                                    c.ip.zbt.words);
+               }});
   r.push_back({{"scene.camera.far", "scene.camera.near"}, [](const Config& c) -> std::optional<std::string> {
                  const Camera& cam = c.scene.camera;
                  if (cam.far > cam.near) return std::nullopt;

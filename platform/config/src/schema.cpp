@@ -127,12 +127,20 @@ std::vector<KeySpec> build() {
   t.add("platform.cycle_skip_idle", KeyType::boolean,
         "cycle: skip edges where nothing can change (exact; false evaluates every edge)",
         [](auto& c) -> auto& { return c.platform.cycle_skip_idle; });
-  between(t.add("platform.resolution.width", KeyType::integer, "frame width in pixels",
+  // The resolution's upper bound is the port width's (a rule in
+  // load_config.cpp); 65536 is what 16-bit ports hold.
+  between(t.add("platform.resolution.width", KeyType::integer, "frame width in pixels (<= 2^ports.x_bits)",
                 [](auto& c) -> auto& { return c.platform.resolution.width; }),
-          1, 512, "the rasterizer's x port is 9 bits");
-  between(t.add("platform.resolution.height", KeyType::integer, "frame height in pixels",
+          1, 65536);
+  between(t.add("platform.resolution.height", KeyType::integer, "frame height in pixels (<= 2^ports.y_bits)",
                 [](auto& c) -> auto& { return c.platform.resolution.height; }),
-          1, 256, "the rasterizer's y port is 8 bits");
+          1, 65536);
+  between(t.add("platform.ports.x_bits", KeyType::integer, "width of the rasterizer's x port (thesis: 9 bits)",
+                [](auto& c) -> auto& { return c.platform.ports.x_bits; }),
+          1, 16);
+  between(t.add("platform.ports.y_bits", KeyType::integer, "width of the rasterizer's y port (thesis: 8 bits)",
+                [](auto& c) -> auto& { return c.platform.ports.y_bits; }),
+          1, 16);
   choices(t.add("platform.elaborate", KeyType::choice,
                 "scene: only the units the scene uses; minimal: no clipper either where none is needed; all (same frames)",
                 [](auto& c) -> auto& { return c.platform.elaborate; }),

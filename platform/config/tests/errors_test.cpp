@@ -107,11 +107,19 @@ const Case kFileCases[] = {
     {"ii_zero", "ip:\n  clipper:\n    ii_cycles: 0\n",
      "configs/cfg.yaml:3: ip.clipper.ii_cycles: expected an integer in [1, 1000000], got 0"},
     {"width_beyond_port", "platform:\n  resolution: {width: 640, height: 480}\n",
-     "configs/cfg.yaml:2: platform.resolution.width: expected an integer in [1, 512] (the rasterizer's x port "
-     "is 9 bits), got 640"},
+     "configs/cfg.yaml:2: platform.resolution.width: platform.resolution.width (640) does not fit the "
+     "rasterizer's 9-bit x port (platform.ports.x_bits = 9: at most 512); widen the port or lower the resolution"},
     {"height_beyond_port", "platform:\n  resolution:\n    height: 257\n",
-     "configs/cfg.yaml:3: platform.resolution.height: expected an integer in [1, 256] (the rasterizer's y port "
-     "is 8 bits), got 257"},
+     "configs/cfg.yaml:3: platform.resolution.height: platform.resolution.height (257) does not fit the "
+     "rasterizer's 8-bit y port (platform.ports.y_bits = 8: at most 256); widen the port or lower the resolution"},
+    {"port_narrowed_below_resolution", "platform:\n  ports:\n    x_bits: 8\n",
+     "configs/cfg.yaml:3: platform.ports.x_bits: platform.resolution.width (320) does not fit the rasterizer's "
+     "8-bit x port (platform.ports.x_bits = 8: at most 256); widen the port or lower the resolution"},
+    {"port_bits_zero", "platform:\n  ports:\n    y_bits: 0\n",
+     "configs/cfg.yaml:3: platform.ports.y_bits: expected an integer in [1, 16], got 0"},
+    {"widened_but_zbt_too_small", "platform:\n  resolution: {width: 640, height: 480}\n  ports: {x_bits: 10, y_bits: 9}\n",
+     "configs/cfg.yaml:2: platform.resolution.width: two frame buffers of 640 x 480 need 307200 words (two "
+     "pixels a word), more than ip.zbt.words (262144)"},
     {"register_base_misaligned", "platform:\n  register_base: 0x80000002\n",
      "configs/cfg.yaml:2: platform.register_base: expected an integer in [0x0, 0xfffffffc], a multiple of 4 "
      "(a 32-bit bus address), got 0x80000002"},
@@ -156,6 +164,17 @@ const Case kFileCases[] = {
 
 INSTANTIATE_TEST_SUITE_P(Loader, FileErrors, ::testing::ValuesIn(kFileCases),
                          [](const auto& info) { return std::string(info.param.name); });
+
+// Wider ports allow a larger frame (the thesis's 9 x 8 bits cap it at 512 x 256).
+TEST(FileErrors, WiderPortsAllowALargerResolution) {
+  const Config c = parse_config(
+      "platform:\n  resolution: {width: 640, height: 480}\n  ports: {x_bits: 10, y_bits: 9}\n"
+      "display:\n  double_buffer: false\n",
+      "configs/cfg.yaml");
+  EXPECT_EQ(c.platform.resolution.width, 640);
+  EXPECT_EQ(c.platform.ports.y_bits, 9);
+  EXPECT_EQ(error_of("platform:\n  resolution: {width: 512, height: 256}\n"), "(no error)");
+}
 
 TEST(FileErrors, MembersCarryTheParts) {
   try {

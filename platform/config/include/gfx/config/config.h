@@ -47,8 +47,15 @@ struct Clocks {
 };
 
 struct Resolution {
-  int width = 320;   // <= 512: the rasterizer's x port is 9 bits
-  int height = 240;  // <= 256: y is 8 bits
+  int width = 320;   // <= 2^ports.x_bits (512 with the thesis's 9-bit x port)
+  int height = 240;  // <= 2^ports.y_bits (256 with its 8-bit y port)
+};
+
+// Widths of the rasterizer's coordinate ports (thesis: x 9 bits, y 8 bits).
+// Widening them is the only way to a resolution beyond 512 x 256.
+struct Ports {
+  int x_bits = 9;
+  int y_bits = 8;
 };
 
 struct Cpu {
@@ -64,6 +71,7 @@ struct Platform {
   // results as evaluating every edge, faster).
   bool cycle_skip_idle = true;
   Resolution resolution;
+  Ports ports;
   // scene: elaborate only the units the scene uses (a 2D-only scene has no
   // world, view, projection or screen unit; a parallel one no projection);
   // minimal: also no clipper where no line can leave the clip volume (this
