@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
 #include <vector>
 
 #include "commands.h"
@@ -45,6 +46,24 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
+    // CLI11 reports an unknown sub-command as "A subcommand is required":
+    // name it and list the sub-commands --help lists (a hidden one, in the
+    // group "", is known but not offered).
+    std::string known;
+    bool is_known = false;
+    for (const auto& c : commands) {
+      if (!c.app->get_group().empty()) known += (known.empty() ? "" : ", ") + c.app->get_name();
+      is_known |= argc > 1 && c.app->get_name() == argv[1];
+    }
+    if (argc > 1 && argv[1][0] != '-' && !is_known) {
+      std::fprintf(stderr, "vp: command line: unknown sub-command \"%s\" (expected one of %s)\n", argv[1],
+                   known.c_str());
+      return 2;
+    }
+    if (argc == 1) {
+      std::fprintf(stderr, "vp: command line: a sub-command is required (one of %s; vp --help)\n", known.c_str());
+      return 2;
+    }
     std::fprintf(stderr, "vp: command line: %s\n", e.what());
     return 2;
   }
