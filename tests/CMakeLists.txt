@@ -26,3 +26,6 @@ gfx_add_test(vp_reproduce_thesis_test SOURCES vp/reproduce_thesis_test.cpp LIBS 
 
 # Fuzz targets: libFuzzer binaries with GFX_FUZZ, corpus replays otherwise.
 add_subdirectory(fuzz)
+
+# Reliability: determinism at every fidelity level, docs/errors.md checked.
+add_subdirectory(reliability)

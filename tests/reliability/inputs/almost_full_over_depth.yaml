@@ -1,0 +1,4 @@
+ip:
+  clipper:
+    fifo_depth: 8
+    almost_full: 9

@@ -1,0 +1,2 @@
+display:
+  double_buffer: maybe

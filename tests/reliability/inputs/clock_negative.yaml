@@ -1,0 +1,3 @@
+platform:
+  clocks:
+    zbt_mhz: -169.578

@@ -1,0 +1,3 @@
+platform:
+  clocks:
+    sys_mhz: 0

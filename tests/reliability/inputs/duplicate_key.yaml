@@ -1,0 +1,3 @@
+platform:
+  fidelity: at
+  fidelity: lt

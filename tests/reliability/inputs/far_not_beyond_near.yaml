@@ -1,0 +1,4 @@
+scene:
+  camera:
+    near: 2
+    far: 2

@@ -1,0 +1,3 @@
+ip:
+  clipper:
+    fifo_depth: 0

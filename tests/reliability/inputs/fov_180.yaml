@@ -1,0 +1,3 @@
+scene:
+  camera:
+    fov_y_deg: 180

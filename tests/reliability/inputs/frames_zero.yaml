@@ -1,0 +1,2 @@
+scene:
+  frames: 0

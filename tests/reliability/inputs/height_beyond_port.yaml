@@ -1,0 +1,3 @@
+platform:
+  resolution:
+    height: 257

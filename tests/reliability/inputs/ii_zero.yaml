@@ -1,0 +1,3 @@
+ip:
+  rasterizer:
+    ii_cycles: 0

@@ -1,0 +1,2 @@
+scene:
+  frames: 2.5

@@ -1,0 +1,3 @@
+ip:
+  input:
+    fifo_depth: "16"

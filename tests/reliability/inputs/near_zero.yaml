@@ -1,0 +1,3 @@
+scene:
+  camera:
+    near: 0

@@ -1,0 +1,3 @@
+platform:
+  ports:
+    y_bits: 17

@@ -1,0 +1,3 @@
+platform:
+  ports:
+    x_bits: 8

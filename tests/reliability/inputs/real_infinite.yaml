@@ -1,0 +1,2 @@
+platform:
+  quantum_ns: .inf

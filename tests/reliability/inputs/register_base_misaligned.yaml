@@ -1,0 +1,2 @@
+platform:
+  register_base: 0x80000002

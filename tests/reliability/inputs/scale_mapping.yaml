@@ -1,0 +1,3 @@
+scene:
+  transform:
+    scale: {x: 1}

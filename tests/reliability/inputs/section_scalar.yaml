@@ -1,0 +1,2 @@
+platform:
+  clocks: 100

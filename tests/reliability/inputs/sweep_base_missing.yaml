@@ -1,0 +1,4 @@
+base: no_such_config.yaml
+grid:
+  platform.clocks.sys_mhz: [100, 200]
+metrics: [frames_per_s]

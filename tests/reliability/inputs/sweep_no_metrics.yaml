@@ -1,0 +1,3 @@
+base: ../../../configs/default.yaml
+grid:
+  platform.clocks.sys_mhz: [100, 200]

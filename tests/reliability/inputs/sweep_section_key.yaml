@@ -1,0 +1,4 @@
+base: ../../../configs/default.yaml
+grid:
+  platform.clocks: [100, 200]
+metrics: [frames_per_s]

@@ -1,0 +1,5 @@
+base: ../../../configs/default.yaml
+grid:
+  platform.clocks.sys_mhz: [100, 200]
+metrics: [frames_per_s]
+timing_reference: reference

@@ -1,0 +1,3 @@
+ip:
+  clipper:
+    pipelined: true

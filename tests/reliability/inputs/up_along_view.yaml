@@ -1,0 +1,3 @@
+scene:
+  camera:
+    up: [0, 0, -2]

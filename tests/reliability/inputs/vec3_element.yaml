@@ -1,0 +1,3 @@
+scene:
+  camera:
+    eye: [0, up, 4]

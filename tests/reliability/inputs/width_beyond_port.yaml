@@ -1,0 +1,4 @@
+platform:
+  resolution:
+    width: 640
+    height: 480
