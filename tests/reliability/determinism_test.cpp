@@ -41,6 +41,7 @@ nlohmann::json stats_without_wall_time(const fs::path& dir) {
 struct Case {
   std::string level, number_format;
 };
+void PrintTo(const Case& c, std::ostream* os) { *os << c.level << "/" << c.number_format; }
 
 class Determinism : public ::testing::TestWithParam<Case> {};
 
