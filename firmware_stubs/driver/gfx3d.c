@@ -88,6 +88,13 @@ void gfx3d_vertices(gfx3d_dev* dev, const float* xyz, u32 count) {
 
 void gfx3d_frame_start(gfx3d_dev* dev) { reg_write(dev, GFX3D_REG_FRAME_START, 1U); }
 
+void gfx3d_strip_restart(gfx3d_dev* dev) { reg_write(dev, GFX3D_REG_STRIP_RESTART, 1U); }
+
+void gfx3d_wait_idle(gfx3d_dev* dev) {
+  while ((reg_read(dev, GFX3D_REG_STATUS) & GFX3D_STATUS_IDLE) == 0U) {
+  }
+}
+
 void gfx3d_frame_end(gfx3d_dev* dev) { reg_write(dev, GFX3D_REG_FRAME_END, 1U); }
 
 int gfx3d_wait_frame_done(gfx3d_dev* dev, enum gfx3d_wait_mode mode) {

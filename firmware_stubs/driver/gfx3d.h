@@ -67,7 +67,8 @@ struct gfx3d_counters {
 int gfx3d_init(gfx3d_dev* dev, UINTPTR base);
 
 /* CONTROL = ENABLE | flags (GFX3D_CONTROL_MODE_2D, _LINE_STRIP, _NORM_*).
- * Takes effect at the next frame start. */
+ * Between frames: takes effect at the next frame start. Inside a frame: only
+ * after gfx3d_wait_idle() (else refused, GFX3D_ERR_SEQUENCE); then at once. */
 void gfx3d_set_mode(gfx3d_dev* dev, u32 flags);
 
 /* Loads one row (4 float32) / a whole 4x4 row-major matrix into matrix
@@ -85,6 +86,14 @@ void gfx3d_vertex(gfx3d_dev* dev, float x, float y, float z, float w);
 void gfx3d_line(gfx3d_dev* dev, const float a[3], const float b[3]);
 /* Pushes count vertices {x, y, z, 1} from xyz (3 floats each). */
 void gfx3d_vertices(gfx3d_dev* dev, const float* xyz, u32 count);
+
+/* Line strip: the next vertex starts a new strip (STRIP_RESTART). */
+void gfx3d_strip_restart(gfx3d_dev* dev);
+
+/* Polls STATUS until IDLE: no vertex in flight anywhere. Inside a frame,
+ * matrices and the CONTROL mode may be changed after it (several objects in
+ * one frame, each with its own world matrix). */
+void gfx3d_wait_idle(gfx3d_dev* dev);
 
 void gfx3d_frame_start(gfx3d_dev* dev);
 void gfx3d_frame_end(gfx3d_dev* dev);

@@ -28,7 +28,7 @@
  *  0x000  ID                RO   0x47463344  'GF3D'
  *  0x004  VERSION           RO   0x00010000  major [31:16], minor [15:0]
  *  0x008  CONTROL           RW   0x00000040  enable, soft reset, mode, primitive, normalisation [7:0]
- *  0x00C  STATUS            RO   -           busy, frame active, FIFO level, error summary
+ *  0x00C  STATUS            RO   -           busy, frame active, idle, FIFO level, error summary
  *  0x010  ERROR             W1C  0           sticky error bits (GFX3D_ERR_*)
  *  0x014  IRQ_ENABLE        RW   0           GFX3D_IRQ_* bits that drive the interrupt line
  *  0x018  IRQ_STATUS        W1C  0           raw GFX3D_IRQ_* bits (set whether enabled or not)
@@ -41,6 +41,7 @@
  *  0x060  VERTEX_X..W       RW   0           float32 x, y, z, w (0x060, 0x064, 0x068, 0x06C)
  *  0x080  FRAME_START       WO   -           begin a frame (clear to BACKGROUND)
  *  0x084  FRAME_END         WO   -           no more vertices for this frame
+ *  0x088  STRIP_RESTART     WO   -           line strip: the next vertex starts a new strip
  *  0x100  CNT_*             RO   0           counters, see below (mod 2^32)
  *  0x200  ZBT_ADDR          RW   0           ZBT word address (mblaze_addr is [19:0]; all 32 bits kept)
  *  0x204  ZBT_DATA          RW   -           ZBT word bits [31:0]; each access is one ZBT access
@@ -56,16 +57,21 @@
  * coefficients that produce output component r (x' = row 0 . v, ...), i.e.
  * row-major, the matrix multiplying a column vector.
  * Misuse:
- *  - A row commit (MATRIX_DATA3 write) while a frame is open or still drawing
- *    (FRAME_START written, FRAME_DONE not yet raised) is refused: the row is
- *    not loaded, MATRIX_SEL does not advance, GFX3D_ERR_SEQUENCE. The thesis
- *    hardware applies matrix_we at once, so the vertices still in the
+ *  - A row commit (MATRIX_DATA3 write) inside a frame is accepted only while
+ *    the pipeline is drained (STATUS.IDLE: no vertex in flight anywhere), so
+ *    several objects can be drawn in one frame, each with its own world
+ *    matrix: push an object's vertices, gfx3d_wait_idle(), load the next
+ *    object's matrix. A row commit while vertices are in flight (a frame open
+ *    and not drained, or after FRAME_END until FRAME_DONE) is refused: the
+ *    row is not loaded, MATRIX_SEL does not advance, GFX3D_ERR_SEQUENCE. The
+ *    thesis hardware applies matrix_we at once, so the vertices still in the
  *    transformation units would be transformed partly by the old and partly
  *    by the new matrix, a torn frame that depends on how far each vertex had
- *    got (on timing, not on the firmware). Refusing keeps every frame drawn
- *    by one set of matrices and the same at every fidelity level; load the
- *    next frame's matrices after FRAME_DONE. MATRIX_SEL and MATRIX_DATA0..2
- *    are plain storage and may be written at any time.
+ *    got (on timing, not on the firmware). Refusing keeps every vertex
+ *    transformed by the matrices the firmware meant, the same at every
+ *    fidelity level; the drain is the price (the timing shows it).
+ *    MATRIX_SEL and MATRIX_DATA0..2 are plain storage and may be written at
+ *    any time.
  *  - MATRIX_SEL with a reserved bit set (matrix 4 and up, row 4 and up, or any
  *    bit outside [1:0] and [9:8]) is refused with GFX3D_ERR_VALUE and leaves
  *    no matrix selected: the following row commits load nothing (they are
@@ -85,8 +91,31 @@
  *
  * Frames: FRAME_START (needs CONTROL.ENABLE) latches CONTROL's mode,
  * primitive and normalisation bits, CLIP_VOLUME, CLIP_ZMIN and BACKGROUND
- * for the frame (changes take effect at the next FRAME_START) and starts the
- * clear of the frame buffer. FRAME_END closes the vertex stream; when the
+ * for the frame (changes of CLIP_* and BACKGROUND take effect at the next
+ * FRAME_START) and starts the clear of the frame buffer. A CONTROL write
+ * inside a frame that changes the mode, primitive or normalisation bits is
+ * accepted only while the pipeline is drained (STATUS.IDLE) and then applies
+ * to the vertices that follow (e.g. 2D lines after 3D objects); while
+ * vertices are in flight (or after FRAME_END until FRAME_DONE) it is refused
+ * whole with GFX3D_ERR_SEQUENCE. Writes that change only ENABLE are always
+ * accepted. COLOR may be written at any time: it is sampled into each vertex
+ * at its VERTEX_W push (the thesis's FIFO word carries colour + x, y, z, w),
+ * so a colour change never tears.
+ *
+ * Drain (STATUS.IDLE): 1 outside a frame, and inside an open frame once every
+ * vertex pushed so far has been drawn or dropped (nothing in any FIFO or
+ * unit). A STATUS read inside an open frame with vertices pushed since the
+ * last drain starts a drain check (on the platform: an in-band fence after
+ * the last vertex) and reads IDLE = 0; IDLE rises when the fence has left
+ * the rasterizer and stays 1 until the next vertex. gfx3d_wait_idle() polls
+ * it. After FRAME_END IDLE is 0 until FRAME_DONE.
+ *
+ * Line strips (CONTROL.LINE_STRIP): each vertex after the first of a strip
+ * closes a line with the one before. A STRIP_RESTART write puts an in-band
+ * restart into the vertex stream: the next vertex starts a new strip (it
+ * closes no line). Misuse (GFX3D_ERR_SEQUENCE, ignored): STRIP_RESTART
+ * outside an open frame or in line-list mode. Reading it returns 0 and sets
+ * GFX3D_ERR_WO_READ. FRAME_END closes the vertex stream; when the
  * last pixel is in the frame buffer the accelerator sets
  * IRQ_STATUS.FRAME_DONE (thesis: eof) and STATUS.BUSY falls. CONTROL.ENABLE
  * gates what feeds the pipeline (FRAME_START, VERTEX_W); clearing it inside
@@ -179,6 +208,7 @@
 
 #define GFX3D_REG_FRAME_START 0x080U
 #define GFX3D_REG_FRAME_END 0x084U
+#define GFX3D_REG_STRIP_RESTART 0x088U /* line strip: the next vertex starts a new strip */
 
 #define GFX3D_REG_CNT_VERTICES_IN 0x100U
 #define GFX3D_REG_CNT_LINES_IN 0x104U
@@ -218,6 +248,7 @@
 #define GFX3D_STATUS_FRAME_ACTIVE (1U << 1) /* between FRAME_START and FRAME_END */
 #define GFX3D_STATUS_FIFO_FULL (1U << 2)    /* a VERTEX_W write would stall */
 #define GFX3D_STATUS_ERROR (1U << 3)        /* ERROR != 0 */
+#define GFX3D_STATUS_IDLE (1U << 4)         /* no vertex in flight anywhere (drained; see "Drain") */
 #define GFX3D_STATUS_FIFO_LEVEL_SHIFT 8U    /* input FIFO occupancy, saturating at 255 */
 #define GFX3D_STATUS_FIFO_LEVEL_MASK (0xFFU << GFX3D_STATUS_FIFO_LEVEL_SHIFT)
 #define GFX3D_STATUS_ERRORS_SHIFT 16U /* copy of ERROR[7:0] */
@@ -226,7 +257,7 @@
 /* ---- ERROR (sticky, write one to clear) -------------------------------- */
 #define GFX3D_ERR_BUS (1U << 0)       /* unmapped, misaligned or not-4-byte access (TLM error response) */
 #define GFX3D_ERR_RO_WRITE (1U << 1)  /* write to a read-only register (ignored) */
-#define GFX3D_ERR_SEQUENCE (1U << 2)  /* command out of order: vertex outside a frame or while disabled, FRAME_START in a frame / before FRAME_DONE / while disabled, FRAME_END without a frame or after an odd line list, matrix row during a frame */
+#define GFX3D_ERR_SEQUENCE (1U << 2)  /* command out of order: vertex outside a frame or while disabled, FRAME_START in a frame / before FRAME_DONE / while disabled, FRAME_END without a frame or after an odd line list, matrix row or CONTROL mode change in a frame while vertices are in flight, STRIP_RESTART outside a strip frame */
 #define GFX3D_ERR_VALUE (1U << 3)     /* reserved bit or value written (e.g. CLIP_VOLUME = 3, MATRIX_SEL matrix 4); ignored */
 #define GFX3D_ERR_ZBT_RANGE (1U << 4) /* ZBT_DATA access with ZBT_ADDR beyond the ZBT window */
 #define GFX3D_ERR_ACCEL (1U << 5)     /* error reported by the pipeline */

@@ -61,6 +61,7 @@ RegisterBank::RegisterBank(const sc_core::sc_module_name& name, AcceleratorPort&
                 &vertex_w,
                 &frame_start,
                 &frame_end,
+                &strip_restart,
                 &cnt_vertices_in,
                 &cnt_lines_in,
                 &cnt_lines_drawn,
@@ -101,15 +102,12 @@ Register* RegisterBank::find(std::uint32_t offset) const {
 
 void RegisterBank::bind_callbacks() {
   using sc_core::sc_time;
-  control.on_write([this](std::uint32_t v, sc_time&) {
-    if (!defined_bits_only(control, v, GFX3D_CONTROL_DEFINED_MASK, "CONTROL is [7:0]")) return;
-    if (v & GFX3D_CONTROL_SOFT_RESET) {
-      soft_reset();  // the other bits of this write are not applied
-      return;
-    }
-    control.value = v & control.write_mask();
+  control.on_write([this](std::uint32_t v, sc_time&) { write_control(v); });
+  status.on_read([this](sc_time& delay) {
+    // A bus read inside an open frame starts a drain check (a debug read does not).
+    if (in_access_ && frame_state_ == FrameState::open) port_.check_idle(delay);
+    return read_status();
   });
-  status.on_read([this](sc_time&) { return read_status(); });
   error.on_write([this](std::uint32_t v, sc_time&) { error.value &= ~v; });
   irq_enable.on_write([this](std::uint32_t v, sc_time&) {
     if (!defined_bits_only(irq_enable, v, GFX3D_IRQ_MASK, "FRAME_DONE [0], ERROR [1]")) return;
@@ -171,6 +169,7 @@ void RegisterBank::bind_callbacks() {
   });
   frame_start.on_write([this](std::uint32_t v, sc_time&) { start_frame(v); });
   frame_end.on_write([this](std::uint32_t v, sc_time& delay) { end_frame(v, delay); });
+  strip_restart.on_write([this](std::uint32_t v, sc_time& delay) { restart_strip(v, delay); });
 
   const std::pair<Register*, std::uint64_t Counters::*> counters[] = {
       {&cnt_vertices_in, &Counters::vertices_in},
@@ -221,6 +220,7 @@ std::uint32_t RegisterBank::read_status() const {
   if (frame_state_ == FrameState::open) v |= GFX3D_STATUS_FRAME_ACTIVE;
   if (s.fifo_full) v |= GFX3D_STATUS_FIFO_FULL;
   if (error.value != 0) v |= GFX3D_STATUS_ERROR;
+  if (frame_state_ == FrameState::idle || (frame_state_ == FrameState::open && s.idle)) v |= GFX3D_STATUS_IDLE;
   v |= std::min(s.fifo_level, 255u) << GFX3D_STATUS_FIFO_LEVEL_SHIFT;
   v |= (error.value & 0xFFu) << GFX3D_STATUS_ERRORS_SHIFT;
   return v;
@@ -238,21 +238,68 @@ void RegisterBank::commit_matrix_row(std::uint32_t value) {
     ++stats_.matrix_rows_refused;
     return;
   }
-  if (frame_state_ != FrameState::idle) {
+  if (frame_state_ != FrameState::idle && !drained()) {
     ++stats_.matrix_rows_refused;
     ++stats_.sequence_errors;
     misuse(matrix_data3, true, value, GFX3D_ERR_SEQUENCE,
-           fmt::format("{} row {} not loaded: {} (matrices load between frames: after FRAME_DONE, "
-                       "before FRAME_START)",
+           fmt::format("{} row {} not loaded: {} (matrices load between frames, or inside a frame "
+                       "once STATUS.IDLE shows the pipeline drained: gfx3d_wait_idle)",
                        matrix_name(matrix), row,
-                       frame_state_ == FrameState::open ? "a frame is open"
+                       frame_state_ == FrameState::open ? "a frame is open and vertices are in flight"
                                                         : "the frame is still drawing"));
     return;
   }
+  if (frame_state_ != FrameState::idle) ++stats_.matrix_rows_in_frame;
   const std::array<float, 4> values = {as_float(matrix_data0.value), as_float(matrix_data1.value),
                                        as_float(matrix_data2.value), as_float(matrix_data3.value)};
   port_.load_matrix_row(static_cast<MatrixSel>(matrix), row, values);
   matrix_sel.value = GFX3D_MATRIX_SEL_VALUE(matrix, (row + 1) & 3u);
+}
+
+void RegisterBank::write_control(std::uint32_t v) {
+  if (!defined_bits_only(control, v, GFX3D_CONTROL_DEFINED_MASK, "CONTROL is [7:0]")) return;
+  if (v & GFX3D_CONTROL_SOFT_RESET) {
+    soft_reset();  // the other bits of this write are not applied
+    return;
+  }
+  const std::uint32_t next = v & control.write_mask();
+  constexpr std::uint32_t kMode = GFX3D_CONTROL_MODE_2D | GFX3D_CONTROL_LINE_STRIP | GFX3D_CONTROL_NORM_MASK;
+  const bool mode_change = ((next ^ control.value) & kMode) != 0;
+  if (!mode_change || frame_state_ == FrameState::idle) {  // latched at the next FRAME_START
+    control.value = next;
+    return;
+  }
+  if (!drained()) {
+    ++stats_.sequence_errors;
+    misuse(control, true, v, GFX3D_ERR_SEQUENCE,
+           fmt::format("mode change inside a frame while {}: ignored (change the mode between frames, "
+                       "or once STATUS.IDLE shows the pipeline drained: gfx3d_wait_idle)",
+                       frame_state_ == FrameState::open ? "vertices are in flight" : "the frame is still drawing"));
+    return;
+  }
+  control.value = next;
+  frame_config_.mode_2d = (next & GFX3D_CONTROL_MODE_2D) != 0;
+  frame_config_.line_strip = (next & GFX3D_CONTROL_LINE_STRIP) != 0;
+  for (unsigned m = 0; m < 4; ++m) frame_config_.normalize[m] = (next & GFX3D_CONTROL_NORM(m)) != 0;
+  frame_line_strip_ = frame_config_.line_strip;
+  frame_vertices_ = 0;  // the pipeline is drained: line-list pairing starts afresh
+  port_.set_frame_mode(frame_config_);
+}
+
+void RegisterBank::restart_strip(std::uint32_t value, sc_core::sc_time& delay) {
+  const char* refused = nullptr;
+  if (frame_state_ != FrameState::open) {
+    refused = "outside an open frame: ignored";
+  } else if (!frame_line_strip_) {
+    refused = "in line-list mode (CONTROL.LINE_STRIP = 0 for this frame): ignored";
+  }
+  if (refused != nullptr) {
+    ++stats_.sequence_errors;
+    misuse(strip_restart, true, value, GFX3D_ERR_SEQUENCE, refused);
+    return;
+  }
+  ++stats_.strip_restarts;
+  port_.strip_restart(delay);
 }
 
 void RegisterBank::push_vertex(sc_core::sc_time& delay) {
@@ -303,6 +350,7 @@ void RegisterBank::start_frame(std::uint32_t value) {
   config.clip_zmin = as_float(clip_zmin.value);
   config.background = background.value;
   frame_state_ = FrameState::open;
+  frame_config_ = config;
   frame_line_strip_ = config.line_strip;
   frame_vertices_ = 0;
   port_.frame_start(config);

@@ -22,7 +22,7 @@ const std::map<std::uint32_t, std::uint32_t> kResetValues = {
     {GFX3D_REG_ID, 0x47463344u},
     {GFX3D_REG_VERSION, 0x00010000u},
     {GFX3D_REG_CONTROL, 0x00000040u},
-    {GFX3D_REG_STATUS, 0},
+    {GFX3D_REG_STATUS, GFX3D_STATUS_IDLE},  // outside a frame nothing is in flight
     {GFX3D_REG_ERROR, 0},
     {GFX3D_REG_IRQ_ENABLE, 0},
     {GFX3D_REG_IRQ_STATUS, 0},
@@ -41,6 +41,7 @@ const std::map<std::uint32_t, std::uint32_t> kResetValues = {
     {GFX3D_REG_VERTEX_W, 0x3F800000u},
     {GFX3D_REG_FRAME_START, 0},
     {GFX3D_REG_FRAME_END, 0},
+    {GFX3D_REG_STRIP_RESTART, 0},
     {GFX3D_REG_CNT_VERTICES_IN, 0},
     {GFX3D_REG_CNT_LINES_IN, 0},
     {GFX3D_REG_CNT_LINES_DRAWN, 0},
@@ -395,7 +396,7 @@ TEST(RegisterBank, FrameStartLatchesTheConfigurationAndVerticesCarryTheColour) {
     b.port.drain(2);
     EXPECT_EQ(b.read(GFX3D_REG_STATUS), GFX3D_STATUS_BUSY);  // drawing until frame done
     b.bank.notify_frame_done();
-    EXPECT_EQ(b.read(GFX3D_REG_STATUS), 0u);
+    EXPECT_EQ(b.read(GFX3D_REG_STATUS), GFX3D_STATUS_IDLE);
     EXPECT_EQ(b.read(GFX3D_REG_IRQ_STATUS), GFX3D_IRQ_FRAME_DONE);
     EXPECT_EQ(b.read(GFX3D_REG_CNT_FRAMES_DONE), 1u);
     EXPECT_EQ(b.read(GFX3D_REG_ERROR), 0u);

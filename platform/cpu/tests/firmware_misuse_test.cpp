@@ -46,11 +46,16 @@ struct FakeAccelerator : sc_core::sc_module, rb::AcceleratorPort {
     rb::MatrixSel matrix;
     unsigned row;
     std::array<float, 4> values;
+    std::size_t vertices_before;  // vertices that had reached the accelerator
   };
   rb::RegisterBank* bank = nullptr;
   std::vector<rb::HostVertex> vertices;
   std::vector<Row> rows;
   std::vector<rb::FrameConfig> frames;
+  std::vector<rb::FrameConfig> modes;  // set_frame_mode calls
+  std::vector<std::size_t> restarts;   // vertices before each strip restart
+  bool in_flight = false;              // vertices pushed since the last drain
+  bool drain_started = false;
   unsigned frames_ended = 0;
   std::vector<std::uint64_t> zbt = std::vector<std::uint64_t>(kZbtWords, 0);
   unsigned zbt_writes = 0;
@@ -68,6 +73,10 @@ struct FakeAccelerator : sc_core::sc_module, rb::AcceleratorPort {
     vertices.clear();
     rows.clear();
     frames.clear();
+    modes.clear();
+    restarts.clear();
+    in_flight = false;
+    drain_started = false;
     frames_ended = 0;
     std::fill(zbt.begin(), zbt.end(), 0);
     zbt_writes = 0;
@@ -75,15 +84,30 @@ struct FakeAccelerator : sc_core::sc_module, rb::AcceleratorPort {
 
   void soft_reset() override { done.cancel(); }
   void load_matrix_row(rb::MatrixSel m, unsigned row, const std::array<float, 4>& v) override {
-    rows.push_back({m, row, v});
+    rows.push_back({m, row, v, vertices.size()});
   }
   void frame_start(const rb::FrameConfig& c) override { frames.push_back(c); }
-  void push_vertex(const rb::HostVertex& v, sc_time&) override { vertices.push_back(v); }
+  void push_vertex(const rb::HostVertex& v, sc_time&) override {
+    vertices.push_back(v);
+    in_flight = true;
+    drain_started = false;
+  }
+  // The first STATUS read starts the drain, the next finds it done.
+  void check_idle(sc_time&) override {
+    if (drain_started) in_flight = false;
+    drain_started = true;
+  }
+  void set_frame_mode(const rb::FrameConfig& c) override { modes.push_back(c); }
+  void strip_restart(sc_time&) override { restarts.push_back(vertices.size()); }
   void frame_end(sc_time& delay) override {
     ++frames_ended;
     done.notify(delay + frame_time);
   }
-  rb::Status status() const override { return {}; }
+  rb::Status status() const override {
+    rb::Status s;
+    s.idle = !in_flight;
+    return s;
+  }
   rb::Counters counters() const override { return {}; }
   std::uint32_t zbt_words() const override { return kZbtWords; }
   std::uint64_t zbt_read(std::uint32_t addr, sc_time&) override { return zbt.at(addr); }
@@ -226,6 +250,47 @@ INSTANTIATE_TEST_SUITE_P(OpenOrDrawing, MatrixInFrame, ::testing::Values(0, 1),
                          [](const ::testing::TestParamInfo<int>& i) {
                            return std::string(i.param ? "AfterFrameEnd" : "AfterFrameStart");
                          });
+
+TEST(FirmwareMisuse, MatrixWhileVerticesAreInFlightIsRefusedAndLoadsOnceDrained) {
+  Bench& b = bench();
+  EXPECT_EQ(b.run([](misuse_report* r) { return misuse_matrix_busy_then_idle(kBase, r); }), GFX3D_OK);
+  expect_reported(b, GFX3D_ERR_SEQUENCE);
+  expect_one_line(b, "MATRIX_DATA3 write of " + hex(bits(7.0f)), GFX3D_REG_MATRIX_DATA3,
+                  "WORLD row 2 not loaded: a frame is open and vertices are in flight");
+  // The row loaded after gfx3d_wait_idle, inside the frame, between its two lines.
+  ASSERT_EQ(b.accel.rows.size(), 1u);
+  EXPECT_EQ(b.accel.rows[0].values, (std::array<float, 4>{10.0f, 11.0f, 12.0f, 13.0f}));
+  EXPECT_EQ(b.accel.rows[0].vertices_before, 2u);
+  EXPECT_EQ(b.report.check, GFX3D_MATRIX_SEL_VALUE(GFX3D_MATRIX_WORLD, 3));
+  EXPECT_EQ(b.accel.frames.size(), 1u);
+  EXPECT_EQ(b.accel.vertices.size(), 4u);
+  EXPECT_EQ(b.bank.stats().matrix_rows_in_frame, 1u);
+}
+
+TEST(FirmwareMisuse, ModeChangeWhileVerticesAreInFlightIsRefusedAndAppliesOnceDrained) {
+  Bench& b = bench();
+  EXPECT_EQ(b.run([](misuse_report* r) { return misuse_mode_busy_then_idle(kBase, r); }), GFX3D_OK);
+  expect_reported(b, GFX3D_ERR_SEQUENCE);
+  expect_one_line(b, "CONTROL write of", GFX3D_REG_CONTROL, "mode change inside a frame while vertices are in flight");
+  EXPECT_EQ(b.report.value, GFX3D_CONTROL_ENABLE | GFX3D_CONTROL_NORM_PROJECTION);  // unchanged
+  EXPECT_EQ(b.report.check, GFX3D_CONTROL_ENABLE | GFX3D_CONTROL_NORM_PROJECTION | GFX3D_CONTROL_LINE_STRIP);
+  ASSERT_EQ(b.accel.modes.size(), 1u);  // applied inside the frame, once
+  EXPECT_TRUE(b.accel.modes[0].line_strip);
+  EXPECT_TRUE(b.accel.modes[0].normalize[GFX3D_MATRIX_PROJECTION]);
+  ASSERT_EQ(b.accel.frames.size(), 1u);
+  EXPECT_FALSE(b.accel.frames[0].line_strip);  // the frame started as a line list
+  EXPECT_EQ(b.accel.restarts, (std::vector<std::size_t>{4}));
+  EXPECT_EQ(b.accel.vertices.size(), 5u);
+}
+
+TEST(FirmwareMisuse, StripRestartInALineListFrameIsIgnored) {
+  Bench& b = bench();
+  EXPECT_EQ(b.run([](misuse_report* r) { return misuse_strip_restart_in_list(kBase, r); }), GFX3D_OK);
+  expect_reported(b, GFX3D_ERR_SEQUENCE);
+  expect_one_line(b, "STRIP_RESTART write of 0x00000001", GFX3D_REG_STRIP_RESTART, "in line-list mode");
+  EXPECT_TRUE(b.accel.restarts.empty());
+  expect_line_ab(b.accel, 0);
+}
 
 struct BadSelect {
   const char* what;

@@ -55,6 +55,54 @@ int misuse_matrix_in_frame(UINTPTR base, struct misuse_report* r, int after_fram
   return finish(&dev, r, one_line_frame(&dev, kA, kB));
 }
 
+int misuse_matrix_busy_then_idle(UINTPTR base, struct misuse_report* r) {
+  gfx3d_dev dev;
+  int rc = gfx3d_init(&dev, base);
+  if (rc != GFX3D_OK) return rc;
+  gfx3d_frame_start(&dev);
+  gfx3d_line(&dev, kA, kB);
+  gfx3d_load_matrix_row(&dev, GFX3D_MATRIX_WORLD, 2U, kBad); /* the misuse: vertices in flight */
+  observe(&dev, r);
+  gfx3d_wait_idle(&dev);
+  gfx3d_load_matrix_row(&dev, GFX3D_MATRIX_WORLD, 2U, kGood); /* drained: loaded inside the frame */
+  r->check = rd(&dev, GFX3D_REG_MATRIX_SEL);
+  gfx3d_line(&dev, kA, kB);
+  gfx3d_frame_end(&dev);
+  return finish(&dev, r, gfx3d_wait_frame_done(&dev, GFX3D_WAIT_IRQ));
+}
+
+int misuse_mode_busy_then_idle(UINTPTR base, struct misuse_report* r) {
+  gfx3d_dev dev;
+  int rc = gfx3d_init(&dev, base);
+  if (rc != GFX3D_OK) return rc;
+  gfx3d_frame_start(&dev);
+  gfx3d_line(&dev, kA, kB);
+  gfx3d_set_mode(&dev, GFX3D_CONTROL_NORM_PROJECTION | GFX3D_CONTROL_LINE_STRIP); /* the misuse */
+  observe(&dev, r);
+  r->value = rd(&dev, GFX3D_REG_CONTROL);
+  gfx3d_wait_idle(&dev);
+  gfx3d_set_mode(&dev, GFX3D_CONTROL_NORM_PROJECTION | GFX3D_CONTROL_LINE_STRIP); /* drained: at once */
+  r->check = rd(&dev, GFX3D_REG_CONTROL);
+  gfx3d_vertex(&dev, kA[0], kA[1], kA[2], 1.0f);
+  gfx3d_vertex(&dev, kB[0], kB[1], kB[2], 1.0f);
+  gfx3d_strip_restart(&dev);
+  gfx3d_vertex(&dev, kC[0], kC[1], kC[2], 1.0f);
+  gfx3d_frame_end(&dev);
+  return finish(&dev, r, gfx3d_wait_frame_done(&dev, GFX3D_WAIT_IRQ));
+}
+
+int misuse_strip_restart_in_list(UINTPTR base, struct misuse_report* r) {
+  gfx3d_dev dev;
+  int rc = gfx3d_init(&dev, base);
+  if (rc != GFX3D_OK) return rc;
+  gfx3d_frame_start(&dev);
+  gfx3d_strip_restart(&dev); /* the misuse: line-list frame */
+  observe(&dev, r);
+  gfx3d_line(&dev, kA, kB);
+  gfx3d_frame_end(&dev);
+  return finish(&dev, r, gfx3d_wait_frame_done(&dev, GFX3D_WAIT_IRQ));
+}
+
 int misuse_vertex_while_disabled(UINTPTR base, struct misuse_report* r) {
   gfx3d_dev dev;
   int rc = gfx3d_init(&dev, base);

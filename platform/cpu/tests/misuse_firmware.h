@@ -32,6 +32,21 @@ struct misuse_report {
  * check = MATRIX_SEL after the correct load. */
 int misuse_matrix_in_frame(UINTPTR base, struct misuse_report* r, int after_frame_end);
 
+/* In a frame, after the line {4, 5, 6} - {7, 8, 9}: WORLD row 2 = 7, 7, 7, 7
+ * while the vertices are in flight (refused); then gfx3d_wait_idle and
+ * WORLD row 2 = 10, 11, 12, 13 (loaded inside the frame), the line again.
+ * check = MATRIX_SEL after the load. */
+int misuse_matrix_busy_then_idle(UINTPTR base, struct misuse_report* r);
+
+/* In a frame, after a line: CONTROL's primitive changed to LINE_STRIP while
+ * the vertices are in flight (refused; value = CONTROL after it); then
+ * gfx3d_wait_idle and the same write (applied at once; check = CONTROL), a
+ * strip A, B, a STRIP_RESTART, C, the frame ended. */
+int misuse_mode_busy_then_idle(UINTPTR base, struct misuse_report* r);
+
+/* STRIP_RESTART in a line-list frame (refused), then a line. */
+int misuse_strip_restart_in_list(UINTPTR base, struct misuse_report* r);
+
 /* In a frame, CONTROL.ENABLE cleared, vertex {1, 2, 3, 1} pushed; then
  * re-enabled and the line {4, 5, 6} - {7, 8, 9} pushed, frame ended. */
 int misuse_vertex_while_disabled(UINTPTR base, struct misuse_report* r);

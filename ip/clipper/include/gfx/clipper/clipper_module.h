@@ -1,6 +1,6 @@
 // Block 3, the clipper, as a SystemC stage: it takes the vertex stream
 // (thesis Fig. 4.10: x_in, y_in, z_in, color_in), pairs it into lines (line
-// list or line strip), clips each line (clip_line.h) and passes the two
+// list or line strip; a strip restart token starts a new strip), clips each line (clip_line.h) and passes the two
 // endpoints of every accepted line on. Each vertex accepted costs the
 // stage's initiation interval (thesis: 30 cycles, 176/30 = 5.87 M vertices/s).
 // Every line in is counted drawn, or rejected under its reason. In 2D mode
@@ -43,6 +43,14 @@ class ClipperModule : public pipeline::StageModule<pipeline::Vertex<T>, pipeline
   ClipperModule(sc_core::sc_module_name name, std::unique_ptr<pipeline::StageTiming> timing)
       : Base(name, std::move(timing)) {}
 
+  // CONTROL.LINE_STRIP written inside a frame while the pipeline is drained
+  // (no vertex in flight): the frame goes on in the new primitive mode.
+  void set_line_strip_now(bool strip) {
+    if (assembler_.pending()) ++lines.vertices_unpaired;
+    line_strip = strip;
+    assembler_ = pipeline::LineAssembler<T>(strip);
+  }
+
  protected:
   sc_core::sc_time on_item(const pipeline::Token<pipeline::Vertex<T>>& token, const sc_core::sc_time& start) override {
     const auto line = assembler_.push(token.item);
@@ -65,6 +73,12 @@ class ClipperModule : public pipeline::StageModule<pipeline::Vertex<T>, pipeline
                                   const sc_core::sc_time& start) override {
     assembler_ = pipeline::LineAssembler<T>(line_strip);
     return Base::on_frame_start(token, start);
+  }
+  // STRIP_RESTART: the next vertex starts a new strip; not passed on.
+  sc_core::sc_time on_strip_restart(const pipeline::Token<pipeline::Vertex<T>>&,
+                                    const sc_core::sc_time& start) override {
+    assembler_.reset();
+    return start;
   }
   sc_core::sc_time on_frame_end(const pipeline::Token<pipeline::Vertex<T>>& token,
                                 const sc_core::sc_time& start) override {

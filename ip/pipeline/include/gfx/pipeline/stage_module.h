@@ -84,6 +84,18 @@ class StageModule : public sc_core::sc_module {
     return start;
   }
 
+  // A fence is passed on like a frame marker (after the stage's last
+  // result); a strip restart is passed on in order without ending the
+  // transfer (the clipper overrides it and consumes it).
+  virtual sc_core::sc_time on_fence(const Token<In>& token, const sc_core::sc_time& start) {
+    forward_marker(token, start);
+    return start;
+  }
+  virtual sc_core::sc_time on_strip_restart(const Token<In>& token, const sc_core::sc_time& start) {
+    pending_.push_back(marker<Out>(token.kind, std::max(start, last_ready_)));
+    return start;
+  }
+
   sc_core::sc_time busy_ii(const sc_core::sc_time& start) const {
     return start + timing_->cycles(timing_->params().ii_cycles);
   }
@@ -169,6 +181,8 @@ class StageModule : public sc_core::sc_module {
         return on_item(token, start);
       case TokenKind::frame_start: return on_frame_start(token, start);
       case TokenKind::frame_end: return on_frame_end(token, start);
+      case TokenKind::fence: return on_fence(token, start);
+      case TokenKind::strip_restart: return on_strip_restart(token, start);
     }
     return start;
   }

@@ -11,7 +11,12 @@
 
 namespace gfx::pipeline {
 
-enum class TokenKind : std::uint8_t { item, frame_start, frame_end };
+// fence: sent after the last vertex when the host asks whether the pipeline
+// is drained (STATUS.IDLE); every stage passes it on after its earlier work,
+// the rasterizer reports it once everything before it is in the frame buffer.
+// strip_restart: the next vertex starts a new line strip (STRIP_RESTART); the
+// clipper's line assembler consumes it.
+enum class TokenKind : std::uint8_t { item, frame_start, frame_end, fence, strip_restart };
 
 template <class Item>
 struct Token {
@@ -30,6 +35,8 @@ inline const char* token_kind_name(TokenKind k) {
     case TokenKind::item: return "item";
     case TokenKind::frame_start: return "frame_start";
     case TokenKind::frame_end: return "frame_end";
+    case TokenKind::fence: return "fence";
+    case TokenKind::strip_restart: return "strip_restart";
   }
   return "?";
 }

@@ -29,6 +29,9 @@ class RasterizerModule : public pipeline::StageModule<pipeline::ScreenLine, int>
   std::uint64_t lines_drawn = 0;
   // Called at the simulated time the frame's last pixel landed.
   std::function<void()> on_frame_done;
+  // Called at the simulated time a fence arrives, i.e. every line sent before
+  // it is in the frame buffer (the pipeline is drained up to the fence).
+  std::function<void()> on_fence_done;
 
   RasterizerModule(sc_core::sc_module_name name, std::unique_ptr<pipeline::StageTiming> timing, zbt::Zbt& zbt)
       : Base(name, std::move(timing)), zbt_(zbt) {}
@@ -66,6 +69,12 @@ class RasterizerModule : public pipeline::StageModule<pipeline::ScreenLine, int>
     const sc_core::sc_time now = sc_core::sc_time_stamp();
     if (start > now) sc_core::wait(start - now);  // lt: bring simulated time up to the frame's end
     if (on_frame_done) on_frame_done();
+    return start;
+  }
+  sc_core::sc_time on_fence(const pipeline::Token<pipeline::ScreenLine>&, const sc_core::sc_time& start) override {
+    const sc_core::sc_time now = sc_core::sc_time_stamp();
+    if (start > now) sc_core::wait(start - now);  // lt: bring simulated time up to the drain
+    if (on_fence_done) on_fence_done();
     return start;
   }
 

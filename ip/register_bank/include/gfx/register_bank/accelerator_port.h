@@ -58,6 +58,7 @@ struct Status {
   bool busy = false;          // still drawing (vertices or pixels in flight)
   unsigned fifo_level = 0;    // input FIFO occupancy (vertices)
   bool fifo_full = false;     // a push_vertex now would stall
+  bool idle = false;          // inside a frame: no vertex in flight anywhere (drained)
 };
 
 // The CNT_* registers (the bank shows the low 32 bits).
@@ -94,6 +95,18 @@ class AcceleratorPort {
   virtual void frame_end(sc_core::sc_time& delay) = 0;
 
   virtual Status status() const = 0;
+
+  // A STATUS read inside an open frame: if vertices are in flight and no
+  // drain check is under way, start one (status().idle rises once every
+  // vertex pushed so far has been drawn or dropped). Default: nothing.
+  virtual void check_idle(sc_core::sc_time& delay) { (void)delay; }
+  // CONTROL's mode, primitive or normalisation bits written inside an open
+  // frame while drained: the vertices that follow use `config`'s mode_2d,
+  // line_strip and normalize (the rest is as latched at FRAME_START).
+  virtual void set_frame_mode(const FrameConfig& config) { (void)config; }
+  // STRIP_RESTART inside a line-strip frame: in band, in order with the
+  // vertices; the next vertex starts a new strip.
+  virtual void strip_restart(sc_core::sc_time& delay) { (void)delay; }
   virtual Counters counters() const = 0;
 
   // The CPU's window onto the ZBT (thesis MicroBlaze port). addr < zbt_words()

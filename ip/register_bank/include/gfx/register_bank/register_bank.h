@@ -76,7 +76,9 @@ struct BankStats {
   std::uint64_t wo_reads = 0;         // reads of write-only registers
   std::uint64_t zbt_range_errors = 0; // ZBT_DATA accesses beyond the window
   std::uint64_t irq_overruns = 0;     // frame done while FRAME_DONE pending and enabled
-  std::uint64_t matrix_rows_refused = 0; // MATRIX_DATA3 commits not loaded (in a frame, bad MATRIX_SEL)
+  std::uint64_t matrix_rows_refused = 0; // MATRIX_DATA3 commits not loaded (in flight, bad MATRIX_SEL)
+  std::uint64_t matrix_rows_in_frame = 0; // MATRIX_DATA3 commits accepted inside a frame (drained)
+  std::uint64_t strip_restarts = 0;       // STRIP_RESTART writes passed to the pipeline
   std::uint64_t debug_accesses = 0;   // transport_dbg calls
 };
 
@@ -115,6 +117,7 @@ class RegisterBank : public sc_core::sc_module {
   Register vertex_w{"VERTEX_W", GFX3D_REG_VERTEX_W, Access::rw, 0x3F800000u};  // 1.0f
   Register frame_start{"FRAME_START", GFX3D_REG_FRAME_START, Access::wo};
   Register frame_end{"FRAME_END", GFX3D_REG_FRAME_END, Access::wo};
+  Register strip_restart{"STRIP_RESTART", GFX3D_REG_STRIP_RESTART, Access::wo};
   Register cnt_vertices_in{"CNT_VERTICES_IN", GFX3D_REG_CNT_VERTICES_IN, Access::ro};
   Register cnt_lines_in{"CNT_LINES_IN", GFX3D_REG_CNT_LINES_IN, Access::ro};
   Register cnt_lines_drawn{"CNT_LINES_DRAWN", GFX3D_REG_CNT_LINES_DRAWN, Access::ro};
@@ -187,6 +190,10 @@ class RegisterBank : public sc_core::sc_module {
   void push_vertex(sc_core::sc_time& delay);
   void start_frame(std::uint32_t value);
   void end_frame(std::uint32_t value, sc_core::sc_time& delay);
+  void write_control(std::uint32_t value);
+  void restart_strip(std::uint32_t value, sc_core::sc_time& delay);
+  // Inside an open frame: every vertex pushed so far drawn or dropped.
+  bool drained() const { return frame_state_ == FrameState::open && port_.status().idle; }
   std::uint32_t zbt_read(sc_core::sc_time& delay);
   void zbt_write(std::uint32_t low, sc_core::sc_time& delay);
 
@@ -199,7 +206,8 @@ class RegisterBank : public sc_core::sc_module {
   BankStats stats_;
   FrameState frame_state_ = FrameState::idle;
   bool matrix_selected_ = true;      // MATRIX_SEL holds a valid selection
-  bool frame_line_strip_ = false;    // latched at FRAME_START
+  bool frame_line_strip_ = false;    // latched at FRAME_START (or a drained mode change)
+  FrameConfig frame_config_;         // the open frame's
   std::uint64_t frame_vertices_ = 0; // vertices pushed in the open frame
   bool in_access_ = false;           // inside b_transport
   sc_core::sc_time access_issued_;   // the initiator's time of that access

@@ -71,6 +71,9 @@ class Accelerator : public sc_core::sc_module, public register_bank::Accelerator
   void push_vertex(const register_bank::HostVertex& vertex, sc_core::sc_time& delay) override;
   void frame_end(sc_core::sc_time& delay) override;
   register_bank::Status status() const override;
+  void check_idle(sc_core::sc_time& delay) override;
+  void set_frame_mode(const register_bank::FrameConfig& config) override;
+  void strip_restart(sc_core::sc_time& delay) override;
   register_bank::Counters counters() const override;
   std::uint32_t zbt_words() const override;
   std::uint64_t zbt_read(std::uint32_t addr, sc_core::sc_time& delay) override;
@@ -102,6 +105,8 @@ class Accelerator : public sc_core::sc_module, public register_bank::Accelerator
 
   pipeline::StageParams params(const std::string& stage) const;
   void put_input(pipeline::Token<pipeline::HostVertex> token, bool flush);
+  // A marker written by the CPU (a bus access that may wait for pix_ready).
+  void put_marker(pipeline::TokenKind kind, bool flush, sc_core::sc_time& delay);
   void frame_finished();
   void build_cycle_model();
   void setup_trace();
@@ -135,6 +140,13 @@ class Accelerator : public sc_core::sc_module, public register_bank::Accelerator
   bool frame_open_ = false;
   bool drawing_ = false;
   std::uint64_t vertices_in_ = 0;
+  // STATUS.IDLE: vertices_in_ when the last fence was sent / came out of
+  // the rasterizer; idle while drained_at_ == vertices_in_ in an open frame.
+  std::uint64_t fence_at_ = 0;
+  std::uint64_t drained_at_ = 0;
+  bool fence_pending_ = false;
+  std::uint64_t fences_ = 0;
+  std::uint64_t strip_restarts_ = 0;
   std::uint64_t frames_done_ = 0;
   std::uint32_t background_ = 0;
 };
