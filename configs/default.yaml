@@ -123,5 +123,7 @@ scene:
   frames: 2  # frames to draw
   animation:
     rotate_deg_per_frame: [0, 5, 0]  # frame k adds k * this to rotate_deg
+    translate_per_frame: [0, 0, 0]  # frame k adds k * this to translate
+  primitive: line_list  # line_list: two vertices an edge; line_strip: strips through the edges, one vertex a line
   lines_2d: []  # 2D lines [[x0, y0, x1, y1], ...] in pixels, drawn in 2D mode
   color_2d: [255, 255, 255]  # colour of the 2D lines [r, g, b], 0-255

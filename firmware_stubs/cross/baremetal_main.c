@@ -24,11 +24,13 @@ static const struct gfx3d_frame_params cube_frames[1] = {{
     GFX3D_RGB666(0, 0, 16),
     GFX3D_CLIP_PERSPECTIVE,
     -0.1f,
-    0U, /* color_2d: no 2D lines */
+    0U,   /* color_2d: no 2D lines */
+    NULL, /* objects: the one object of the scene image */
 }};
 
 static const struct gfx3d_scene_image cube_scene = {
     1U, 8U, 12U, GFX3D_CONTROL_NORM_PROJECTION, cube_positions, cube_edges, cube_frames, 0U, NULL,
+    0U, NULL, 0U, /* one object (above), line list */
 };
 
 int main(void) { return draw_scene_main(&cube_scene); }

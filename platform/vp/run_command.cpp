@@ -53,10 +53,10 @@ output::RgbImage to_image(const top::CapturedFrame& f) {
 
 int run_command(const RunOptions& o) {
   config::Config cfg;
-  scene::Mesh mesh;
+  program::SceneProgram prog;
   try {
     cfg = config::load_config(o.config, o.overrides);
-    mesh = scene::load_scene_mesh(cfg);
+    prog = program::build_scene_program(cfg);
   } catch (const config::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
@@ -87,7 +87,6 @@ int run_command(const RunOptions& o) {
     return 2;
   }
 
-  const program::SceneProgram prog = program::build_program(cfg, mesh);
   Progress progress(static_cast<int>(prog.frames.size()));
   auto write_frame = [&](int k, const frame_buffer::FrameBuffer& fb) {
     output::write_png((std::filesystem::path(o.out_dir) / output::frame_file_name(k)).string(), to_image(fb));

@@ -73,7 +73,7 @@ int tradeoff(const TradeoffOptions& o) {
   program::SceneProgram prog;
   try {
     cfg = config::load_config(o.config, o.overrides);
-    prog = program::build_program(cfg, scene::load_scene_mesh(cfg));
+    prog = program::build_scene_program(cfg);
   } catch (const config::InputError& e) {
     std::fprintf(stderr, "%s\n", e.what());
     return 2;

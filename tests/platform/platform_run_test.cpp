@@ -45,9 +45,11 @@ std::uint64_t stage_field(const json& s, const std::string& stage, const std::st
   return 0;
 }
 
-void expect_conserved(const json& s) {
+void expect_conserved(const json& s, bool line_list = true) {
   const auto u = [&](const char* k) { return s.at(k).get<std::uint64_t>(); };
-  EXPECT_EQ(u("vertices_in"), 2 * u("lines_in")) << "line list";
+  if (line_list) {
+    EXPECT_EQ(u("vertices_in"), 2 * u("lines_in")) << "line list";
+  }
   EXPECT_EQ(u("lines_in"), u("lines_drawn") + u("lines_rejected"));
   std::uint64_t by_reason = 0;
   for (const auto& [reason, n] : s.at("lines_rejected_by_reason").items()) by_reason += n.get<std::uint64_t>();
@@ -89,12 +91,50 @@ TEST_P(PlatformTest, FramesEqualReferenceAndBooksBalance) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, PlatformTest,
-                         ::testing::Combine(::testing::Values("cube", "teapot", "bunny", "cube_parallel", "lines_2d"),
+                         ::testing::Combine(::testing::Values("cube", "teapot", "bunny", "cube_parallel", "lines_2d", "objects"),
                                             ::testing::Values("lt", "at", "cycle"),
                                             ::testing::Values("float18", "float32", "double")),
                          [](const auto& i) {
                            return std::get<0>(i.param) + "_" + std::get<1>(i.param) + "_" + std::get<2>(i.param);
                          });
+
+// Several objects in a frame: the firmware drains the pipeline before each
+// object after the first (two per frame here) to load its world matrix; a
+// one-object scene never needs to.
+TEST(PlatformTest, EachObjectAfterTheFirstCostsADrain) {
+  for (const char* fidelity : {"lt", "at", "cycle"}) {
+    const VpRun objects = run_scene_vp("objects", fidelity, "float18", "drain", "--set scene.frames=2");
+    EXPECT_GE(objects.stats.at("drain_checks").get<int>(), 2 * 2) << fidelity;
+    const VpRun one = run_scene_vp("teapot", fidelity, "float18", "drain");
+    EXPECT_FALSE(one.stats.contains("drain_checks")) << fidelity;
+  }
+}
+
+// scene.primitive: line_strip streams strips through the edge graph (every
+// edge once, a STRIP_RESTART between strips): the same lines and pixels as
+// the line list at every level, with fewer vertices sent.
+TEST(PlatformTest, LineStripDrawsTheLineListsFramesWithFewerVertices) {
+  for (const char* scene : {"teapot", "objects"}) {
+    const std::string frames = "--set scene.frames=2";
+    const VpRun list = run_scene_vp(scene, "reference", "float18", "list", frames);
+    const VpRun strip_ref = run_scene_vp(scene, "reference", "float18", "strip", frames + " --set scene.primitive=line_strip");
+    for (const VpRun* r : {&strip_ref}) {
+      EXPECT_LT(r->stats.at("vertices_in").get<double>(), 0.75 * list.stats.at("vertices_in").get<double>()) << scene;
+    }
+    for (const char* fidelity : {"lt", "at", "cycle"}) {
+      const VpRun t = run_scene_vp(scene, fidelity, "float18", "strip", frames + " --set scene.primitive=line_strip");
+      expect_conserved(t.stats, false);
+      EXPECT_EQ(t.stats.at("vertices_in"), strip_ref.stats.at("vertices_in")) << scene << " " << fidelity;
+      EXPECT_GT(t.stats.at("strip_restarts").get<int>(), 0) << scene << " " << fidelity;
+      for (const char* k : {"lines_in", "lines_drawn", "lines_rejected", "pixels_written", "lines_rejected_by_reason"})
+        EXPECT_EQ(t.stats.at(k), list.stats.at(k)) << scene << " " << fidelity << " " << k;
+      for (int k = 0; k < 2; ++k)
+        EXPECT_TRUE(output::read_png((list.dir / output::frame_file_name(k)).string()).rgb ==
+                    output::read_png((t.dir / output::frame_file_name(k)).string()).rgb)
+            << scene << " " << fidelity << " frame " << k;
+    }
+  }
+}
 
 // A camera inside the cube: lines clipped and rejected, several frames with
 // double buffering, same books and pixels at every level.

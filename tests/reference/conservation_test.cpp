@@ -13,7 +13,7 @@ void expect_conserved(const SceneRun& run) {
   const output::RunStats& s = run.stats;
   const std::uint64_t frames = run.program.frames.size();
   EXPECT_EQ(s.frames, static_cast<int>(frames));
-  EXPECT_EQ(s.lines_in, frames * run.program.edges.size());
+  EXPECT_EQ(s.lines_in, frames * run.program.edges());
   EXPECT_EQ(s.vertices_in, 2 * s.lines_in) << "line list: two vertices a line";
   EXPECT_EQ(s.lines_in, s.lines_drawn + s.lines_rejected);
   std::uint64_t by_reason = 0;

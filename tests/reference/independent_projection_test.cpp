@@ -28,7 +28,7 @@ double max_endpoint_error(const config::Config& cfg, const scene::Mesh& mesh, in
   const program::SceneProgram p = program::build_program(cfg, mesh);
   const program::FrameSetup& f = p.frames.at(static_cast<std::size_t>(frame));
   FloatFlags flags;
-  const auto world = matrix_transform::matrix_from_rows<T>(f.world, flags);
+  const auto world = matrix_transform::matrix_from_rows<T>(f.objects.at(0).world, flags);
   const auto view = matrix_transform::matrix_from_rows<T>(f.view, flags);
   const auto proj = matrix_transform::matrix_from_rows<T>(f.projection, flags);
   const auto screen = matrix_transform::matrix_from_rows<T>(f.screen, flags);
@@ -44,10 +44,10 @@ double max_endpoint_error(const config::Config& cfg, const scene::Mesh& mesh, in
                         glm::lookAt(s.camera.eye, s.camera.target, s.camera.up) * model;
 
   double worst = 0;
-  for (const auto& e : p.edges) {
+  for (const auto& e : p.objects.at(0).edges) {
     pipeline::Vertex<T> v[2];
     for (int i = 0; i < 2; ++i) {
-      const glm::vec3& q = p.positions[e[i]];
+      const glm::vec3& q = p.objects.at(0).positions[e[i]];
       v[i] = pipeline::convert_input<T>(pipeline::HostVertex{q.x, q.y, q.z, 1.0f, 0}, flags);
       v[i] = pipeline::transform_vertex(world, false, v[i], flags);
       v[i] = pipeline::transform_vertex(view, false, v[i], flags);
@@ -59,7 +59,7 @@ double max_endpoint_error(const config::Config& cfg, const scene::Mesh& mesh, in
     for (int i = 0; i < 2; ++i) {
       auto a = pipeline::transform_vertex(proj, true, pipeline::Vertex<T>{ends[i], 0}, flags);
       a = pipeline::transform_vertex(screen, false, a, flags);
-      const glm::vec3& q = p.positions[e[i]];
+      const glm::vec3& q = p.objects.at(0).positions[e[i]];
       const glm::dvec4 clip = gl * glm::dvec4(q.x, q.y, q.z, 1.0);
       const double sx = (clip.x / clip.w + 1.0) * 0.5 * p.width;
       const double sy = (1.0 - clip.y / clip.w) * 0.5 * p.height;

@@ -16,9 +16,8 @@ std::string source_path(const std::string& relative) {
 SceneRun run_scene(const std::string& config_relative, numeric::Format format,
                    const std::vector<std::string>& overrides) {
   const config::Config cfg = config::load_config(source_path(config_relative), overrides);
-  const scene::Mesh mesh = scene::load_scene_mesh(cfg);
   SceneRun run;
-  run.program = program::build_program(cfg, mesh);
+  run.program = program::build_scene_program(cfg);
   run.stats = reference::run_reference(run.program, format, [&](int, const frame_buffer::FrameBuffer& fb) {
     run.frames.push_back(output::RgbImage{fb.width(), fb.height(), fb.to_rgb888()});
   });

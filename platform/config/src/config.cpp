@@ -93,4 +93,16 @@ std::string elaborate_name(Elaborate e) {
   return e == Elaborate::all ? "all" : e == Elaborate::minimal ? "minimal" : "scene";
 }
 
+std::string primitive_name(Primitive p) { return p == Primitive::line_strip ? "line_strip" : "line_list"; }
+
+std::vector<Object> Scene::objects() const {
+  if (!object_list.empty()) return object_list;
+  Object o;
+  o.model = model;
+  o.transform = transform;
+  o.color = color;
+  o.animation = animation;
+  return {o};
+}
+
 }  // namespace gfx::config

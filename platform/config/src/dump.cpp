@@ -1,4 +1,6 @@
 // The effective config written back out, walking the schema in order.
+#include <algorithm>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
@@ -52,19 +54,78 @@ void emit_value(YAML::Emitter& out, const KeySpec& k, const Value& v) {
   }
 }
 
+std::string join_parts(const std::vector<std::string>& parts, std::size_t n) {
+  std::string out;
+  for (std::size_t i = 0; i < n; ++i) out += (i ? "." : "") + parts[i];
+  return out;
+}
+
+// The lists (scene.objects, ...) whose parent section is `section`, as YAML
+// sequences of mappings; empty lists are left out (they are the default).
+void emit_lists(YAML::Emitter& out, const Config& c, const std::string& section) {
+  for (const ListSpec& l : list_schema()) {
+    const std::size_t dot = l.path.rfind('.');
+    if (l.path.substr(0, dot) != section || l.size(c) == 0) continue;
+    out << YAML::Key << l.path.substr(dot + 1) << YAML::Value << YAML::BeginSeq;
+    for (std::size_t i = 0; i < l.size(c); ++i) {
+      out << YAML::Flow << YAML::BeginMap;
+      std::vector<std::string> open;
+      for (const KeySpec& k : l.items) {
+        std::vector<std::string> parts = split_path(k.path);
+        const std::string leaf = parts.back();
+        parts.pop_back();
+        std::size_t common = 0;
+        while (common < open.size() && common < parts.size() && open[common] == parts[common]) ++common;
+        while (open.size() > common) {
+          out << YAML::EndMap;
+          open.pop_back();
+        }
+        while (open.size() < parts.size()) {
+          out << YAML::Key << parts[open.size()] << YAML::Value << YAML::BeginMap;
+          open.push_back(parts[open.size()]);
+        }
+        out << YAML::Key << leaf << YAML::Value;
+        emit_value(out, k, k.get_at(c, i));
+      }
+      while (!open.empty()) {
+        out << YAML::EndMap;
+        open.pop_back();
+      }
+      out << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+}
+
+nlohmann::json json_value(const Value& v) {
+  if (auto b = std::get_if<bool>(&v)) return *b;
+  if (auto i = std::get_if<long long>(&v)) return *i;
+  if (auto d = std::get_if<double>(&v)) return *d;
+  if (auto s = std::get_if<std::string>(&v)) return *s;
+  if (auto v3 = std::get_if<glm::dvec3>(&v)) return {v3->x, v3->y, v3->z};
+  if (auto rgb = std::get_if<Rgb>(&v)) return {rgb->r, rgb->g, rgb->b};
+  return nullptr;
+}
+
 }  // namespace
 
 std::string dump_yaml(const Config& c, bool with_docs) {
   YAML::Emitter out;
   out << YAML::BeginMap;
   std::vector<std::string> open;  // the sections currently open
+  const std::vector<std::string>& short_form = short_form_object_keys();
   for (const KeySpec& k : schema()) {
+    // With scene.objects the one-object short form is not written (it would
+    // not load back next to the list).
+    if (!c.scene.object_list.empty() && std::find(short_form.begin(), short_form.end(), k.path) != short_form.end())
+      continue;
     std::vector<std::string> parts = split_path(k.path);
     const std::string leaf = parts.back();
     parts.pop_back();
     std::size_t common = 0;
     while (common < open.size() && common < parts.size() && open[common] == parts[common]) ++common;
     while (open.size() > common) {
+      emit_lists(out, c, join_parts(open, open.size()));
       out << YAML::EndMap;
       open.pop_back();
     }
@@ -77,6 +138,7 @@ std::string dump_yaml(const Config& c, bool with_docs) {
     if (with_docs) out << YAML::Comment(k.doc);
   }
   while (!open.empty()) {
+    emit_lists(out, c, join_parts(open, open.size()));
     out << YAML::EndMap;
     open.pop_back();
   }
@@ -99,6 +161,21 @@ nlohmann::json to_json(const Config& c) {
     else if (auto l = std::get_if<Lines2d>(&v)) {
       *node = nlohmann::json::array();
       for (const auto& line : *l) node->push_back({line[0], line[1], line[2], line[3]});
+    }
+  }
+  for (const ListSpec& l : list_schema()) {
+    if (l.size(c) == 0) continue;
+    nlohmann::json* node = &j;
+    for (const std::string& part : split_path(l.path)) node = &(*node)[part];
+    *node = nlohmann::json::array();
+    for (std::size_t i = 0; i < l.size(c); ++i) {
+      nlohmann::json item = nlohmann::json::object();
+      for (const KeySpec& k : l.items) {
+        nlohmann::json* at = &item;
+        for (const std::string& part : split_path(k.path)) at = &(*at)[part];
+        *at = json_value(k.get_at(c, i));
+      }
+      node->push_back(std::move(item));
     }
   }
   return j;

@@ -36,18 +36,20 @@ const std::map<std::string, std::vector<std::string>>& sections() {
       auto& v = out[parent];
       if (std::find(v.begin(), v.end(), child) == v.end()) v.push_back(child);
     };
-    for (const KeySpec& k : schema()) {
+    auto add_path = [&](const std::string& path) {
       std::string parent;
       std::size_t start = 0;
       for (;;) {
-        std::size_t dot = k.path.find('.', start);
-        std::string name = k.path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+        std::size_t dot = path.find('.', start);
+        std::string name = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
         add_child(parent, name);
         if (dot == std::string::npos) break;
-        parent = k.path.substr(0, dot);
+        parent = path.substr(0, dot);
         start = dot + 1;
       }
-    }
+    };
+    for (const KeySpec& k : schema()) add_path(k.path);
+    for (const ListSpec& l : list_schema()) add_path(l.path);
     return out;
   }();
   return m;
@@ -84,6 +86,7 @@ std::string unknown_key_message(const std::string& path) {
     if (d < best_d) best_d = d, best = candidate;
   };
   for (const KeySpec& k : schema()) consider(k.path);
+  for (const ListSpec& l : list_schema()) consider(l.path);
   for (const auto& s : sections())
     if (!s.first.empty()) consider(s.first);
   std::size_t dot = path.rfind('.');
@@ -241,10 +244,69 @@ class Loader {
       const int line = value.IsNull() ? key_line : line_of(value, key_line);
       k->set(c_, parse_value(*k, value, line));
       c_.origins[path] = Origin{src_.file, line};
+    } else if (const ListSpec* l = find_list(path)) {
+      apply_list(*l, value, key_line);
     } else if (is_section(path)) {
       apply_section(value, path, key_line);
     } else {
       fail(key_line, path, unknown_key_message(path));
+    }
+  }
+
+  // A list of mappings replaces the list: item i's keys are named
+  // "<list>[i].<key>" in errors and origins.
+  void apply_list(const ListSpec& l, const YAML::Node& value, int key_line) {
+    const int line = line_of(value, key_line);
+    if (!value.IsSequence())
+      fail(line, l.path, "expected a list of mappings (keys " + join(l.children("")) + "), got " + describe(value));
+    if (value.size() < l.min_items)
+      fail(line, l.path, fmt::format("expected at least {} item{}, got an empty list", l.min_items,
+                                     l.min_items == 1 ? "" : "s"));
+    for (auto it = c_.origins.begin(); it != c_.origins.end();)  // the old list's items
+      it = it->first.compare(0, l.path.size() + 1, l.path + "[") == 0 ? c_.origins.erase(it) : std::next(it);
+    l.resize(c_, 0);
+    l.resize(c_, value.size());
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      const YAML::Node item = value[i];
+      const std::string prefix = fmt::format("{}[{}]", l.path, i);
+      const int item_line = line_of(item, line);
+      if (!item.IsMap())
+        fail(item_line, prefix, "expected a mapping (keys " + join(l.children("")) + "), got " + describe(item));
+      std::set<std::string> set_keys;
+      apply_item_section(l, i, item, "", prefix, item_line, set_keys);
+      for (const std::string& r : l.required)
+        if (!set_keys.count(r)) fail(item_line, prefix + "." + r, "missing (every item of " + l.path + " needs it)");
+    }
+    c_.origins[l.path] = Origin{src_.file, line};
+  }
+
+  void apply_item_section(const ListSpec& l, std::size_t index, const YAML::Node& map, const std::string& rel,
+                          const std::string& prefix, int line, std::set<std::string>& set_keys) {
+    const std::string here = rel.empty() ? prefix : prefix + "." + rel;
+    if (map.IsNull()) return;
+    if (!map.IsMap()) fail(line_of(map, line), here, "expected a mapping (keys " + join(l.children(rel)) + "), got " + describe(map));
+    std::map<std::string, int> seen;
+    for (const auto& kv : map) {
+      const int key_line = line_of(kv.first, line);
+      if (!kv.first.IsScalar() || kv.first.Scalar().empty())
+        fail(key_line, here, "a key must be a plain name, got " + describe(kv.first));
+      const std::string name = kv.first.Scalar();
+      const std::string sub = rel.empty() ? name : rel + "." + name;
+      const std::string full = prefix + "." + sub;
+      auto [it, fresh] = seen.emplace(name, key_line);
+      if (!fresh) fail(key_line, full, fmt::format("duplicate key (first set at line {})", it->second));
+      if (const KeySpec* k = l.find_item(sub)) {
+        KeySpec named = *k;
+        named.path = full;
+        const int vline = kv.second.IsNull() ? key_line : line_of(kv.second, key_line);
+        k->set_at(c_, index, parse_value(named, kv.second, vline));
+        c_.origins[full] = Origin{src_.file, vline};
+        set_keys.insert(sub);
+      } else if (l.is_item_section(sub)) {
+        apply_item_section(l, index, kv.second, sub, prefix, key_line, set_keys);
+      } else {
+        fail(key_line, full, "unknown key (expected one of " + join(l.children(rel)) + " under " + here + ")");
+      }
     }
   }
 
@@ -427,7 +489,36 @@ std::vector<Rule> rules() {
                  return "scene.camera.up " + vec_text(cam.up) + " must not be zero or along the view direction " +
                         vec_text(dir);
                }});
+  // scene.objects replaces the short form of a one-object scene.
+  r.push_back({short_form_object_keys(), [](const Config& c) -> std::optional<std::string> {
+                 if (c.scene.object_list.empty()) return std::nullopt;
+                 for (const std::string& k : short_form_object_keys())
+                   if (c.origins.count(k))
+                     return k + " is the short form of a one-object scene: with scene.objects, give it in each "
+                                "object instead";
+                 return std::nullopt;
+               }});
   return r;
+}
+
+// The camera path's keys: frames strictly increasing, eye != target.
+void check_camera_path(const Config& c) {
+  const auto& path = c.scene.camera.path;
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const std::string item = fmt::format("scene.camera.path[{}]", i);
+    if (i > 0 && path[i].frame <= path[i - 1].frame)
+      throw c.error_at(item + ".frame", fmt::format("frames must increase along the path (key {} is at frame {}, "
+                                                    "this one at {})",
+                                                    i - 1, path[i - 1].frame, path[i].frame));
+    if (path[i].eye == path[i].target)
+      throw c.error_at(item + ".target", "eye and target are the same point " + vec_text(path[i].eye) +
+                                             ": the view has no direction");
+    const glm::dvec3 dir = path[i].target - path[i].eye;
+    const glm::dvec3& up = c.scene.camera.up;
+    if (glm::length(glm::cross(dir, up)) / (glm::length(dir) * glm::length(up)) <= 1e-9)
+      throw c.error_at(item + ".eye", "the view direction " + vec_text(dir) + " is along scene.camera.up " +
+                                          vec_text(up));
+  }
 }
 
 void check_rules(const Config& c) {
@@ -442,6 +533,7 @@ void check_rules(const Config& c) {
       }
     throw c.error_at(at, *message);
   }
+  check_camera_path(c);
 }
 
 // --- entry points -----------------------------------------------------------
@@ -467,7 +559,8 @@ void apply_override(Config& c, const std::string& text) {
   while (!key.empty() && std::isspace(static_cast<unsigned char>(key.back()))) key.pop_back();
   while (!key.empty() && std::isspace(static_cast<unsigned char>(key.front()))) key.erase(0, 1);
   if (key.empty()) throw InputError(where, 0, "", "expected KEY=VALUE (for example platform.fidelity=at)");
-  if (!find_key(key) && !is_section(key)) throw InputError(where, 0, key, unknown_key_message(key));
+  if (!find_key(key) && !is_section(key) && !find_list(key))
+    throw InputError(where, 0, key, unknown_key_message(key));
   YAML::Node value;
   try {
     value = YAML::Load(text.substr(eq + 1));

@@ -2,6 +2,7 @@
 // default-constructed Config holds (config.h), read back through `get`.
 #include "gfx/config/schema.h"
 
+#include <algorithm>
 #include <map>
 #include <utility>
 
@@ -23,6 +24,7 @@ Value to_value(Projection v) { return projection_name(v); }
 Value to_value(Elaborate v) { return elaborate_name(v); }
 Value to_value(const Lines2d& v) { return v; }
 Value to_value(numeric::Format v) { return std::string(numeric::format_name(v)); }
+Value to_value(Primitive v) { return primitive_name(v); }
 
 void from_value(const Value& v, bool& out) { out = std::get<bool>(v); }
 void from_value(const Value& v, int& out) { out = static_cast<int>(std::get<long long>(v)); }
@@ -51,6 +53,9 @@ void from_value(const Value& v, Elaborate& out) {
   out = s == "all" ? Elaborate::all : s == "minimal" ? Elaborate::minimal : Elaborate::scene;
 }
 void from_value(const Value& v, Lines2d& out) { out = std::get<Lines2d>(v); }
+void from_value(const Value& v, Primitive& out) {
+  out = std::get<std::string>(v) == "line_strip" ? Primitive::line_strip : Primitive::line_list;
+}
 void from_value(const Value& v, numeric::Format& out) {
   numeric::parse_format(std::get<std::string>(v), out);
 }
@@ -67,6 +72,23 @@ struct Table {
     k.doc = std::move(doc);
     k.get = [ref](const Config& c) { return to_value(ref(c)); };
     k.set = [ref](Config& c, const Value& v) { from_value(v, ref(c)); };
+    keys.push_back(std::move(k));
+    return keys.back();
+  }
+};
+
+// The keys of a list's items: `ref` returns the member for (Config&, index).
+struct ItemTable {
+  std::vector<KeySpec> keys;
+
+  template <class Ref>
+  KeySpec& add(std::string path, KeyType type, std::string doc, Ref ref) {
+    KeySpec k;
+    k.path = std::move(path);
+    k.type = type;
+    k.doc = std::move(doc);
+    k.get_at = [ref](const Config& c, std::size_t i) { return to_value(ref(c, i)); };
+    k.set_at = [ref](Config& c, std::size_t i, const Value& v) { from_value(v, ref(c, i)); };
     keys.push_back(std::move(k));
     return keys.back();
   }
@@ -238,6 +260,12 @@ std::vector<KeySpec> build() {
           1, 1000000);
   t.add("scene.animation.rotate_deg_per_frame", KeyType::vec3, "frame k adds k * this to rotate_deg",
         [](auto& c) -> auto& { return c.scene.animation.rotate_deg_per_frame; });
+  t.add("scene.animation.translate_per_frame", KeyType::vec3, "frame k adds k * this to translate",
+        [](auto& c) -> auto& { return c.scene.animation.translate_per_frame; });
+  choices(t.add("scene.primitive", KeyType::choice,
+                "line_list: two vertices an edge; line_strip: strips through the edges, one vertex a line",
+                [](auto& c) -> auto& { return c.scene.primitive; }),
+          {"line_list", "line_strip"});
   t.add("scene.lines_2d", KeyType::lines2d, "2D lines [[x0, y0, x1, y1], ...] in pixels, drawn in 2D mode",
         [](auto& c) -> auto& { return c.scene.lines_2d; });
   t.add("scene.color_2d", KeyType::rgb, "colour of the 2D lines [r, g, b], 0-255",
@@ -245,11 +273,107 @@ std::vector<KeySpec> build() {
   return std::move(t.keys);
 }
 
+std::vector<ListSpec> build_lists() {
+  std::vector<ListSpec> lists;
+  {
+    ListSpec l;
+    l.path = "scene.objects";
+    l.doc = "several objects, each {model, transform, color, animation}; replaces scene.model and its keys";
+    l.size = [](const Config& c) { return c.scene.object_list.size(); };
+    l.resize = [](Config& c, std::size_t n) { c.scene.object_list.resize(n); };
+    ItemTable t;
+    t.add("model", KeyType::string, "cube, grid, sphere, or an OBJ file relative to this config",
+          [](auto& c, std::size_t i) -> auto& { return c.scene.object_list.at(i).model; });
+    t.add("transform.translate", KeyType::vec3, "[x, y, z], applied last",
+          [](auto& c, std::size_t i) -> auto& { return c.scene.object_list.at(i).transform.translate; });
+    t.add("transform.rotate_deg", KeyType::vec3, "[x, y, z] degrees: Rz * Ry * Rx, right-handed",
+          [](auto& c, std::size_t i) -> auto& { return c.scene.object_list.at(i).transform.rotate_deg; });
+    t.add("transform.scale", KeyType::scale, "a number, or [x, y, z]; applied first",
+          [](auto& c, std::size_t i) -> auto& { return c.scene.object_list.at(i).transform.scale; });
+    t.add("color", KeyType::rgb, "line colour [r, g, b], 0-255",
+          [](auto& c, std::size_t i) -> auto& { return c.scene.object_list.at(i).color; });
+    t.add("animation.rotate_deg_per_frame", KeyType::vec3, "frame k adds k * this to rotate_deg",
+          [](auto& c, std::size_t i) -> auto& { return c.scene.object_list.at(i).animation.rotate_deg_per_frame; });
+    t.add("animation.translate_per_frame", KeyType::vec3, "frame k adds k * this to translate",
+          [](auto& c, std::size_t i) -> auto& { return c.scene.object_list.at(i).animation.translate_per_frame; });
+    l.items = std::move(t.keys);
+    l.required = {"model"};
+    lists.push_back(std::move(l));
+  }
+  {
+    ListSpec l;
+    l.path = "scene.camera.path";
+    l.doc = "key positions {frame, eye, target}; eye and target are linear between keys";
+    l.size = [](const Config& c) { return c.scene.camera.path.size(); };
+    l.resize = [](Config& c, std::size_t n) { c.scene.camera.path.resize(n); };
+    ItemTable t;
+    between(t.add("frame", KeyType::integer, "the frame this key holds at",
+                  [](auto& c, std::size_t i) -> auto& { return c.scene.camera.path.at(i).frame; }),
+            0, 1000000);
+    t.add("eye", KeyType::vec3, "camera position at that frame",
+          [](auto& c, std::size_t i) -> auto& { return c.scene.camera.path.at(i).eye; });
+    t.add("target", KeyType::vec3, "the point looked at at that frame",
+          [](auto& c, std::size_t i) -> auto& { return c.scene.camera.path.at(i).target; });
+    l.items = std::move(t.keys);
+    l.required = {"frame", "eye", "target"};
+    lists.push_back(std::move(l));
+  }
+  return lists;
+}
+
 }  // namespace
 
 const std::vector<KeySpec>& schema() {
   static const std::vector<KeySpec> table = build();
   return table;
+}
+
+const KeySpec* ListSpec::find_item(const std::string& relative) const {
+  for (const KeySpec& k : items)
+    if (k.path == relative) return &k;
+  return nullptr;
+}
+
+bool ListSpec::is_item_section(const std::string& relative) const {
+  for (const KeySpec& k : items)
+    if (k.path.size() > relative.size() && k.path.compare(0, relative.size(), relative) == 0 &&
+        k.path[relative.size()] == '.')
+      return true;
+  return false;
+}
+
+std::vector<std::string> ListSpec::children(const std::string& section) const {
+  std::vector<std::string> out;
+  const std::string prefix = section.empty() ? "" : section + ".";
+  for (const KeySpec& k : items) {
+    if (k.path.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string rest = k.path.substr(prefix.size());
+    const std::string name = rest.substr(0, rest.find('.'));
+    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
+  }
+  return out;
+}
+
+const std::vector<std::string>& short_form_object_keys() {
+  static const std::vector<std::string> keys = {"scene.model",
+                                                "scene.transform.translate",
+                                                "scene.transform.rotate_deg",
+                                                "scene.transform.scale",
+                                                "scene.color",
+                                                "scene.animation.rotate_deg_per_frame",
+                                                "scene.animation.translate_per_frame"};
+  return keys;
+}
+
+const std::vector<ListSpec>& list_schema() {
+  static const std::vector<ListSpec> lists = build_lists();
+  return lists;
+}
+
+const ListSpec* find_list(const std::string& path) {
+  for (const ListSpec& l : list_schema())
+    if (l.path == path) return &l;
+  return nullptr;
 }
 
 const KeySpec* find_key(const std::string& path) {

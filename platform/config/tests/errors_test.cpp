@@ -146,6 +146,47 @@ const Case kFileCases[] = {
      "direction [0, 0, -4]"},
     {"sphere_triangles", "scene:\n  model_params:\n    sphere:\n      triangles: 4\n",
      "configs/cfg.yaml:4: scene.model_params.sphere.triangles: expected an integer in [6, 10000000], got 4"},
+    // lists of mappings: scene.objects, scene.camera.path
+    {"objects_not_a_list", "scene:\n  objects: cube\n",
+     "configs/cfg.yaml:2: scene.objects: expected a list of mappings (keys model, transform, color, animation), got "
+     "\"cube\""},
+    {"objects_empty", "scene:\n  objects: []\n",
+     "configs/cfg.yaml:2: scene.objects: expected at least 1 item, got an empty list"},
+    {"object_not_a_map", "scene:\n  objects:\n    - {model: cube}\n    - teapot\n",
+     "configs/cfg.yaml:4: scene.objects[1]: expected a mapping (keys model, transform, color, animation), got "
+     "\"teapot\""},
+    {"object_without_model", "scene:\n  objects:\n    - {model: cube}\n    - {color: [1, 2, 3]}\n",
+     "configs/cfg.yaml:4: scene.objects[1].model: missing (every item of scene.objects needs it)"},
+    {"object_unknown_key", "scene:\n  objects:\n    - model: cube\n      colour: [1, 2, 3]\n",
+     "configs/cfg.yaml:4: scene.objects[0].colour: unknown key (expected one of model, transform, color, animation "
+     "under scene.objects[0])"},
+    {"object_unknown_nested", "scene:\n  objects:\n    - model: cube\n      transform: {spin: 3}\n",
+     "configs/cfg.yaml:4: scene.objects[0].transform.spin: unknown key (expected one of translate, rotate_deg, scale "
+     "under scene.objects[0].transform)"},
+    {"object_bad_value", "scene:\n  objects:\n    - {model: cube}\n    - model: grid\n      color: [1, 2, 300]\n",
+     "configs/cfg.yaml:5: scene.objects[1].color: b (element 3): expected an integer in [0, 255], got 300"},
+    {"object_bad_vec", "scene:\n  objects:\n    - model: cube\n      animation: {translate_per_frame: [1, 2]}\n",
+     "configs/cfg.yaml:4: scene.objects[0].animation.translate_per_frame: expected [x, y, z] (3 numbers), got a "
+     "sequence of 2"},
+    {"object_duplicate_key", "scene:\n  objects:\n    - model: cube\n      model: grid\n",
+     "configs/cfg.yaml:4: scene.objects[0].model: duplicate key (first set at line 3)"},
+    {"objects_with_short_form", "scene:\n  model: cube\n  objects:\n    - {model: grid}\n",
+     "configs/cfg.yaml:2: scene.model: scene.model is the short form of a one-object scene: with scene.objects, "
+     "give it in each object instead"},
+    {"path_missing_eye", "scene:\n  camera:\n    path:\n      - {frame: 0, target: [0, 0, 0]}\n",
+     "configs/cfg.yaml:4: scene.camera.path[0].eye: missing (every item of scene.camera.path needs it)"},
+    {"path_frames_decrease",
+     "scene:\n  camera:\n    path:\n      - {frame: 5, eye: [0, 0, 4], target: [0, 0, 0]}\n"
+     "      - {frame: 2, eye: [4, 0, 0], target: [0, 0, 0]}\n",
+     "configs/cfg.yaml:5: scene.camera.path[1].frame: frames must increase along the path (key 0 is at frame 5, "
+     "this one at 2)"},
+    {"path_negative_frame", "scene:\n  camera:\n    path:\n      - {frame: -1, eye: [0, 0, 4], target: [0, 0, 0]}\n",
+     "configs/cfg.yaml:4: scene.camera.path[0].frame: expected an integer in [0, 1000000], got -1"},
+    {"path_eye_is_target", "scene:\n  camera:\n    path:\n      - {frame: 0, eye: [1, 1, 1], target: [1, 1, 1]}\n",
+     "configs/cfg.yaml:4: scene.camera.path[0].target: eye and target are the same point [1, 1, 1]: the view has no "
+     "direction"},
+    {"primitive_unknown", "scene:\n  primitive: triangle_fan\n",
+     "configs/cfg.yaml:2: scene.primitive: expected one of line_list, line_strip, got \"triangle_fan\""},
     // not YAML, not a mapping, not text
     {"not_yaml", "platform:\n  fidelity: [at\nscene:\n  frames: 1\n",
      "configs/cfg.yaml:3: not valid YAML: end of sequence flow not found (column 6)"},
@@ -252,10 +293,10 @@ const SetCase kSetCases[] = {
      "--set ip.clipper.almost_full=17: ip.clipper.almost_full: ip.clipper.almost_full (17) must not exceed "
      "ip.clipper.fifo_depth (16)"},
     {"section_needs_mapping", "scene.camera=5",
-     "--set scene.camera=5: scene.camera: expected a mapping (keys eye, target, up, fov_y_deg, near, far, projection), got 5"},
+     "--set scene.camera=5: scene.camera: expected a mapping (keys eye, target, up, fov_y_deg, near, far, projection, path), got 5"},
     {"inside_section_value", "scene.camera={eye: [0, 0, 5], fov: 30}",
      "--set scene.camera={eye: [0, 0, 5], fov: 30}: scene.camera.fov: unknown key (expected one of eye, target, "
-     "up, fov_y_deg, near, far, projection under scene.camera)"},
+     "up, fov_y_deg, near, far, projection, path under scene.camera)"},
 };
 
 INSTANTIATE_TEST_SUITE_P(Loader, SetErrors, ::testing::ValuesIn(kSetCases),

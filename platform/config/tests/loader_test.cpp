@@ -258,5 +258,49 @@ TEST(Schema, PathsAreUniqueAndSectionsContiguous) {
       EXPECT_NE(find_key("ip." + s + "." + leaf), nullptr) << s << "." << leaf;
 }
 
+TEST(Loader, ObjectsAndCameraPathAreListsOfMappings) {
+  const Config c = parse_config(
+      "scene:\n"
+      "  objects:\n"
+      "    - {model: cube, color: [255, 0, 0], transform: {translate: [1, 0, 0], scale: 0.5}}\n"
+      "    - model: models/teapot.obj\n"
+      "      animation: {rotate_deg_per_frame: [0, 10, 0], translate_per_frame: [0, 0.1, 0]}\n"
+      "  camera:\n"
+      "    path:\n"
+      "      - {frame: 0, eye: [0, 0, 4], target: [0, 0, 0]}\n"
+      "      - {frame: 10, eye: [4, 0, 0], target: [0, 1, 0]}\n"
+      "  primitive: line_strip\n",
+      "configs/cfg.yaml");
+  ASSERT_EQ(c.scene.objects().size(), 2u);
+  EXPECT_EQ(c.scene.objects()[0].model, "cube");
+  EXPECT_EQ(c.scene.objects()[0].color, (Rgb{255, 0, 0}));
+  EXPECT_EQ(c.scene.objects()[0].transform.scale, glm::dvec3(0.5));
+  EXPECT_EQ(c.scene.objects()[1].color, (Rgb{255, 255, 255}));  // the default
+  EXPECT_EQ(c.scene.objects()[1].animation.translate_per_frame, glm::dvec3(0, 0.1, 0));
+  ASSERT_EQ(c.scene.camera.path.size(), 2u);
+  EXPECT_EQ(c.scene.camera.path[1].frame, 10);
+  EXPECT_EQ(c.scene.camera.path[1].target, glm::dvec3(0, 1, 0));
+  EXPECT_EQ(c.scene.primitive, Primitive::line_strip);
+  EXPECT_EQ(c.origins.at("scene.objects[1].model").line, 4);
+  // The effective config dumps and loads back the same lists.
+  const Config again = parse_config(dump_yaml(c), "configs/again.yaml");
+  ASSERT_EQ(again.scene.object_list.size(), 2u);
+  EXPECT_EQ(again.scene.object_list[1].animation.rotate_deg_per_frame, glm::dvec3(0, 10, 0));
+  EXPECT_EQ(again.scene.camera.path.size(), 2u);
+  // --set replaces a whole list.
+  const Config one = parse_config("scene:\n  objects: [{model: cube}, {model: grid}]\n", "configs/cfg.yaml",
+                                  {"scene.objects=[{model: sphere}]"});
+  ASSERT_EQ(one.scene.objects().size(), 1u);
+  EXPECT_EQ(one.scene.objects()[0].model, "sphere");
+}
+
+TEST(Loader, TheShortFormIsAOneObjectScene) {
+  const Config c = parse_config("scene:\n  model: grid\n  color: [1, 2, 3]\n", "configs/cfg.yaml");
+  ASSERT_EQ(c.scene.objects().size(), 1u);
+  EXPECT_EQ(c.scene.objects()[0].model, "grid");
+  EXPECT_EQ(c.scene.objects()[0].color, (Rgb{1, 2, 3}));
+  EXPECT_TRUE(c.scene.object_list.empty());
+}
+
 }  // namespace
 }  // namespace gfx::config

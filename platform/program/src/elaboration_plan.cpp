@@ -62,30 +62,35 @@ bool geometry_inside_volume(const SceneProgram& p) {
   }
   if (!p.has_3d()) return true;
   if (p.clip == ClipKind::homogeneous) return false;
-  glm::dvec3 lo(INFINITY), hi(-INFINITY);
-  for (const auto& e : p.edges)
-    for (std::uint32_t i : e) {
-      const glm::dvec3 v(p.positions[i]);
-      if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return false;
-      lo = glm::min(lo, v);
-      hi = glm::max(hi, v);
-    }
-  const glm::dvec4 vabs(glm::max(glm::abs(lo), glm::abs(hi)), 1.0);
-  const double z_min = static_cast<double>(p.z_min);
-  for (const FrameSetup& f : p.frames) {
-    const glm::dmat4 w = to_dmat(f.world), v = to_dmat(f.view);
-    if (!affine(w) || !affine(v)) return false;
-    const glm::dvec4 err = kMargin * (abs_of(v) * (abs_of(w) * vabs)) + glm::dvec4(1e-6);
-    for (int c = 0; c < 8; ++c) {
-      const glm::dvec4 corner((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z, 1.0);
-      const glm::dvec4 q = v * (w * corner);
-      if (p.clip == ClipKind::parallel) {
-        if (std::abs(q.x) + err.x > 1.0 || std::abs(q.y) + err.y > 1.0) return false;
-        if (q.z - err.z < -1.0 || q.z + err.z > 0.0) return false;
-      } else {  // perspective: |x| <= -z, |y| <= -z, -1 <= z <= z_min
-        const double bound = -(q.z + err.z);
-        if (std::abs(q.x) + err.x > bound || std::abs(q.y) + err.y > bound) return false;
-        if (q.z - err.z < -1.0 || q.z + err.z > z_min - kMargin * std::abs(z_min)) return false;
+  // Each object's bounding box, through its world matrix of every frame.
+  for (std::size_t o = 0; o < p.objects.size(); ++o) {
+    const SceneObject& ob = p.objects[o];
+    if (ob.edges.empty()) continue;
+    glm::dvec3 lo(INFINITY), hi(-INFINITY);
+    for (const auto& e : ob.edges)
+      for (std::uint32_t i : e) {
+        const glm::dvec3 v(ob.positions[i]);
+        if (!std::isfinite(v.x) || !std::isfinite(v.y) || !std::isfinite(v.z)) return false;
+        lo = glm::min(lo, v);
+        hi = glm::max(hi, v);
+      }
+    const glm::dvec4 vabs(glm::max(glm::abs(lo), glm::abs(hi)), 1.0);
+    const double z_min = static_cast<double>(p.z_min);
+    for (const FrameSetup& f : p.frames) {
+      const glm::dmat4 w = to_dmat(f.objects[o].world), v = to_dmat(f.view);
+      if (!affine(w) || !affine(v)) return false;
+      const glm::dvec4 err = kMargin * (abs_of(v) * (abs_of(w) * vabs)) + glm::dvec4(1e-6);
+      for (int c = 0; c < 8; ++c) {
+        const glm::dvec4 corner((c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y, (c & 4) ? hi.z : lo.z, 1.0);
+        const glm::dvec4 q = v * (w * corner);
+        if (p.clip == ClipKind::parallel) {
+          if (std::abs(q.x) + err.x > 1.0 || std::abs(q.y) + err.y > 1.0) return false;
+          if (q.z - err.z < -1.0 || q.z + err.z > 0.0) return false;
+        } else {  // perspective: |x| <= -z, |y| <= -z, -1 <= z <= z_min
+          const double bound = -(q.z + err.z);
+          if (std::abs(q.x) + err.x > bound || std::abs(q.y) + err.y > bound) return false;
+          if (q.z - err.z < -1.0 || q.z + err.z > z_min - kMargin * std::abs(z_min)) return false;
+        }
       }
     }
   }
@@ -104,7 +109,10 @@ ElaborationPlan plan_elaboration(const config::Config& cfg, const SceneProgram& 
     plan.projection = false;
     plan.left_out.push_back("projection: parallel projection (identity, no divide by w)");
   }
-  if (cfg.platform.elaborate == config::Elaborate::minimal && geometry_inside_volume(p)) {
+  // Line strips are assembled into lines in the clipper (its LineAssembler,
+  // with the STRIP_RESTART markers), so a strip scene keeps it.
+  if (cfg.platform.elaborate == config::Elaborate::minimal && p.primitive == Primitive::line_list &&
+      geometry_inside_volume(p)) {
     plan.clipper = false;
     plan.left_out.push_back("clipper: no line can leave the clip volume");
   }

@@ -15,13 +15,13 @@ struct ScreenEnds {
   double x0, y0, x1, y1;
 };
 
-// Screen-space endpoints of every edge of frame k, or nothing where rejected.
+// Screen-space endpoints of every edge of frame k (all objects, in order),
+// or nothing where rejected.
 template <class T>
 std::vector<std::optional<ScreenEnds>> screen_endpoints(const program::SceneProgram& p, std::size_t k) {
   using N = numeric::NumberFormat<T>;
   numeric::FloatFlags f;
   const program::FrameSetup& fs = p.frames[k];
-  const auto world = matrix_transform::matrix_from_rows<T>(fs.world, f);
   const auto view = matrix_transform::matrix_from_rows<T>(fs.view, f);
   const auto proj = matrix_transform::matrix_from_rows<T>(fs.projection, f);
   const auto screen = matrix_transform::matrix_from_rows<T>(fs.screen, f);
@@ -31,27 +31,30 @@ std::vector<std::optional<ScreenEnds>> screen_endpoints(const program::SceneProg
                                                            : clipper::Volume::homogeneous;
   volume.z_min = N::from_float(p.z_min, f);
   std::vector<std::optional<ScreenEnds>> out;
-  out.reserve(p.edges.size());
-  for (const auto& e : p.edges) {
-    pipeline::Vertex<T> v[2];
-    for (int i = 0; i < 2; ++i) {
-      const glm::vec3& q = p.positions[e[i]];
-      v[i] = pipeline::convert_input<T>(pipeline::HostVertex{q.x, q.y, q.z, 1.0f, 0}, f);
-      v[i] = pipeline::transform_vertex(world, false, v[i], f);
-      v[i] = pipeline::transform_vertex(view, false, v[i], f);
+  out.reserve(p.edges());
+  for (std::size_t o = 0; o < p.objects.size(); ++o) {
+    const auto world = matrix_transform::matrix_from_rows<T>(fs.objects[o].world, f);
+    for (const auto& e : p.objects[o].edges) {
+      pipeline::Vertex<T> v[2];
+      for (int i = 0; i < 2; ++i) {
+        const glm::vec3& q = p.objects[o].positions[e[i]];
+        v[i] = pipeline::convert_input<T>(pipeline::HostVertex{q.x, q.y, q.z, 1.0f, 0}, f);
+        v[i] = pipeline::transform_vertex(world, false, v[i], f);
+        v[i] = pipeline::transform_vertex(view, false, v[i], f);
+      }
+      const auto c = pipeline::clip(volume, pipeline::Line<T>{v[0].v, v[1].v, 0}, f);
+      if (!c.line) {
+        out.emplace_back();
+        continue;
+      }
+      numeric::Vec4<T> ends[2] = {c.line->p0, c.line->p1};
+      for (auto& end : ends) {
+        end = pipeline::transform_vertex(proj, p.normalize_projection, pipeline::Vertex<T>{end, 0}, f).v;
+        end = pipeline::transform_vertex(screen, false, pipeline::Vertex<T>{end, 0}, f).v;
+      }
+      out.push_back(ScreenEnds{N::to_double(ends[0].x), N::to_double(ends[0].y), N::to_double(ends[1].x),
+                               N::to_double(ends[1].y)});
     }
-    const auto c = pipeline::clip(volume, pipeline::Line<T>{v[0].v, v[1].v, 0}, f);
-    if (!c.line) {
-      out.emplace_back();
-      continue;
-    }
-    numeric::Vec4<T> ends[2] = {c.line->p0, c.line->p1};
-    for (auto& end : ends) {
-      end = pipeline::transform_vertex(proj, p.normalize_projection, pipeline::Vertex<T>{end, 0}, f).v;
-      end = pipeline::transform_vertex(screen, false, pipeline::Vertex<T>{end, 0}, f).v;
-    }
-    out.push_back(ScreenEnds{N::to_double(ends[0].x), N::to_double(ends[0].y), N::to_double(ends[1].x),
-                             N::to_double(ends[1].y)});
   }
   return out;
 }

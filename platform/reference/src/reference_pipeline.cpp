@@ -77,18 +77,22 @@ RunStats run_format(const program::SceneProgram& p, const program::ElaborationPl
     const program::FrameSetup& f = p.frames[k];
     fb.clear(f.background);
     if (p.has_3d()) {
-      const auto world = matrix_transform::matrix_from_rows<T>(f.world, s_input.float_exceptions);
       const auto view = matrix_transform::matrix_from_rows<T>(f.view, s_input.float_exceptions);
       const auto proj = matrix_transform::matrix_from_rows<T>(f.projection, s_input.float_exceptions);
       const auto screen = matrix_transform::matrix_from_rows<T>(f.screen, s_input.float_exceptions);
       // As the firmware does at each frame start: CLIP_ZMIN through the converter.
       const auto volume = make_volume<T>(p, s_clip.float_exceptions);
-      LineAssembler<T> assembler(false);
+      const bool strip = p.primitive == program::Primitive::line_strip;
+      LineAssembler<T> assembler(strip);
+      // As the firmware loads them: the world matrix and colour of the object
+      // being streamed (one load per object and frame).
+      matrix_transform::Mat4<T> world{};
+      std::uint32_t color = 0;
 
       auto feed = [&](const glm::vec3& pos) {
         ++stats.vertices_in;
         ++s_input.items_in;
-        Vertex<T> v = convert_input<T>(HostVertex{pos.x, pos.y, pos.z, 1.0f, f.color}, s_input.float_exceptions);
+        Vertex<T> v = convert_input<T>(HostVertex{pos.x, pos.y, pos.z, 1.0f, color}, s_input.float_exceptions);
         ++s_input.items_out;
         for (auto [on, st, m] : {std::tuple{plan.world, &s_world, &world}, std::tuple{plan.view, &s_view, &view}}) {
           if (!on) continue;
@@ -122,9 +126,23 @@ RunStats run_format(const program::SceneProgram& p, const program::ElaborationPl
         draw(l);
       };
 
-      for (const auto& e : p.edges) {  // line list: both endpoints of every edge
-        feed(p.positions[e[0]]);
-        feed(p.positions[e[1]]);
+      bool first_strip = true;
+      for (std::size_t o = 0; o < p.objects.size(); ++o) {
+        const program::SceneObject& ob = p.objects[o];
+        world = matrix_transform::matrix_from_rows<T>(f.objects[o].world, s_input.float_exceptions);
+        color = f.objects[o].color;
+        if (!strip) {
+          for (const auto& e : ob.edges) {  // line list: both endpoints of every edge
+            feed(ob.positions[e[0]]);
+            feed(ob.positions[e[1]]);
+          }
+          continue;
+        }
+        for (const auto& st : ob.strips) {  // line strip: a restart before every strip but the frame's first
+          if (!first_strip) assembler.reset();
+          first_strip = false;
+          for (std::uint32_t i : st) feed(ob.positions[i]);
+        }
       }
     }
     // 2D mode: input -> window clip -> float to integer -> rasterizer; the

@@ -1,5 +1,6 @@
 // The mesh a config's scene draws: a built-in or an OBJ file.
 #include <filesystem>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -9,17 +10,18 @@ namespace gfx::scene {
 
 bool is_builtin_model(const std::string& model) { return model == "cube" || model == "grid" || model == "sphere"; }
 
-Mesh load_scene_mesh(const config::Config& c) {
+namespace {
+
+Mesh load_model(const config::Config& c, const std::string& model, const std::string& key) {
   const config::Scene& s = c.scene;
-  // No 3D geometry: `none`, or no scene.model in a scene of 2D lines.
-  if (s.model == "none" || (!c.origins.count("scene.model") && !s.lines_2d.empty())) return Mesh{};
-  if (s.model == "cube") return make_cube();
-  if (s.model == "grid") return make_grid(s.model_params.grid_cells);
-  if (s.model == "sphere") return make_sphere(s.model_params.sphere_triangles);
-  const std::string path = c.resolve_path(s.model);
+  if (model == "none") return Mesh{};  // no 3D geometry
+  if (model == "cube") return make_cube();
+  if (model == "grid") return make_grid(s.model_params.grid_cells);
+  if (model == "sphere") return make_sphere(s.model_params.sphere_triangles);
+  const std::string path = c.resolve_path(model);
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
-    throw c.error_at("scene.model", std::filesystem::exists(path, ec)
+    throw c.error_at(key, std::filesystem::exists(path, ec)
                                         ? (std::filesystem::is_directory(path, ec)
                                                ? fmt::format("{} is a folder, not an OBJ file", path)
                                                : fmt::format("{} is not a regular file", path))
@@ -27,6 +29,32 @@ Mesh load_scene_mesh(const config::Config& c) {
                                                       "built-ins: cube, grid, sphere)",
                                                       path));
   return load_obj(path);
+}
+
+}  // namespace
+
+Mesh load_scene_mesh(const config::Config& c) {
+  if (!c.scene.object_list.empty()) return load_model(c, c.scene.object_list.front().model, "scene.objects[0].model");
+  // No 3D geometry: `none`, or no scene.model in a scene of 2D lines.
+  if (!c.origins.count("scene.model") && !c.scene.lines_2d.empty()) return Mesh{};
+  return load_model(c, c.scene.model, "scene.model");
+}
+
+std::vector<Mesh> load_scene_meshes(const config::Config& c) {
+  if (c.scene.object_list.empty()) return {load_scene_mesh(c)};
+  std::vector<Mesh> meshes;
+  std::map<std::string, std::size_t> loaded;  // model -> first index
+  for (std::size_t i = 0; i < c.scene.object_list.size(); ++i) {
+    const std::string& model = c.scene.object_list[i].model;
+    auto it = loaded.find(model);
+    if (it != loaded.end()) {
+      meshes.push_back(meshes[it->second]);
+      continue;
+    }
+    loaded.emplace(model, i);
+    meshes.push_back(load_model(c, model, "scene.objects[" + std::to_string(i) + "].model"));
+  }
+  return meshes;
 }
 
 }  // namespace gfx::scene

@@ -27,26 +27,60 @@ namespace {
 
 // The scene image the firmware reads (gfx3d_scene.h), over the program's data.
 struct SceneImage {
-  std::vector<float> positions;
-  std::vector<std::uint32_t> edges;
+  struct ObjectData {
+    std::vector<float> positions;
+    std::vector<std::uint32_t> edges, strip_starts, strip_indices;
+  };
+  std::vector<ObjectData> data;
+  std::vector<gfx3d_object> objects;
+  std::vector<std::vector<gfx3d_object_params>> object_params;  // per frame
   std::vector<gfx3d_frame_params> frames;
   std::vector<float> lines_2d;
   gfx3d_scene_image image{};
 
   explicit SceneImage(const program::SceneProgram& p) {
-    for (const auto& v : p.positions) positions.insert(positions.end(), {v.x, v.y, v.z});
-    for (const auto& e : p.edges) edges.insert(edges.end(), {e[0], e[1]});
-    for (const auto& f : p.frames) {
+    auto copy = [](float (&dst)[4][4], const program::FloatRows& src) {
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) dst[r][c] = src[r][c];
+    };
+    data.resize(p.objects.size());
+    for (std::size_t o = 0; o < p.objects.size(); ++o) {
+      const program::SceneObject& so = p.objects[o];
+      ObjectData& d = data[o];
+      for (const auto& v : so.positions) d.positions.insert(d.positions.end(), {v.x, v.y, v.z});
+      for (const auto& e : so.edges) d.edges.insert(d.edges.end(), {e[0], e[1]});
+      d.strip_starts.push_back(0);
+      for (const auto& strip : so.strips) {
+        d.strip_indices.insert(d.strip_indices.end(), strip.begin(), strip.end());
+        d.strip_starts.push_back(static_cast<std::uint32_t>(d.strip_indices.size()));
+      }
+      gfx3d_object ob{};
+      ob.vertex_count = static_cast<std::uint32_t>(so.positions.size());
+      ob.edge_count = static_cast<std::uint32_t>(so.edges.size());
+      ob.positions = d.positions.data();
+      ob.edges = d.edges.data();
+      ob.strip_count = static_cast<std::uint32_t>(so.strips.size());
+      ob.strip_starts = d.strip_starts.data();
+      ob.strip_indices = d.strip_indices.data();
+      objects.push_back(ob);
+    }
+    object_params.resize(p.frames.size());
+    for (std::size_t k = 0; k < p.frames.size(); ++k) {
+      const program::FrameSetup& f = p.frames[k];
+      for (const program::ObjectSetup& os : f.objects) {
+        gfx3d_object_params op{};
+        copy(op.world, os.world);
+        op.color = os.color;
+        object_params[k].push_back(op);
+      }
       gfx3d_frame_params fp{};
-      auto copy = [](float (&dst)[4][4], const program::FloatRows& src) {
-        for (int r = 0; r < 4; ++r)
-          for (int c = 0; c < 4; ++c) dst[r][c] = src[r][c];
-      };
-      copy(fp.world, f.world);
+      if (!f.objects.empty()) {
+        copy(fp.world, f.objects.front().world);
+        fp.color = f.objects.front().color;
+      }
       copy(fp.view, f.view);
       copy(fp.projection, f.projection);
       copy(fp.screen, f.screen);
-      fp.color = f.color;
       fp.background = f.background;
       switch (p.clip) {
         case program::ClipKind::parallel: fp.clip_volume = GFX3D_CLIP_PARALLEL; break;
@@ -55,18 +89,18 @@ struct SceneImage {
       }
       fp.clip_zmin = p.z_min;
       fp.color_2d = f.color_2d;
+      fp.objects = object_params[k].data();
       frames.push_back(fp);
     }
     for (const auto& l : p.lines_2d) lines_2d.insert(lines_2d.end(), {l.x0, l.y0, l.x1, l.y1});
     image.line2d_count = static_cast<std::uint32_t>(p.lines_2d.size());
     image.lines_2d = lines_2d.data();
     image.frame_count = static_cast<std::uint32_t>(frames.size());
-    image.vertex_count = static_cast<std::uint32_t>(p.positions.size());
-    image.edge_count = static_cast<std::uint32_t>(p.edges.size());
     image.normalize = p.normalize_projection ? GFX3D_CONTROL_NORM_PROJECTION : 0u;
-    image.positions = positions.data();
-    image.edges = edges.data();
     image.frames = frames.data();
+    image.object_count = static_cast<std::uint32_t>(objects.size());
+    image.objects = objects.data();
+    image.line_strip = p.primitive == program::Primitive::line_strip ? 1u : 0u;
   }
 };
 

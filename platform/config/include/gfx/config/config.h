@@ -148,6 +148,15 @@ struct Camera {
   // (half height = |target - eye| * tan(fov_y / 2), half width = aspect * that)
   // from near to far; the canonical parallel volume (thesis Table 3.1).
   Projection projection = Projection::perspective;
+  // scene.camera.path: key positions; frame k's eye and target are linear
+  // between the keys around k (before the first / after the last: that key).
+  // Empty: eye and target above for every frame.
+  struct Key {
+    int frame = 0;
+    glm::dvec3 eye{0.0, 0.0, 4.0};
+    glm::dvec3 target{0.0, 0.0, 0.0};
+  };
+  std::vector<Key> path;
 };
 
 struct ModelParams {
@@ -157,10 +166,21 @@ struct ModelParams {
 
 struct Animation {
   glm::dvec3 rotate_deg_per_frame{0.0, 0.0, 0.0};  // frame k adds k * this to rotate_deg
+  glm::dvec3 translate_per_frame{0.0, 0.0, 0.0};   // frame k adds k * this to translate
 };
 
 // 2D lines in screen space (pixels, origin top left): {x0, y0, x1, y1} each.
 using Lines2d = std::vector<std::array<double, 4>>;
+// One object of a scene: a mesh with its own transform, colour, animation.
+struct Object {
+  std::string model = "cube";  // built-in (cube, grid, sphere) or OBJ path relative to the config
+  Transform transform;
+  Rgb color{255, 255, 255};
+  Animation animation;
+};
+
+// scene.primitive: how the host streams the edges (issue 5).
+enum class Primitive { line_list, line_strip };
 
 struct Scene {
   // built-in (cube, grid, sphere), an OBJ path relative to the config, or
@@ -175,6 +195,12 @@ struct Scene {
   Animation animation;
   Lines2d lines_2d;               // drawn in the accelerator's 2D mode, every frame
   Rgb color_2d{255, 255, 255};    // their colour
+  // scene.objects: several objects; empty = the one object of the short
+  // form above (model, transform, color, animation). objects() gives either.
+  std::vector<Object> object_list;
+  Primitive primitive = Primitive::line_list;
+
+  std::vector<Object> objects() const;
 };
 
 // Where a key's value came from: a config file and line, or a --set override
@@ -225,6 +251,7 @@ std::string fidelity_name(Fidelity f);
 std::string display_mode_name(DisplayMode m);
 std::string projection_name(Projection p);
 std::string elaborate_name(Elaborate e);
+std::string primitive_name(Primitive p);
 // (number formats: numeric::format_name / numeric::parse_format)
 
 }  // namespace gfx::config

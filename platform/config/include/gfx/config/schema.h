@@ -46,6 +46,28 @@ struct KeySpec {
   bool hex = false;                  // integer: dump as 0x...
   std::function<Value(const Config&)> get;
   std::function<void(Config&, const Value&)> set;
+  // A key of a list item (ListSpec::items): get/set address item `index`.
+  std::function<Value(const Config&, std::size_t)> get_at;
+  std::function<void(Config&, std::size_t, const Value&)> set_at;
+};
+
+// A list of mappings (scene.objects, scene.camera.path). Its items' keys are
+// KeySpecs whose paths are relative to an item ("model",
+// "transform.translate") and which use get_at / set_at; errors name the item,
+// e.g. "scene.objects[1].model". A list in a file or a --set replaces the
+// whole list.
+struct ListSpec {
+  std::string path;  // "scene.objects"
+  std::string doc;
+  std::size_t min_items = 1;
+  std::function<std::size_t(const Config&)> size;
+  std::function<void(Config&, std::size_t)> resize;  // new items are default
+  std::vector<KeySpec> items;
+  std::vector<std::string> required;  // item keys that every item must set
+
+  const KeySpec* find_item(const std::string& relative) const;
+  bool is_item_section(const std::string& relative) const;
+  std::vector<std::string> children(const std::string& relative_section) const;
 };
 
 // Every key, in the order of configs/default.yaml.
@@ -53,5 +75,13 @@ const std::vector<KeySpec>& schema();
 
 // The key with this dotted path, or nullptr.
 const KeySpec* find_key(const std::string& path);
+
+// The keys of the one-object short form (scene.model, scene.transform.*,
+// scene.color, scene.animation.*) that scene.objects replaces.
+const std::vector<std::string>& short_form_object_keys();
+
+// Every list of mappings, and the one at this dotted path (or nullptr).
+const std::vector<ListSpec>& list_schema();
+const ListSpec* find_list(const std::string& path);
 
 }  // namespace gfx::config

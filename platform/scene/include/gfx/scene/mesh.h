@@ -84,5 +84,9 @@ bool is_builtin_model(const std::string& model);
 // the OBJ file scene.model names, relative to the config's folder. A missing
 // OBJ file is reported at the scene.model key of the config.
 Mesh load_scene_mesh(const config::Config& c);
+// One mesh per object of the scene (config::Scene::objects()): the short
+// form's scene.model, or each scene.objects[i].model (errors name that key).
+// Objects with the same model share one load.
+std::vector<Mesh> load_scene_meshes(const config::Config& c);
 
 }  // namespace gfx::scene

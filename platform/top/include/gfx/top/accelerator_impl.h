@@ -165,6 +165,10 @@ Accelerator<T>::Accelerator(sc_core::sc_module_name name, const config::Config& 
   if (buffers * rasterizer_.words_per_frame() > cfg.ip.zbt.words)
     throw cfg.error_at("ip.zbt.words", "the ZBT is too small for the frame buffer(s) at this resolution");
   rasterizer_.on_frame_done = [this] { frame_finished(); };
+  rasterizer_.on_fence_done = [this] {
+    drained_at_ = fence_at_;
+    fence_pending_ = false;
+  };
 
   if (cfg.display.mode == config::DisplayMode::timed) {
     dvi::DviConfig d;
@@ -420,6 +424,8 @@ void Accelerator<T>::frame_start(const register_bank::FrameConfig& c) {
   rasterizer_.frame_base_word = back ? rasterizer_.words_per_frame() : 0;
   background_ = c.background;
   frame_open_ = true;
+  drained_at_ = vertices_in_;  // no vertex of this frame in flight yet
+  fence_pending_ = false;
   drawing_ = true;
   const sc_core::sc_time t = sc_core::sc_time_stamp();
   put_input(pipeline::marker<pipeline::HostVertex>(pipeline::TokenKind::frame_start, t, c.background_word()), false);
@@ -454,6 +460,48 @@ void Accelerator<T>::push_vertex(const register_bank::HostVertex& v, sc_core::sc
 }
 
 template <class T>
+void Accelerator<T>::put_marker(pipeline::TokenKind kind, bool flush, sc_core::sc_time& delay) {
+  const sc_core::sc_time before = sc_core::sc_time_stamp();
+  put_input(pipeline::marker<pipeline::HostVertex>(kind, before + delay), flush);
+  const sc_core::sc_time after = sc_core::sc_time_stamp();
+  if (after > before) delay = std::max(sc_core::SC_ZERO_TIME, delay - (after - before));
+}
+
+template <class T>
+void Accelerator<T>::check_idle(sc_core::sc_time& delay) {
+  if (!frame_open_ || fence_pending_ || drained_at_ == vertices_in_) return;
+  fence_pending_ = true;
+  fence_at_ = vertices_in_;
+  ++fences_;
+  put_marker(pipeline::TokenKind::fence, true, delay);  // the fence goes at once, not with a batch
+}
+
+template <class T>
+void Accelerator<T>::set_frame_mode(const register_bank::FrameConfig& c) {
+  using register_bank::MatrixSel;
+  const std::pair<matrix_transform::MatrixUnitModule<T>*, MatrixSel> units[] = {
+      {world_.get(), MatrixSel::world},
+      {view_.get(), MatrixSel::view},
+      {projection_.get(), MatrixSel::projection},
+      {screen_.get(), MatrixSel::screen}};
+  for (const auto& [unit, sel] : units) {
+    if (!unit) continue;
+    unit->normalize = c.normalize[static_cast<unsigned>(sel)];
+    unit->bypass = c.mode_2d;  // 2D mode bypasses the 3D units
+  }
+  if (clipper_) {
+    clipper_->set_line_strip_now(c.line_strip);
+    clipper_->mode_2d = c.mode_2d;
+  }
+}
+
+template <class T>
+void Accelerator<T>::strip_restart(sc_core::sc_time& delay) {
+  ++strip_restarts_;
+  put_marker(pipeline::TokenKind::strip_restart, false, delay);
+}
+
+template <class T>
 void Accelerator<T>::frame_end(sc_core::sc_time& delay) {
   frame_open_ = false;
   const sc_core::sc_time before = sc_core::sc_time_stamp();
@@ -485,6 +533,7 @@ template <class T>
 register_bank::Status Accelerator<T>::status() const {
   register_bank::Status s;
   s.busy = drawing_;
+  s.idle = frame_open_ && drained_at_ == vertices_in_;
   if (cycle_) {
     s.fifo_level = static_cast<unsigned>(cycle_->f_input.level());
     s.fifo_full = !cycle_->f_input.ready();
@@ -588,6 +637,8 @@ void Accelerator<T>::fill_stats(output::RunStats& s) const {
   s.pixels_written = rasterizer_.pixels_written;
   s.coordinates_saturated = float_to_int_.saturation.total();
   if (l.vertices_unpaired) s.extra["vertices_unpaired"] = l.vertices_unpaired;
+  if (fences_) s.extra["drain_checks"] = fences_;
+  if (strip_restarts_) s.extra["strip_restarts"] = strip_restarts_;
   s.float_exceptions = {};
   for (const auto& st : s.stages) s.float_exceptions += st.float_exceptions;
   const zbt::ZbtStats z = zbt_.stats();
