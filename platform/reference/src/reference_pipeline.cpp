@@ -94,7 +94,7 @@ RunStats run_format(const program::SceneProgram& p, const program::ElaborationPl
         ++s_input.items_in;
         Vertex<T> v = convert_input<T>(HostVertex{pos.x, pos.y, pos.z, 1.0f, color}, s_input.float_exceptions);
         ++s_input.items_out;
-        for (auto [on, st, m] : {std::tuple{plan.world, &s_world, &world}, std::tuple{plan.view, &s_view, &view}}) {
+        for (auto [on, st, m] : {std::tuple{plan.world, &s_world, static_cast<const matrix_transform::Mat4<T>*>(&world)}, std::tuple{plan.view, &s_view, &view}}) {
           if (!on) continue;
           ++st->items_in;
           v = transform_vertex(*m, false, v, st->float_exceptions);
