@@ -91,7 +91,8 @@ TEST_P(PlatformTest, FramesEqualReferenceAndBooksBalance) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, PlatformTest,
-                         ::testing::Combine(::testing::Values("cube", "teapot", "bunny", "cube_parallel", "lines_2d", "objects"),
+                         ::testing::Combine(::testing::Values("cube", "teapot", "bunny", "cube_parallel", "lines_2d", "objects",
+                                                              "mixed_2d_3d"),
                                             ::testing::Values("lt", "at", "cycle"),
                                             ::testing::Values("float18", "float32", "double")),
                          [](const auto& i) {
