@@ -86,7 +86,7 @@ gfx::config::Config config_for(const std::string& level, const std::string& form
 SceneProgram extreme_program(const gfx::config::Config& cfg, ClipKind clip) {
   SceneProgram p = gfx::program::build_program(cfg, gfx::scene::make_cube());
   const float tiny = std::ldexp(1.0f, -14);  // float18's smallest normal
-  p.positions = {
+  p.objects.at(0).positions = {
       {0.0f, 0.0f, -0.5f},          // 0 inside
       {0.2f, 0.1f, -0.7f},          // 1 inside
       {0.0f, 0.0f, 0.5f},           // 2 behind the eye
@@ -103,14 +103,14 @@ SceneProgram extreme_program(const gfx::config::Config& cfg, ClipKind clip) {
       {1e-30f, 0.0f, -1e-30f},      // 13 underflows in every format but double
       {0.05f, -0.05f, -1e-5f},      // 14 on the near plane
   };
-  p.edges = {{0, 1}, {0, 2}, {2, 3}, {0, 4}, {4, 5}, {5, 1}, {6, 7}, {6, 0}, {8, 0}, {9, 1},
+  p.objects.at(0).edges = {{0, 1}, {0, 2}, {2, 3}, {0, 4}, {4, 5}, {5, 1}, {6, 7}, {6, 0}, {8, 0}, {9, 1},
              {10, 0}, {11, 0}, {12, 0}, {12, 2}, {13, 0}, {3, 12}, {1, 11}, {4, 9}, {14, 0}, {14, 3}};
   const gfx::program::FrameSetup base = p.frames.at(0);
   p.frames.clear();
   p.clip = clip;
   auto frame = [&](FloatRows world) {
     gfx::program::FrameSetup f = base;
-    f.world = world;
+    f.objects.at(0).world = world;
     f.view = identity();
     if (clip == ClipKind::homogeneous) f.projection = identity();  // the divide by w maps the volume to parallel
     p.frames.push_back(f);
@@ -225,7 +225,7 @@ TEST_P(Extremes, NoHangNoCrashEveryLineCountedNothingOutsideTheFrame) {
   ASSERT_TRUE(s.is_object()) << "no stats";
 
   // Conservation: every line in is drawn or rejected under a reason.
-  const std::uint64_t lines = p.edges.size() * p.frames.size();
+  const std::uint64_t lines = p.edges() * p.frames.size();
   EXPECT_EQ(s.at("lines_in").get<std::uint64_t>(), lines);
   EXPECT_EQ(s.at("vertices_in").get<std::uint64_t>(), 2 * lines);
   const auto drawn = s.at("lines_drawn").get<std::uint64_t>(), rejected = s.at("lines_rejected").get<std::uint64_t>();
@@ -242,7 +242,7 @@ TEST_P(Extremes, NoHangNoCrashEveryLineCountedNothingOutsideTheFrame) {
   EXPECT_EQ(by_reason, rejected);
   // The NaN and infinity lines of every frame, and the whole NaN-w frame.
   EXPECT_GE(s.at("lines_rejected_by_reason").value("rejected_non_finite", std::uint64_t{0}),
-            4 * (p.frames.size() - 1) + p.edges.size());
+            4 * (p.frames.size() - 1) + p.edges());
   EXPECT_GT(drawn, 0u);
 
   // Frames: as many as programmed, each the reference's, inside the frame.
