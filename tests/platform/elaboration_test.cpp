@@ -1,7 +1,7 @@
 // Elaboration follows the scene (platform.elaborate, gfx/program/
 // elaboration_plan.h): stats.json's modules_elaborated lists exactly the
 // units the scene needs (2D-only, parallel, geometry inside the volume,
-// default), and the frames are bit-identical with every unit elaborated
+// mixed 2D/3D, default), and the frames are bit-identical with every unit elaborated
 // (platform.elaborate=all), at every level.
 #include <gtest/gtest.h>
 
@@ -69,6 +69,7 @@ TEST_P(Elaboration, ModulesFollowTheSceneAndFramesEqualFullElaboration) {
   const std::string fidelity = GetParam();
   const std::vector<Case> cases = {
       {"cube", "scene", kFull},
+      {"mixed_2d_3d", "scene", kFull},  // 3D and 2D in one frame: every unit, bypassed in 2D mode
       {"lines_2d", "scene", {"cpu", "register_bank", "input", "clipper", "float_to_int", "rasterizer", "zbt"}},
       {"cube_parallel",
        "scene",
