@@ -406,10 +406,10 @@ class Loader {
           const YAML::Node e = n[i];
           const int el = line_of(e, line);
           if (!e.IsSequence() || e.size() != 4)
-            fail(el, k.path, fmt::format("line {}: expected [x0, y0, x1, y1] (4 numbers), got {}", i + 1, describe(e)));
+            fail(el, k.path, fmt::format("entry {}: expected [x0, y0, x1, y1] (4 numbers), got {}", i + 1, describe(e)));
           std::array<double, 4> l{};
           for (int j = 0; j < 4; ++j)
-            l[j] = real_component(k, e[j], line_of(e[j], el), fmt::format("line {} element {}: ", i + 1, j + 1));
+            l[j] = real_component(k, e[j], line_of(e[j], el), fmt::format("entry {} element {}: ", i + 1, j + 1));
           lines.push_back(l);
         }
         return lines;

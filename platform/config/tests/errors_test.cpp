@@ -185,6 +185,18 @@ const Case kFileCases[] = {
     {"path_eye_is_target", "scene:\n  camera:\n    path:\n      - {frame: 0, eye: [1, 1, 1], target: [1, 1, 1]}\n",
      "configs/cfg.yaml:4: scene.camera.path[0].target: eye and target are the same point [1, 1, 1]: the view has no "
      "direction"},
+    {"lines_2d_not_a_list", "scene:\n  lines_2d: 5\n",
+     "configs/cfg.yaml:2: scene.lines_2d: expected a list of [x0, y0, x1, y1] lines, got 5"},
+    {"lines_2d_three_numbers", "scene:\n  lines_2d:\n    - [1, 2, 3, 4]\n    - [1, 2, 3]\n",
+     "configs/cfg.yaml:4: scene.lines_2d: entry 2: expected [x0, y0, x1, y1] (4 numbers), got a sequence of 3"},
+    {"lines_2d_not_a_number", "scene:\n  lines_2d:\n    - [1, x, 3, 4]\n",
+     "configs/cfg.yaml:3: scene.lines_2d: entry 1 element 2: expected a number, got \"x\""},
+    {"lines_2d_infinite", "scene:\n  lines_2d: [[1, 2, 3, .inf]]\n",
+     "configs/cfg.yaml:2: scene.lines_2d: entry 1 element 4: expected a finite number, got .inf"},
+    {"projection_unknown", "scene:\n  camera: {projection: ortho}\n",
+     "configs/cfg.yaml:2: scene.camera.projection: expected one of perspective, parallel, got \"ortho\""},
+    {"elaborate_unknown", "platform:\n  elaborate: some\n",
+     "configs/cfg.yaml:2: platform.elaborate: expected one of scene, minimal, all, got \"some\""},
     {"primitive_unknown", "scene:\n  primitive: triangle_fan\n",
      "configs/cfg.yaml:2: scene.primitive: expected one of line_list, line_strip, got \"triangle_fan\""},
     // not YAML, not a mapping, not text
