@@ -104,6 +104,19 @@ int run_command(const RunOptions& o) {
     po.vcd_path = o.vcd;
     po.trace_path = o.trace;
     po.trace_max_events = o.trace_max_events;
+    // A timed display: what it showed, frame by frame (scanout_NNNN.png).
+    if (cfg.display.mode == config::DisplayMode::timed)
+      po.scan_out = [&](const dvi::CapturedFrame& f) {
+        output::RgbImage img{static_cast<int>(f.width), static_cast<int>(f.height), {}};
+        img.rgb.reserve(f.pixels.size() * 3);
+        for (std::uint32_t c : f.pixels) {
+          img.rgb.push_back(frame_buffer::expand6to8(frame_buffer::red6(c)));
+          img.rgb.push_back(frame_buffer::expand6to8(frame_buffer::green6(c)));
+          img.rgb.push_back(frame_buffer::expand6to8(frame_buffer::blue6(c)));
+        }
+        output::write_png(
+            (std::filesystem::path(o.out_dir) / fmt::format("scanout_{:04d}.png", f.index)).string(), img);
+      };
     try {
       stats = top::run_platform(cfg, prog, po, [&](int k, const top::CapturedFrame& f) {
         output::write_png((std::filesystem::path(o.out_dir) / output::frame_file_name(k)).string(), to_image(f));

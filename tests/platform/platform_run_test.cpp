@@ -8,6 +8,10 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
+#include <set>
+#include <iterator>
+#include <algorithm>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -135,6 +139,91 @@ TEST(PlatformTest, LineStripDrawsTheLineListsFramesWithFewerVertices) {
             << scene << " " << fidelity << " frame " << k;
     }
   }
+}
+
+// ---- display modes ---------------------------------------------------------
+
+output::RgbImage read_frame(const fs::path& dir, const std::string& name) { return output::read_png((dir / name).string()); }
+
+std::vector<std::uint8_t> row_of(const output::RgbImage& img, int y) {
+  const auto* p = img.rgb.data() + static_cast<std::size_t>(y) * img.width * 3;
+  return std::vector<std::uint8_t>(p, p + static_cast<std::size_t>(img.width) * 3);
+}
+
+// display.mode timed, double-buffered: the display shows buffer 1 (black)
+// while frame 0 is drawn, then each finished frame whole from the next
+// vsync on, so scan-out k (k >= 1) is frame k - 1 as display.mode frame
+// captures it; the frames themselves are unchanged.
+TEST(DisplayTest, DoubleBufferedTimedScanOutShowsTheFramesOfFrameMode) {
+  const std::string anim = "--set scene.frames=4 --set scene.animation.rotate_deg_per_frame=[0,20,0]";
+  const VpRun frame = run_scene_vp("cube", "at", "float18", "dbframe", anim);
+  for (const char* fidelity : {"lt", "at", "cycle"}) {
+    const VpRun timed = run_scene_vp("cube", fidelity, "float18", "dbtimed", anim + " --set display.mode=timed");
+    EXPECT_EQ(timed.stats.at("display_mode"), "timed");
+    const int shown = timed.stats.at("dvi").at("frames").get<int>();
+    ASSERT_GE(shown, 3) << fidelity;  // FRAME_START waits for the swap: frame k + 1 starts after vsync k + 1
+    for (int k = 0; k < 4; ++k)
+      EXPECT_TRUE(read_frame(frame.dir, output::frame_file_name(k)).rgb == read_frame(timed.dir, output::frame_file_name(k)).rgb)
+          << fidelity << " frame " << k;
+    const output::RgbImage first = read_frame(timed.dir, "scanout_0000.png");
+    EXPECT_TRUE(std::all_of(first.rgb.begin(), first.rgb.end(), [](std::uint8_t v) { return v == 0; })) << fidelity;
+    for (int k = 1; k < shown; ++k)
+      EXPECT_TRUE(read_frame(timed.dir, fmt::format("scanout_{:04d}.png", k)).rgb ==
+                  read_frame(frame.dir, output::frame_file_name(k - 1)).rgb)
+          << fidelity << " scan-out " << k;
+  }
+}
+
+// Single-buffered, the display scans out the buffer being drawn: an animated
+// cube drawn ~90 times during one 60 Hz scan-out, so its rows come from
+// different frames (and from the clears between them): no drawn frame is
+// what the display showed.
+TEST(DisplayTest, SingleBufferedTimedScanOutTears) {
+  const int frames = 90;
+  const std::string extra = fmt::format(
+      "--set scene.frames={} --set scene.animation.rotate_deg_per_frame=[0,4,0] --set display.mode=timed "
+      "--set display.double_buffer=false",
+      frames);
+  for (const char* fidelity : {"at", "cycle"}) {
+    const VpRun r = run_scene_vp("cube", fidelity, "float18", "tear", extra);
+    ASSERT_GE(r.stats.at("dvi").at("frames").get<int>(), 1) << fidelity;
+    const output::RgbImage shown = read_frame(r.dir, "scanout_0000.png");
+    std::vector<output::RgbImage> drawn;
+    for (int k = 0; k < frames; ++k) drawn.push_back(read_frame(r.dir, output::frame_file_name(k)));
+    for (int k = 0; k < frames; ++k) EXPECT_FALSE(drawn[k].rgb == shown.rgb) << fidelity << " frame " << k;
+    // Each row with content is one drawn frame's row; no one frame has them all.
+    const std::vector<std::uint8_t> background(static_cast<std::size_t>(shown.width) * 3, 0);
+    std::set<int> all;
+    for (int k = 0; k < frames; ++k) all.insert(k);
+    int content_rows = 0;
+    std::set<int> sources;
+    for (int y = 0; y < shown.height; ++y) {
+      const auto row = row_of(shown, y);
+      if (row == background) continue;
+      ++content_rows;
+      std::set<int> match;
+      for (int k = 0; k < frames; ++k)
+        if (row_of(drawn[k], y) == row) match.insert(k);
+      if (!match.empty()) sources.insert(*match.begin());
+      std::set<int> both;
+      std::set_intersection(all.begin(), all.end(), match.begin(), match.end(), std::inserter(both, both.begin()));
+      all = both;
+    }
+    EXPECT_GE(content_rows, 2) << fidelity;
+    EXPECT_TRUE(all.empty()) << fidelity << ": one drawn frame holds every row the display showed";
+    EXPECT_FALSE(sources.empty()) << fidelity << ": the rows shown are drawn frames' rows";
+  }
+}
+
+// display.mode off: no DVI elaborated, nothing scanned out, the same frames.
+TEST(DisplayTest, OffElaboratesNoDvi) {
+  const VpRun frame = run_scene_vp("teapot", "at", "float18", "dispframe");
+  const VpRun off = run_scene_vp("teapot", "at", "float18", "dispoff", "--set display.mode=off");
+  EXPECT_EQ(off.stats.at("display_mode"), "off");
+  for (const auto& m : off.stats.at("modules_elaborated")) EXPECT_NE(m.get<std::string>(), "dvi");
+  EXPECT_FALSE(fs::exists(off.dir / "scanout_0000.png"));
+  for (int k = 0; k < 2; ++k)
+    EXPECT_TRUE(read_frame(frame.dir, output::frame_file_name(k)).rgb == read_frame(off.dir, output::frame_file_name(k)).rgb);
 }
 
 // A camera inside the cube: lines clipped and rejected, several frames with

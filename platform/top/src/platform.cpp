@@ -131,6 +131,7 @@ output::RunStats run_format(const config::Config& cfg, const program::SceneProgr
   accel_opts.trace = trace.get();
   accel_opts.cycle_skip_idle = cfg.platform.cycle_skip_idle;
   accel_opts.plan = program::plan_elaboration(cfg, program);
+  accel_opts.on_scan_out = options.scan_out;
   Accelerator<T> accel("accelerator", cfg, level, accel_opts);
   register_bank::RegisterBank bank("register_bank", accel, bank_opts);
   cpu::Cpu cpu("cpu", cpu_opts);

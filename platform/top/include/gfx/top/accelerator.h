@@ -48,6 +48,9 @@ struct AcceleratorOptions {
   bool cycle_skip_idle = true;
   // The units to elaborate (gfx/program/elaboration_plan.h); default: all.
   program::ElaborationPlan plan;
+  // display.mode timed: each frame the DVI scanned out, as it was on the
+  // wire (rows read at their fetch times: a single buffer shows tearing).
+  std::function<void(const dvi::CapturedFrame&)> on_scan_out;
 };
 
 template <class T>
@@ -128,6 +131,7 @@ class Accelerator : public sc_core::sc_module, public register_bank::Accelerator
   std::vector<Link> links_;  // the elaborated ones, in pipeline order
   float_to_int::FloatToIntModule<T> float_to_int_;
   rasterizer::RasterizerModule rasterizer_;
+  std::unique_ptr<dvi::DviSink> dvi_sink_;   // display.mode: timed, with on_scan_out
   std::unique_ptr<dvi::DviController> dvi_;  // display.mode: timed only
   AcceleratorOptions options_;
   std::unique_ptr<CycleModel> cycle_;

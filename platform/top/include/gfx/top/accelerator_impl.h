@@ -176,8 +176,12 @@ Accelerator<T>::Accelerator(sc_core::sc_module_name name, const config::Config& 
     d.timing.pixel_clock_hz = static_cast<std::uint64_t>(cfg.platform.clocks.vga_mhz * 1e6 + 0.5);
     d.timing.source_width = static_cast<std::uint32_t>(cfg.platform.resolution.width);
     d.timing.source_height = static_cast<std::uint32_t>(cfg.platform.resolution.height);
+    // Double buffering: frame 0 is drawn into buffer 0 while the display
+    // shows buffer 1 (cleared to black), until the first swap.
+    if (cfg.display.double_buffer) d.base_word = rasterizer_.words_per_frame();
+    if (options.on_scan_out) dvi_sink_ = std::make_unique<dvi::DviSink>(options.on_scan_out, false);
     try {
-      dvi_ = std::make_unique<dvi::DviController>("dvi", zbt_, d);
+      dvi_ = std::make_unique<dvi::DviController>("dvi", zbt_, d, dvi_sink_.get());
     } catch (const std::invalid_argument& e) {
       throw cfg.error_at("display.mode", std::string("timed scan-out at 640 x 480 needs a resolution that divides it: ") +
                                              e.what());
@@ -422,6 +426,19 @@ void Accelerator<T>::frame_start(const register_bank::FrameConfig& c) {
   }
   const bool back = cfg_.display.double_buffer && (frames_done_ % 2 == 1);
   rasterizer_.frame_base_word = back ? rasterizer_.words_per_frame() : 0;
+  // A timed double-buffered display: the frame may not be drawn into the
+  // buffer still on the screen, so FRAME_START waits (the bus access
+  // stalls) until the display has swapped to the last finished frame, which
+  // it does as its next frame begins (vsync): the frame rate is then capped
+  // by the display's.
+  if (dvi_ && cfg_.display.double_buffer) {
+    while (dvi_->scan_base() == rasterizer_.frame_base_word) {
+      sc_core::wait(dvi_->vsync_event());
+      while (dvi_->scan_base() == rasterizer_.frame_base_word) {  // the swap latches at the first row fetch
+        sc_core::wait(sc_core::sc_time(1, sc_core::SC_US));
+      }
+    }
+  }
   background_ = c.background;
   frame_open_ = true;
   drained_at_ = vertices_in_;  // no vertex of this frame in flight yet

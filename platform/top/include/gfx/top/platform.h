@@ -19,6 +19,9 @@ struct PlatformOptions {
   std::string vcd_path;        // vp run --vcd FILE (fidelity cycle; FILE without .vcd is given to SystemC)
   std::string trace_path;      // vp run --trace FILE.json (fidelity at and cycle)
   std::size_t trace_max_events = pipeline::TraceRecorder::kDefaultMaxEvents;
+  // display.mode timed: each frame the display scanned out (vp run writes
+  // them as scanout_NNNN.png).
+  std::function<void(const dvi::CapturedFrame&)> scan_out;
 };
 
 using CapturedFrameSink = std::function<void(int frame, const CapturedFrame& f)>;
