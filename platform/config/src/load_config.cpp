@@ -16,6 +16,7 @@
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include "gfx/config/config.h"
@@ -552,6 +553,38 @@ void reject_binary(const std::string& text, const std::string& file) {
   }
 }
 
+// yaml-cpp 0.7's parser can stop making progress on some malformed text
+// (",:\n-" for one): every HandleNextDocument then starts another empty
+// document at the same place, and YAML::LoadAll never returns (found by
+// tests/fuzz/fuzz_config). Walk the documents first and refuse text where a
+// document starts where the previous one did.
+struct DocumentStarts : YAML::EventHandler {
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& m) override { starts.push_back(m); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+void check_documents(const std::string& text, const std::string& file) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts d;
+  while (parser.HandleNextDocument(d)) {
+    const std::size_t n = d.starts.size();
+    if (n >= 2 && d.starts[n - 1].pos <= d.starts[n - 2].pos) {
+      const YAML::Mark& m = d.starts[n - 1];
+      throw InputError(file, m.line + 1, "",
+                       fmt::format("not valid YAML: nothing can be read from here on (column {})", m.column + 1));
+    }
+  }
+}
+
 void apply_override(Config& c, const std::string& text) {
   const std::string where = "--set " + text;
   const std::size_t eq = text.find('=');
@@ -581,6 +614,7 @@ Config parse_config(const std::string& text, const std::string& path, const std:
   reject_binary(text, path);
   std::vector<YAML::Node> docs;
   try {
+    check_documents(text, path);  // before LoadAll, which can loop forever
     docs = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
     throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",

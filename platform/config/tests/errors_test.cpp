@@ -202,6 +202,7 @@ const Case kFileCases[] = {
     // not YAML, not a mapping, not text
     {"not_yaml", "platform:\n  fidelity: [at\nscene:\n  frames: 1\n",
      "configs/cfg.yaml:3: not valid YAML: end of sequence flow not found (column 6)"},
+    {"not_yaml_no_progress", ",:\n-\n", "configs/cfg.yaml:1: not valid YAML: nothing can be read from here on (column 1)"},
     {"not_yaml_indent", "platform:\n  fidelity: at\n clocks: 1\n",
      "configs/cfg.yaml:3: not valid YAML: end of map not found (column 2)"},
     {"top_sequence", "- platform\n- ip\n",
