@@ -3,7 +3,8 @@
 // within 2 % at `at` and within 10 % at `lt` (accuracy bounds, not speed).
 // The 70,000-triangle sphere is run with 10,000 triangles
 // (scene.model_params.sphere.triangles) to keep the test to a few seconds at
-// `at` and `cycle`; it is bound by the same stage (the clipper).
+// `at` and `cycle`; it is bound by the same stage (the clipper). One more
+// case pipelines every unit, so that the rasterizer and the CPU bound.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -57,7 +58,12 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Scene{"cube", "configs/scenes/cube.yaml", ""}, Scene{"teapot", "configs/scenes/teapot.yaml", ""},
                       Scene{"bunny", "configs/scenes/bunny.yaml", ""},
                       Scene{"sphere10k", "configs/scenes/sphere70k.yaml",
-                            "--set scene.model_params.sphere.triangles=10000"}),
+                            "--set scene.model_params.sphere.triangles=10000"},
+                      // Every unit pipelined: the rasterizer bounds and the CPU's writes,
+                      // held during the frame clear, starve it afterwards.
+                      Scene{"teapot_pipelined", "configs/scenes/teapot.yaml",
+                            "--set ip.world.ii_cycles=1 --set ip.view.ii_cycles=1 --set ip.clipper.ii_cycles=1 "
+                            "--set ip.projection.ii_cycles=1 --set ip.screen.ii_cycles=1"}),
     [](const ::testing::TestParamInfo<Scene>& i) { return i.param.name; });
 
 // The teapot's frame clear fills the FIFOs: at `lt` too the clipper (the

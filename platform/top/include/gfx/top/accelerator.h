@@ -107,7 +107,9 @@ class Accelerator : public sc_core::sc_module, public register_bank::Accelerator
   };
 
   pipeline::StageParams params(const std::string& stage) const;
-  void put_input(pipeline::Token<pipeline::HostVertex> token, bool flush);
+  // Returns the time the token entered the input FIFO (lt: no earlier than
+  // the FIFO had room; at and cycle: its stamp).
+  sc_core::sc_time put_input(pipeline::Token<pipeline::HostVertex> token, bool flush);
   // A marker written by the CPU (a bus access that may wait for pix_ready).
   void put_marker(pipeline::TokenKind kind, bool flush, sc_core::sc_time& delay);
   void frame_finished();
@@ -141,6 +143,7 @@ class Accelerator : public sc_core::sc_module, public register_bank::Accelerator
   std::vector<int> fifo_levels_;
 
   pipeline::Batch<pipeline::HostVertex> input_batch_;
+  std::shared_ptr<pipeline::LtLink> lt_cpu_link_;  // lt: the input FIFO's bound on the CPU's writes
   bool frame_open_ = false;
   bool drawing_ = false;
   std::uint64_t vertices_in_ = 0;

@@ -155,6 +155,9 @@ Accelerator<T>::Accelerator(sc_core::sc_module_name name, const config::Config& 
       detail::link_lt(*links_.back().module, float_to_int_, cfg.ip.stage("float_to_int"));
     }
     detail::link_lt(float_to_int_, rasterizer_, cfg.ip.stage("rasterizer"));
+    // The CPU's writes into the input FIFO: a full FIFO holds the bus access.
+    lt_cpu_link_ = std::make_shared<pipeline::LtLink>(static_cast<unsigned>(std::max(1, cfg.ip.stage("input").almost_full)));
+    input_.set_lt_in(lt_cpu_link_);
   }
 
   float_to_int_.resolution = float_to_int::Resolution{cfg.platform.resolution.width, cfg.platform.resolution.height};
@@ -449,18 +452,32 @@ void Accelerator<T>::frame_start(const register_bank::FrameConfig& c) {
 }
 
 template <class T>
-void Accelerator<T>::put_input(pipeline::Token<pipeline::HostVertex> token, bool flush) {
+sc_core::sc_time Accelerator<T>::put_input(pipeline::Token<pipeline::HostVertex> token, bool flush) {
   if (cycle_) {  // a bus write: waits for pix_ready at the input's clock edges
     const sc_core::sc_time at = token.t;
     cycle_->engine->post_and_wait(*cycle_->cpu, std::move(token), at);
-    return;
+    return at;
   }
+  if (lt_cpu_link_) {  // lt: the write enters once the input stage took the token almost_full before it
+    const std::uint64_t n = lt_cpu_link_->next();
+    if (!lt_cpu_link_->room_known(n)) {
+      if (!input_batch_.empty()) {
+        f_input_.put(input_batch_);
+        input_batch_.clear();
+      }
+      lt_cpu_link_->wait_for_room(n);  // zero simulated time
+    }
+    token.t = std::max(token.t, lt_cpu_link_->room_at(n));
+    lt_cpu_link_->put(token.t);
+  }
+  const sc_core::sc_time entered = token.t;
   input_batch_.push_back(std::move(token));
   const std::size_t limit = level_ == pipeline::TimingLevel::at ? 1 : 512;
   if (flush || input_batch_.size() >= limit) {
     f_input_.put(input_batch_);  // blocks when the FIFO is full: the bus access stalls
     input_batch_.clear();
   }
+  return entered;
 }
 
 template <class T>
@@ -470,18 +487,21 @@ void Accelerator<T>::push_vertex(const register_bank::HostVertex& v, sc_core::sc
   tok.item = pipeline::HostVertex{v.x, v.y, v.z, v.w, v.color};
   const sc_core::sc_time before = sc_core::sc_time_stamp();
   tok.t = before + delay;
-  put_input(std::move(tok), false);
+  const sc_core::sc_time entered = put_input(std::move(tok), false);
   // at: time spent blocked on a full FIFO is part of the bus access.
   const sc_core::sc_time after = sc_core::sc_time_stamp();
   if (after > before) delay = std::max(sc_core::SC_ZERO_TIME, delay - (after - before));
+  // lt: so is the wait for room in the stamps (the CPU's local time moves on).
+  if (lt_cpu_link_ && entered > after + delay) delay = entered - after;
 }
 
 template <class T>
 void Accelerator<T>::put_marker(pipeline::TokenKind kind, bool flush, sc_core::sc_time& delay) {
   const sc_core::sc_time before = sc_core::sc_time_stamp();
-  put_input(pipeline::marker<pipeline::HostVertex>(kind, before + delay), flush);
+  const sc_core::sc_time entered = put_input(pipeline::marker<pipeline::HostVertex>(kind, before + delay), flush);
   const sc_core::sc_time after = sc_core::sc_time_stamp();
   if (after > before) delay = std::max(sc_core::SC_ZERO_TIME, delay - (after - before));
+  if (lt_cpu_link_ && entered > after + delay) delay = entered - after;  // lt: held by a full input FIFO
 }
 
 template <class T>
@@ -522,10 +542,12 @@ template <class T>
 void Accelerator<T>::frame_end(sc_core::sc_time& delay) {
   frame_open_ = false;
   const sc_core::sc_time before = sc_core::sc_time_stamp();
-  put_input(pipeline::marker<pipeline::HostVertex>(pipeline::TokenKind::frame_end, before + delay), true);
+  const sc_core::sc_time entered =
+      put_input(pipeline::marker<pipeline::HostVertex>(pipeline::TokenKind::frame_end, before + delay), true);
   // cycle: the write waited for its edge, which is the end of the bus access.
   const sc_core::sc_time after = sc_core::sc_time_stamp();
   if (cycle_ && after > before) delay = std::max(sc_core::SC_ZERO_TIME, delay - (after - before));
+  if (lt_cpu_link_ && entered > after + delay) delay = entered - after;
 }
 
 template <class T>
