@@ -79,13 +79,23 @@ struct IeeeFormat {
   // at least the smallest normal): then no flag can apply (NaN, infinity,
   // underflow and a division by zero all give other results), and the
   // operand checks are skipped.
+  //
+  // An exact zero result is the other common case (the view and projection
+  // matrices are mostly zeros, so 7 of 16 products and many sums are 0), and
+  // it has a short path too: note() raises nothing for r == 0 (not NaN, not
+  // infinite, not a non-zero subnormal), so a zero sum raises nothing and a
+  // zero product only the underflow of two non-zero finite operands. Same
+  // flags as the full checks, without the isnan/isinf calls per operation.
   static F add(F a, F b, FloatFlags& f) { return check_sum(a, b, a + b, f); }
   static F sub(F a, F b, FloatFlags& f) { return check_sum(a, b, a - b, f); }
   static F mul(F a, F b, FloatFlags& f) {
     F r = a * b;
     if (is_normal_result(r)) return r;
+    if (r == F(0)) {
+      if (a != F(0) && b != F(0) && std::isfinite(a) && std::isfinite(b)) ++f.underflow;
+      return r;
+    }
     note(a, b, r, f);
-    if (r == F(0) && a != F(0) && b != F(0) && std::isfinite(a) && std::isfinite(b)) ++f.underflow;
     return r;
   }
   static F div(F a, F b, FloatFlags& f) {
@@ -124,7 +134,7 @@ struct IeeeFormat {
     if (r != F(0) && std::isfinite(r) && std::fabs(r) < std::numeric_limits<F>::min()) ++f.underflow;
   }
   static F check_sum(F a, F b, F r, FloatFlags& f) {
-    if (!is_normal_result(r)) note(a, b, r, f);
+    if (!is_normal_result(r) && r != F(0)) note(a, b, r, f);  // a zero sum raises nothing
     return r;
   }
   static bool is_normal_result(F r) {
