@@ -1,6 +1,10 @@
 // Child processes: exit status, a crash, the time limit, a program that
 // does not exist; each becomes an outcome with a reason, never an exception.
+#include <cstdio>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 #include <iterator>
 
 #include <gmock/gmock.h>
@@ -19,13 +23,20 @@ struct Child {
 };
 
 Child sh(const std::string& script, double limit = 10.0) {
+  // CTest runs each test case as its own process, two at a time, and other
+  // checkouts may run this suite meanwhile: the files are named by the test
+  // case and the process, or one case truncates another's stderr.
   const std::string dir = ::testing::TempDir();
-  const std::string out = dir + "/process_test.out", err = dir + "/process_test.err";
+  const std::string base = dir + "/process_test_" + ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+                           "_" + std::to_string(::getpid());
+  const std::string out = base + ".out", err = base + ".err";
   Child r;
   r.outcome = run_process({"/bin/sh", "-c", script}, out, err, limit);
   std::ifstream o(out), e(err);
   r.out.assign(std::istreambuf_iterator<char>(o), {});
   r.err.assign(std::istreambuf_iterator<char>(e), {});
+  std::remove(out.c_str());
+  std::remove(err.c_str());
   return r;
 }
 
