@@ -593,6 +593,11 @@ unsigned int RegisterBank::transport_dbg(tlm::tlm_generic_payload& tx) {
       reg->poke(v);
     }
   }
+  // A debugger's write to IRQ_STATUS or IRQ_ENABLE moves the irq line as a
+  // bus write would (found by the register_bank fuzz target: the line stayed
+  // high after a debug write cleared IRQ_STATUS). No callback runs and no
+  // statistic but debug_accesses counts.
+  if (cmd == tlm::TLM_WRITE_COMMAND) update_irq();
   return done;
 }
 
