@@ -9,6 +9,9 @@
 // Debian builds tinyobjloader with TINYOBJLOADER_USE_DOUBLE: coordinates are
 // read as double and rounded once to float32 here.
 #include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -117,8 +120,16 @@ Counts check_obj(const std::string& text, const std::string& name) {
       const std::size_t n = tok.size() - 1;
       if (n < 3) fail(fmt::format("vertex has {} coordinate{} (x y z needed)", n, n == 1 ? "" : "s"));
       if (n > 7) fail(fmt::format("vertex has {} numbers (x y z [w] or x y z r g b expected)", n));
-      for (std::size_t i = 1; i < tok.size(); ++i)
+      for (std::size_t i = 1; i < tok.size(); ++i) {
         if (!is_decimal(tok[i])) fail(fmt::format("vertex coordinate \"{}\" is not a number", tok[i]));
+        // The host hands float32 to the accelerator: a coordinate past
+        // float32's range has no value to send (tinyobjloader would read
+        // some other number; found by the OBJ fuzz target).
+        const double d = std::strtod(tok[i].c_str(), nullptr);
+        if (!(std::fabs(d) <= static_cast<double>(std::numeric_limits<float>::max())))
+          fail(fmt::format("vertex coordinate \"{}\" is out of range (float32 holds magnitudes up to 3.4e38)",
+                           tok[i]));
+      }
       ++c.vertices;
     } else if (tok[0] == "f" || tok[0] == "l") {
       const bool face = tok[0] == "f";

@@ -243,6 +243,10 @@ TEST(ObjErrors, MalformedLines) {
   EXPECT_EQ(error_of_file(p), p + ":3: vertex coordinate \"zero\" is not a number");
   EXPECT_EQ(error_of_text("v 0 0 0 1 1 1 1 1\n"), "m.obj:1: vertex has 8 numbers (x y z [w] or x y z r g b expected)");
   EXPECT_EQ(error_of_text("v nan 0 0\n"), "m.obj:1: vertex coordinate \"nan\" is not a number");
+  EXPECT_EQ(error_of_text("v 0 0 0\nv 1 1 2e39\n"),
+            "m.obj:2: vertex coordinate \"2e39\" is out of range (float32 holds magnitudes up to 3.4e38)");
+  EXPECT_EQ(error_of_text("v -1e400 0 0\n"),
+            "m.obj:1: vertex coordinate \"-1e400\" is out of range (float32 holds magnitudes up to 3.4e38)");
   EXPECT_EQ(error_of_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/ 2 3\n"),
             "m.obj:4: face vertex \"1/\" has a bad texture or normal index");
   EXPECT_EQ(error_of_text("v 0 0 0\nv 1 0 0\nf 1 2\n"), "m.obj:3: face has 2 vertices (at least 3 needed)");
