@@ -76,6 +76,7 @@ class Accelerator : public sc_core::sc_module, public register_bank::Accelerator
   register_bank::Status status() const override;
   void check_idle(sc_core::sc_time& delay) override;
   void set_frame_mode(const register_bank::FrameConfig& config) override;
+  void set_matrix_unit_modes(const register_bank::FrameConfig& config);
   void strip_restart(sc_core::sc_time& delay) override;
   register_bank::Counters counters() const override;
   std::uint32_t zbt_words() const override;

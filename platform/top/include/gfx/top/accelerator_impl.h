@@ -400,10 +400,11 @@ void Accelerator<T>::load_matrix_row(register_bank::MatrixSel matrix, unsigned r
   if (unit) unit->load_row(row, values, matrix_conversion_flags_);
 }
 
+// The matrix units' divide-by-w and 2D bypass, from CONTROL (at a frame
+// start and at a mode change inside a drained frame alike).
 template <class T>
-void Accelerator<T>::frame_start(const register_bank::FrameConfig& c) {
+void Accelerator<T>::set_matrix_unit_modes(const register_bank::FrameConfig& c) {
   using register_bank::MatrixSel;
-  using N = numeric::NumberFormat<T>;
   const std::pair<matrix_transform::MatrixUnitModule<T>*, MatrixSel> units[] = {
       {world_.get(), MatrixSel::world},
       {view_.get(), MatrixSel::view},
@@ -414,6 +415,12 @@ void Accelerator<T>::frame_start(const register_bank::FrameConfig& c) {
     unit->normalize = c.normalize[static_cast<unsigned>(sel)];
     unit->bypass = c.mode_2d;  // 2D mode bypasses the 3D units
   }
+}
+
+template <class T>
+void Accelerator<T>::frame_start(const register_bank::FrameConfig& c) {
+  using N = numeric::NumberFormat<T>;
+  set_matrix_unit_modes(c);
   if (clipper_) {
     clipper_->line_strip = c.line_strip;
     clipper_->mode_2d = c.mode_2d;
@@ -515,17 +522,7 @@ void Accelerator<T>::check_idle(sc_core::sc_time& delay) {
 
 template <class T>
 void Accelerator<T>::set_frame_mode(const register_bank::FrameConfig& c) {
-  using register_bank::MatrixSel;
-  const std::pair<matrix_transform::MatrixUnitModule<T>*, MatrixSel> units[] = {
-      {world_.get(), MatrixSel::world},
-      {view_.get(), MatrixSel::view},
-      {projection_.get(), MatrixSel::projection},
-      {screen_.get(), MatrixSel::screen}};
-  for (const auto& [unit, sel] : units) {
-    if (!unit) continue;
-    unit->normalize = c.normalize[static_cast<unsigned>(sel)];
-    unit->bypass = c.mode_2d;  // 2D mode bypasses the 3D units
-  }
+  set_matrix_unit_modes(c);
   if (clipper_) {
     clipper_->set_line_strip_now(c.line_strip);
     clipper_->mode_2d = c.mode_2d;
