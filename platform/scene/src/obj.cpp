@@ -6,8 +6,12 @@
 // the check runs first and accepts exactly what tinyobjloader reads the same
 // way: `v` with 3 to 7 decimal numbers, `f` with >= 3 and `l` with >= 2
 // references i, i/j, i//k or i/j/k (non-zero integers; negative = relative).
-// Debian builds tinyobjloader with TINYOBJLOADER_USE_DOUBLE: coordinates are
-// read as double and rounded once to float32 here.
+// Coordinates are read here, by strtod (correctly rounded to double, then
+// once to float32), not by tinyobjloader: its own number parser disagrees
+// with strtod on numbers with long exponents (it read "0e522222" as NaN and
+// "0222221e5222..." as some other number; both found by the OBJ fuzz
+// target). tinyobjloader still reads the faces and lines, and the count of
+// v lines it saw must equal the check's.
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -73,6 +77,7 @@ std::vector<std::string> tokens_of(const std::string& line) {
 
 struct Counts {
   long long vertices = 0;
+  std::vector<glm::vec3> positions;  // x y z of each v line, by strtod
   long long faces = 0;
   long long lines = 0;
   std::vector<std::size_t> ignored_tags;  // offsets of the tags of lines other than v, f, l
@@ -120,16 +125,18 @@ Counts check_obj(const std::string& text, const std::string& name) {
       const std::size_t n = tok.size() - 1;
       if (n < 3) fail(fmt::format("vertex has {} coordinate{} (x y z needed)", n, n == 1 ? "" : "s"));
       if (n > 7) fail(fmt::format("vertex has {} numbers (x y z [w] or x y z r g b expected)", n));
+      glm::vec3 p(0.0f);
       for (std::size_t i = 1; i < tok.size(); ++i) {
         if (!is_decimal(tok[i])) fail(fmt::format("vertex coordinate \"{}\" is not a number", tok[i]));
         // The host hands float32 to the accelerator: a coordinate past
-        // float32's range has no value to send (tinyobjloader would read
-        // some other number; found by the OBJ fuzz target).
+        // float32's range has no value to send.
         const double d = std::strtod(tok[i].c_str(), nullptr);
         if (!(std::fabs(d) <= static_cast<double>(std::numeric_limits<float>::max())))
           fail(fmt::format("vertex coordinate \"{}\" is out of range (float32 holds magnitudes up to 3.4e38)",
                            tok[i]));
+        if (i <= 3) p[static_cast<int>(i - 1)] = static_cast<float>(d);
       }
+      c.positions.push_back(p);
       ++c.vertices;
     } else if (tok[0] == "f" || tok[0] == "l") {
       const bool face = tok[0] == "f";
@@ -201,10 +208,10 @@ Mesh parse_obj(const std::string& text, const std::string& name) {
     throw InputError(name, 0, "", "tinyobjloader cannot read it: " + first);
   }
 
-  std::vector<glm::vec3> positions(attrib.vertices.size() / 3);
-  for (std::size_t i = 0; i < positions.size(); ++i)
-    positions[i] = glm::vec3(static_cast<float>(attrib.vertices[3 * i]), static_cast<float>(attrib.vertices[3 * i + 1]),
-                             static_cast<float>(attrib.vertices[3 * i + 2]));
+  // Positions as the check read them (see the top of this file); the
+  // number of v lines tinyobjloader saw is checked against them below.
+  const std::size_t reader_vertices = attrib.vertices.size() / 3;
+  const std::vector<glm::vec3>& positions = counts.positions;
   std::vector<std::uint32_t> face_sizes, face_indices;
   std::vector<std::array<std::uint32_t, 2>> segments;
   long long lines = 0;
@@ -221,12 +228,12 @@ Mesh parse_obj(const std::string& text, const std::string& name) {
     }
   }
   // The check and tinyobjloader must agree on what the file holds.
-  if (static_cast<long long>(positions.size()) != counts.vertices ||
+  if (static_cast<long long>(reader_vertices) != counts.vertices ||
       static_cast<long long>(face_sizes.size()) != counts.faces || lines != counts.lines)
     throw InputError(name, 0, "",
                      fmt::format("read inconsistently: {} vertices, {} faces, {} lines by line, {}, {}, {} by "
                                  "tinyobjloader",
-                                 counts.vertices, counts.faces, counts.lines, positions.size(), face_sizes.size(),
+                                 counts.vertices, counts.faces, counts.lines, reader_vertices, face_sizes.size(),
                                  lines));
 
   Mesh m = mesh_from_polygons(positions, face_sizes, face_indices, segments, name);

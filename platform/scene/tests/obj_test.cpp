@@ -1,6 +1,7 @@
 // OBJ loading: the vendored models against an independent count, the edge
 // rules on small files, and every error with its file and line.
 #include <array>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -154,6 +155,24 @@ TEST(Obj, GroupsOfLinesOnlyKeepTheirEdges) {
 TEST(Obj, IgnoredLinesCannotFailTheFile) {
   const Mesh m = parse_obj("v 0 0 0\nv 1 0 0\nv 1 1 0\np 0\nvw 0 -1 0.5\nt crease 2/0/0 1 2\nf 1 2 3\n", "p.obj");
   EXPECT_EQ(m.edges.size(), 3u);
+}
+
+// Coordinates are what strtod reads, to float32: numbers with long
+// exponents included (tinyobjloader's own parser read "0e522222" as NaN;
+// found by the OBJ fuzz target), and numbers that underflow float32.
+TEST(Obj, CoordinatesAreReadAsStrtodReadsThem) {
+  const Mesh m = parse_obj("v 1 1 0e522222\nv 0 0 0\nl 1 2\n", "exp.obj");
+  ASSERT_EQ(m.positions.size(), 2u);
+  EXPECT_EQ(m.positions[0], glm::vec3(1.0f, 1.0f, 0.0f));
+  EXPECT_EQ(m.positions[1], glm::vec3(0.0f, 0.0f, 0.0f));
+  ASSERT_EQ(m.edges.size(), 1u);
+
+  const Mesh n = parse_obj("v 25e-1 -0.000000000000000000000000000000000000000000001 1e-400\n"
+                           "v 1.00000001 +.5 -7E+2\nl 1 2\n",
+                           "forms.obj");
+  ASSERT_EQ(n.positions.size(), 2u);
+  EXPECT_EQ(n.positions[0], glm::vec3(2.5f, static_cast<float>(std::strtod("-1e-45", nullptr)), 0.0f));
+  EXPECT_EQ(n.positions[1], glm::vec3(static_cast<float>(1.00000001), 0.5f, -700.0f));
 }
 
 TEST(Obj, DegenerateSidesAreDroppedAndCounted) {
