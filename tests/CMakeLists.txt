@@ -21,6 +21,9 @@ gfx_add_test(timing_accuracy_test SOURCES platform/timing_accuracy_test.cpp
   LIBS gfx_vp_runner nlohmann_json::nlohmann_json fmt::fmt)
 gfx_add_test(elaboration_test SOURCES platform/elaboration_test.cpp
   LIBS gfx_vp_runner gfx_output nlohmann_json::nlohmann_json fmt::fmt)
+gfx_add_test(vp_stats_doc_test SOURCES vp/stats_doc_test.cpp
+  LIBS gfx_vp_runner gfx_output gfx_clipper nlohmann_json::nlohmann_json fmt::fmt)
+gfx_add_test(vp_run_output_test SOURCES vp/run_output_test.cpp LIBS gfx_vp_runner nlohmann_json::nlohmann_json fmt::fmt)
 gfx_add_test(vp_tradeoff_test SOURCES vp/tradeoff_test.cpp LIBS gfx_vp_runner fmt::fmt)
 gfx_add_test(vp_reproduce_thesis_test SOURCES vp/reproduce_thesis_test.cpp LIBS gfx_vp_runner fmt::fmt)
 

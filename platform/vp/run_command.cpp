@@ -1,21 +1,21 @@
 // `vp run`: load the config and scene, build the scene program, run it at the
 // configured fidelity, write one PNG per frame and stats.json.
-#include <unistd.h>
-
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
-#include <system_error>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "commands.h"
 #include "progress.h"
+#include "run_output.h"
 #include "gfx/config/config.h"
 #include "gfx/output/png.h"
 #include "gfx/output/stats.h"
+#include "gfx/program/elaboration_plan.h"
 #include "gfx/program/scene_program.h"
 #include "gfx/reference/reference_pipeline.h"
 #include "gfx/scene/mesh.h"
@@ -51,6 +51,12 @@ output::RgbImage to_image(const top::CapturedFrame& f) {
   return img;
 }
 
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+  if (!f) throw std::runtime_error(path + ": cannot write");
+}
+
 int run_command(const RunOptions& o) {
   config::Config cfg;
   program::SceneProgram prog;
@@ -76,16 +82,12 @@ int run_command(const RunOptions& o) {
   // --out is command-line input: a folder that cannot be made or written is
   // bad input (exit 2), found before any simulation time is spent. A write
   // that fails later (a full disk) is exit 1.
-  std::error_code ec, ec_dir;
-  std::filesystem::create_directories(o.out_dir, ec);
-  if (!ec && !std::filesystem::is_directory(o.out_dir, ec_dir))
-    ec = ec_dir ? ec_dir : std::make_error_code(std::errc::not_a_directory);
-  if (!ec && ::access(o.out_dir.c_str(), W_OK | X_OK) != 0) ec = std::error_code(errno, std::generic_category());
-  if (ec) {
-    std::fprintf(stderr, "vp run: --out %s: cannot create output directory: %s\n", o.out_dir.c_str(),
-                 ec.message().c_str());
+  if (const std::string why = prepare_out_dir(o.out_dir); !why.empty()) {
+    std::fprintf(stderr, "vp run: --out %s: cannot create output directory: %s\n", o.out_dir.c_str(), why.c_str());
     return 2;
   }
+  remove_earlier_frames(o.out_dir);
+  write_text((std::filesystem::path(o.out_dir) / "config.yaml").string(), effective_config_yaml(cfg, o.overrides));
 
   Progress progress(static_cast<int>(prog.frames.size()));
   auto write_frame = [&](int k, const frame_buffer::FrameBuffer& fb) {
@@ -96,8 +98,10 @@ int run_command(const RunOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   output::RunStats stats;
   if (cfg.platform.fidelity == config::Fidelity::reference) {
-    stats = reference::run_reference(prog, cfg.platform.number_format, write_frame, program::plan_elaboration(cfg, prog));
+    const program::ElaborationPlan plan = program::plan_elaboration(cfg, prog);
+    stats = reference::run_reference(prog, cfg.platform.number_format, write_frame, plan);
     stats.extra["elaborate"] = std::string(config::elaborate_name(cfg.platform.elaborate));
+    stats.extra["units_left_out"] = plan.left_out;
   } else {
     top::PlatformOptions po;
     po.log_registers = o.log_registers;
@@ -128,6 +132,7 @@ int run_command(const RunOptions& o) {
     }
   }
   stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  add_run_facts(stats, cfg, o.overrides);
 
   const std::string stats_path = (std::filesystem::path(o.out_dir) / "stats.json").string();
   output::write_stats(stats_path, stats);

@@ -49,8 +49,10 @@ void expect_same_run(const VpRunResult& a, const VpRunResult& b) {
   ASSERT_EQ(a.r.status, 0) << a.r.err;
   ASSERT_EQ(b.r.status, 0) << b.r.err;
   json sa = a.stats, sb = b.stats;
-  sa.erase("wall_s");
-  sb.erase("wall_s");
+  for (const char* varies : {"wall_s", "config", "overrides"}) {  // how it was run, not what it did
+    sa.erase(varies);
+    sb.erase(varies);
+  }
   EXPECT_EQ(sa, sb) << "stats.json differs:\n" << json::diff(sa, sb).dump(1);
   const int frames = sa.at("frames").get<int>();
   ASSERT_GT(frames, 0);

@@ -69,7 +69,7 @@ void expect_conserved(const json& s, bool line_list = true) {
   }
   EXPECT_EQ(stage_field(s, "rasterizer", "items_in"), u("lines_drawn"));
   EXPECT_EQ(stage_field(s, "rasterizer", "items_out"), u("pixels_written"));
-  EXPECT_FALSE(s.contains("vertices_unpaired"));
+  EXPECT_EQ(s.at("vertices_unpaired"), 0);
 }
 
 class PlatformTest : public ::testing::TestWithParam<std::tuple<std::string, std::string, std::string>> {};
@@ -111,7 +111,7 @@ TEST(PlatformTest, EachObjectAfterTheFirstCostsADrain) {
     const VpRun objects = run_scene_vp("objects", fidelity, "float18", "drain", "--set scene.frames=2");
     EXPECT_GE(objects.stats.at("drain_checks").get<int>(), 2 * 2) << fidelity;
     const VpRun one = run_scene_vp("teapot", fidelity, "float18", "drain");
-    EXPECT_FALSE(one.stats.contains("drain_checks")) << fidelity;
+    EXPECT_EQ(one.stats.at("drain_checks").get<int>(), 0) << fidelity;
   }
 }
 

@@ -109,6 +109,12 @@ nlohmann::json json_value(const Value& v) {
 
 }  // namespace
 
+std::string value_text(const KeySpec& k, const Value& v) {
+  YAML::Emitter out;
+  emit_value(out, k, v);
+  return out.c_str();
+}
+
 std::string dump_yaml(const Config& c, bool with_docs) {
   YAML::Emitter out;
   out << YAML::BeginMap;

@@ -176,30 +176,6 @@ std::string describe(const YAML::Node& n) {
   return "\"" + shorten(n.Scalar()) + "\"";
 }
 
-std::string number_text(double v, bool integer, bool hex) {
-  if (integer && hex) return fmt::format("{:#x}", static_cast<long long>(v));
-  if (integer) return fmt::format("{}", static_cast<long long>(v));
-  return fmt::format("{}", v);
-}
-
-// "an integer in [1, 262144] (zbt_addr is 18 bits)", "a number > 0"
-std::string expectation(const KeySpec& k, bool integer) {
-  std::string what = integer ? "an integer" : "a number";
-  if (!integer) what = "a finite number";
-  const bool lo = std::isfinite(k.min), hi = std::isfinite(k.max);
-  auto num = [&](double v) { return number_text(v, integer, k.hex); };
-  if (lo && hi)
-    what += fmt::format(" in {}{}, {}{}", k.min_exclusive ? "(" : "[", num(k.min), num(k.max),
-                        k.max_exclusive ? ")" : "]");
-  else if (lo)
-    what += fmt::format(" {} {}", k.min_exclusive ? ">" : ">=", num(k.min));
-  else if (hi)
-    what += fmt::format(" {} {}", k.max_exclusive ? "<" : "<=", num(k.max));
-  if (k.multiple_of > 1) what += fmt::format(", a multiple of {}", k.multiple_of);
-  if (!k.range_note.empty()) what += " (" + k.range_note + ")";
-  return what;
-}
-
 bool in_range(const KeySpec& k, double v) {
   if (k.min_exclusive ? !(v > k.min) : !(v >= k.min)) return false;
   if (k.max_exclusive ? !(v < k.max) : !(v <= k.max)) return false;
@@ -439,7 +415,11 @@ std::vector<Rule> rules() {
     r.push_back({{af, depth}, [s, af, depth](const Config& c) -> std::optional<std::string> {
                    const StageTiming& t = c.ip.stage(s);
                    if (t.almost_full <= t.fifo_depth) return std::nullopt;
-                   return fmt::format("{} ({}) must not exceed {} ({})", af, t.almost_full, depth, t.fifo_depth);
+                   std::string m = fmt::format("{} ({}) must not exceed {} ({})", af, t.almost_full, depth, t.fifo_depth);
+                   if (!c.origins.count(af))  // the depth was lowered below the default threshold
+                     m += fmt::format("; {} is at its default: set it too (for example {}={})", af, af,
+                                      std::max(1, t.fifo_depth - 2));
+                   return m;
                  }});
   }
   // A coordinate 0 .. size-1 must fit the rasterizer's unsigned port.
@@ -592,7 +572,11 @@ void apply_override(Config& c, const std::string& text) {
   while (!key.empty() && std::isspace(static_cast<unsigned char>(key.back()))) key.pop_back();
   while (!key.empty() && std::isspace(static_cast<unsigned char>(key.front()))) key.erase(0, 1);
   if (key.empty()) throw InputError(where, 0, "", "expected KEY=VALUE (for example platform.fidelity=at)");
-  if (!find_key(key) && !is_section(key) && !find_list(key))
+  const bool pattern = key.find('*') != std::string::npos;
+  const std::vector<std::string> targets = pattern ? matching_keys(key) : std::vector<std::string>{key};
+  if (pattern && targets.empty())
+    throw InputError(where, 0, key, "matches no key ('*' stands for one part of the path; vp keys lists them)");
+  if (!pattern && !find_key(key) && !is_section(key) && !find_list(key))
     throw InputError(where, 0, key, unknown_key_message(key));
   YAML::Node value;
   try {
@@ -600,7 +584,7 @@ void apply_override(Config& c, const std::string& text) {
   } catch (const YAML::Exception& e) {
     throw InputError(where, 0, key, "value is not valid YAML: " + e.msg);
   }
-  Loader(c, Source{where, false}).apply(key, value, 0);
+  for (const std::string& t : targets) Loader(c, Source{where, false}).apply(t, value, 0);
 }
 
 }  // namespace
@@ -643,6 +627,9 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
 
 void apply_overrides(Config& c, const std::vector<std::string>& overrides) {
   for (const std::string& o : overrides) apply_override(c, o);
+  // A scene with 2D lines and no scene.model has no 3D geometry: the value
+  // says so, so that the effective config (dump_yaml) reads the same.
+  if (!c.origins.count("scene.model") && !c.scene.lines_2d.empty()) c.scene.model = "none";
   check_rules(c);
 }
 

@@ -3,8 +3,11 @@
 #include "gfx/config/schema.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <utility>
+
+#include <fmt/format.h>
 
 namespace gfx::config {
 
@@ -122,7 +125,7 @@ std::vector<KeySpec> build() {
   Table t;
   constexpr double kMaxCycles = 1e6;
 
-  choices(t.add("platform.fidelity", KeyType::choice, "how time is modelled (DESIGN.md section 3)",
+  choices(t.add("platform.fidelity", KeyType::choice, "how time is modelled: reference (no time), lt, at, cycle (docs/design.md)",
                 [](auto& c) -> auto& { return c.platform.fidelity; }),
           {"reference", "lt", "at", "cycle"});
   choices(t.add("platform.number_format", KeyType::choice, "arithmetic of the pipeline",
@@ -217,7 +220,8 @@ std::vector<KeySpec> build() {
         [](auto& c) -> auto& { return c.display.double_buffer; });
 
   t.add("scene.model", KeyType::string, "cube, grid, sphere, none, or an OBJ file relative to this config",
-        [](auto& c) -> auto& { return c.scene.model; });
+        [](auto& c) -> auto& { return c.scene.model; })
+      .file_path = true;
   between(t.add("scene.model_params.sphere.triangles", KeyType::integer,
                 "triangles of the built-in UV sphere (exact when even)",
                 [](auto& c) -> auto& { return c.scene.model_params.sphere_triangles; }),
@@ -283,7 +287,8 @@ std::vector<ListSpec> build_lists() {
     l.resize = [](Config& c, std::size_t n) { c.scene.object_list.resize(n); };
     ItemTable t;
     t.add("model", KeyType::string, "cube, grid, sphere, or an OBJ file relative to this config",
-          [](auto& c, std::size_t i) -> auto& { return c.scene.object_list.at(i).model; });
+          [](auto& c, std::size_t i) -> auto& { return c.scene.object_list.at(i).model; })
+        .file_path = true;
     t.add("transform.translate", KeyType::vec3, "[x, y, z], applied last",
           [](auto& c, std::size_t i) -> auto& { return c.scene.object_list.at(i).transform.translate; });
     t.add("transform.rotate_deg", KeyType::vec3, "[x, y, z] degrees: Rz * Ry * Rx, right-handed",
@@ -384,6 +389,77 @@ const KeySpec* find_key(const std::string& path) {
   }();
   auto it = index.find(path);
   return it == index.end() ? nullptr : it->second;
+}
+
+namespace {
+
+std::vector<std::string> path_parts(const std::string& p) {
+  std::vector<std::string> v;
+  std::size_t start = 0, dot;
+  while ((dot = p.find('.', start)) != std::string::npos) v.push_back(p.substr(start, dot - start)), start = dot + 1;
+  v.push_back(p.substr(start));
+  return v;
+}
+
+std::string number_text(double v, bool integer, bool hex) {
+  if (integer && hex) return fmt::format("{:#x}", static_cast<long long>(v));
+  if (integer) return fmt::format("{}", static_cast<long long>(v));
+  return fmt::format("{}", v);
+}
+
+std::string range_text(const KeySpec& k, bool integer) {
+  std::string what;
+  const bool lo = std::isfinite(k.min), hi = std::isfinite(k.max);
+  auto num = [&](double v) { return number_text(v, integer, k.hex); };
+  if (lo && hi)
+    what += fmt::format(" in {}{}, {}{}", k.min_exclusive ? "(" : "[", num(k.min), num(k.max), k.max_exclusive ? ")" : "]");
+  else if (lo)
+    what += fmt::format(" {} {}", k.min_exclusive ? ">" : ">=", num(k.min));
+  else if (hi)
+    what += fmt::format(" {} {}", k.max_exclusive ? "<" : "<=", num(k.max));
+  if (k.multiple_of > 1) what += fmt::format(", a multiple of {}", k.multiple_of);
+  if (!k.range_note.empty()) what += " (" + k.range_note + ")";
+  return what;
+}
+
+}  // namespace
+
+std::vector<std::string> matching_keys(const std::string& pattern) {
+  if (pattern.find('*') == std::string::npos)
+    return find_key(pattern) ? std::vector<std::string>{pattern} : std::vector<std::string>{};
+  const std::vector<std::string> want = path_parts(pattern);
+  std::vector<std::string> out;
+  for (const KeySpec& spec : schema()) {
+    const std::vector<std::string> have = path_parts(spec.path);
+    if (have.size() != want.size()) continue;
+    bool match = true;
+    for (std::size_t i = 0; i < want.size() && match; ++i) match = want[i] == "*" || want[i] == have[i];
+    if (match) out.push_back(spec.path);
+  }
+  return out;
+}
+
+std::string expectation(const KeySpec& k, bool integer) {
+  return (integer ? "an integer" : "a finite number") + range_text(k, integer);
+}
+
+std::string type_text(const KeySpec& k) {
+  switch (k.type) {
+    case KeyType::boolean: return "true or false";
+    case KeyType::integer: return expectation(k, true);
+    case KeyType::real: return expectation(k, false);
+    case KeyType::choice: {
+      std::string s = "one of ";
+      for (std::size_t i = 0; i < k.choices.size(); ++i) s += (i ? ", " : "") + k.choices[i];
+      return s;
+    }
+    case KeyType::string: return k.file_path ? "a file or a built-in name" : "text";
+    case KeyType::vec3: return "[x, y, z]" + range_text(k, false);
+    case KeyType::scale: return "a number or [x, y, z]" + range_text(k, false);
+    case KeyType::rgb: return "[r, g, b], integers 0-255";
+    case KeyType::lines2d: return "a list of [x0, y0, x1, y1]";
+  }
+  return "";
 }
 
 }  // namespace gfx::config

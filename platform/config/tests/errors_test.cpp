@@ -103,7 +103,8 @@ const Case kFileCases[] = {
      "ip.clipper.fifo_depth (8)"},
     {"depth_under_default_almost_full", "ip:\n  clipper:\n    fifo_depth: 4\n",
      "configs/cfg.yaml:3: ip.clipper.fifo_depth: ip.clipper.almost_full (14) must not exceed "
-     "ip.clipper.fifo_depth (4)"},
+     "ip.clipper.fifo_depth (4); ip.clipper.almost_full is at its default: set it too (for example "
+     "ip.clipper.almost_full=2)"},
     {"ii_zero", "ip:\n  clipper:\n    ii_cycles: 0\n",
      "configs/cfg.yaml:3: ip.clipper.ii_cycles: expected an integer in [1, 1000000], got 0"},
     {"width_beyond_port", "platform:\n  resolution: {width: 640, height: 480}\n",

@@ -304,3 +304,49 @@ TEST(Loader, TheShortFormIsAOneObjectScene) {
 
 }  // namespace
 }  // namespace gfx::config
+
+namespace gfx::config {
+namespace {
+
+// --set takes '*' for one part of the path, as sweep files do.
+TEST(Overrides, StarSetsEveryMatchingKey) {
+  Config c;
+  apply_overrides(c, {"ip.*.fifo_depth=8", "ip.*.almost_full=6"});
+  for (const std::string& s : stage_names()) {
+    EXPECT_EQ(c.ip.stage(s).fifo_depth, 8) << s;
+    EXPECT_EQ(c.ip.stage(s).almost_full, 6) << s;
+    EXPECT_EQ(c.origins.at("ip." + s + ".fifo_depth").file, "--set ip.*.fifo_depth=8") << s;
+  }
+  EXPECT_EQ(c.ip.zbt.words, Config{}.ip.zbt.words) << "ip.zbt has no fifo_depth";
+  EXPECT_EQ(matching_keys("ip.*.divide_latency_cycles").size(), 4u) << "the four matrix units";
+  EXPECT_EQ(matching_keys("platform.clocks.*").size(), 7u);
+  EXPECT_TRUE(matching_keys("ip.*.nothing").empty());
+}
+
+TEST(Overrides, StarThatMatchesNothingIsBadInput) {
+  Config c;
+  try {
+    apply_overrides(c, {"ip.*.fifo=8"});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--set ip.*.fifo=8: ip.*.fifo: matches no key ('*' stands for one part of the path; vp keys lists them)");
+  }
+}
+
+// A depth below the default almost_full says which key to set with it.
+TEST(Overrides, DepthBelowTheDefaultThresholdNamesTheOtherKey) {
+  Config c;
+  try {
+    apply_overrides(c, {"ip.clipper.fifo_depth=8"});
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "--set ip.clipper.fifo_depth=8: ip.clipper.fifo_depth: ip.clipper.almost_full (14) must not exceed "
+              "ip.clipper.fifo_depth (8); ip.clipper.almost_full is at its default: set it too (for example "
+              "ip.clipper.almost_full=6)");
+  }
+}
+
+}  // namespace
+}  // namespace gfx::config

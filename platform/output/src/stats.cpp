@@ -20,21 +20,59 @@ void RunStats::count_rejection(const std::string& reason, std::uint64_t n) {
   lines_rejected_by_reason[reason] += n;
 }
 
+double RunStats::frames_per_s() const {
+  return sim_time_ps > 0 ? static_cast<double>(frames) / (static_cast<double>(sim_time_ps) * 1e-12) : 0.0;
+}
+
+const nlohmann::json& extra_defaults() {
+  static const nlohmann::json d = {
+      {"display_mode", ""},
+      {"elaborate", ""},
+      {"units_left_out", nlohmann::json::array()},
+      {"cpu", {{"reads", 0}, {"writes", 0}, {"bus_errors", 0}, {"irq_waits", 0}, {"syncs", 0}}},
+      {"vertices_unpaired", 0},
+      {"drain_checks", 0},
+      {"strip_restarts", 0},
+      {"zbt_storage",
+       {{"words", 0}, {"page_words", 0}, {"pages_allocated", 0}, {"bytes_allocated", 0}, {"bytes_if_allocated_whole", 0}}},
+      {"cycle", {{"zbt_granted_cycles", 0}, {"cpu_write_stall_cycles", 0}}},
+  };
+  return d;
+}
+
 nlohmann::json to_json(const numeric::FloatFlags& f) {
   return {{"overflow", f.overflow}, {"underflow", f.underflow}, {"invalid", f.invalid}, {"div_by_zero", f.div_by_zero}};
 }
 
 nlohmann::json to_json(const RunStats& s) {
-  nlohmann::json j;
+  nlohmann::json j = extra_defaults();
+  j.merge_patch(s.extra);
+  j["version"] = s.version;
+  j["config"] = s.config_path;
+  j["overrides"] = s.overrides;
   j["fidelity"] = s.fidelity;
   j["number_format"] = s.number_format;
   j["frames"] = s.frames;
-  j["sim_time_ns"] = s.sim_time_ns;
+  j["sim_time_ps"] = s.sim_time_ps;
+  j["sim_time_ns"] = s.sim_time_ns();
+  nlohmann::json frame_times = nlohmann::json::array();
+  std::uint64_t previous = 0;
+  for (std::uint64_t end : s.frame_end_ps) {
+    frame_times.push_back(static_cast<double>(end - previous) / 1000.0);
+    previous = end;
+  }
+  j["frame_times_ns"] = std::move(frame_times);
+  j["frames_per_s"] = s.frames_per_s();
+  j["bounding_stage"] = s.bounding_stage;
+  j["bounding_stage_busy_pct"] = s.bounding_stage_busy_pct;
   j["wall_s"] = s.wall_s;
   j["vertices_in"] = s.vertices_in;
   j["lines_in"] = s.lines_in;
   j["lines_rejected"] = s.lines_rejected;
-  j["lines_rejected_by_reason"] = s.lines_rejected_by_reason;
+  nlohmann::json reasons = nlohmann::json::object();
+  for (const char* r : kRejectionReasons) reasons[r] = 0;
+  for (const auto& [reason, n] : s.lines_rejected_by_reason) reasons[reason] = n;
+  j["lines_rejected_by_reason"] = std::move(reasons);
   j["lines_clipped"] = s.lines_clipped;
   j["lines_drawn"] = s.lines_drawn;
   j["pixels_written"] = s.pixels_written;
@@ -44,22 +82,22 @@ nlohmann::json to_json(const RunStats& s) {
   for (const auto& st : s.stages) {
     nlohmann::json e;
     e["name"] = st.name;
+    e["clock_mhz"] = st.clock_mhz;
     e["items_in"] = st.items_in;
     e["items_out"] = st.items_out;
-    if (s.timed) {
-      e["busy_cycles"] = st.busy_cycles;
-      e["stall_in_cycles"] = st.stall_in_cycles;
-      e["stall_out_cycles"] = st.stall_out_cycles;
-      e["max_fifo_occupancy"] = st.max_fifo_occupancy;
-    }
+    e["busy_cycles"] = st.busy_cycles;
+    e["stall_in_cycles"] = st.stall_in_cycles;
+    e["stall_out_cycles"] = st.stall_out_cycles;
+    e["max_fifo_occupancy"] = st.max_fifo_occupancy;
     e["float_exceptions"] = to_json(st.float_exceptions);
     stages.push_back(std::move(e));
   }
   j["stages"] = std::move(stages);
-  if (s.zbt) j["zbt"] = {{"reads", s.zbt->reads}, {"writes", s.zbt->writes}, {"conflict_cycles", s.zbt->conflict_cycles}};
-  if (s.dvi) j["dvi"] = {{"frames", s.dvi->frames}, {"underruns", s.dvi->underruns}};
+  const ZbtStats z = s.zbt.value_or(ZbtStats{});
+  j["zbt"] = {{"reads", z.reads}, {"writes", z.writes}, {"conflict_cycles", z.conflict_cycles}};
+  const DviStats d = s.dvi.value_or(DviStats{});
+  j["dvi"] = {{"frames", d.frames}, {"underruns", d.underruns}};
   j["modules_elaborated"] = s.modules_elaborated;
-  for (auto it = s.extra.begin(); it != s.extra.end(); ++it) j[it.key()] = it.value();
   return j;
 }
 

@@ -35,20 +35,13 @@ const std::set<std::string>& open_count_sections() {
 }
 
 // Every leaf path of stats.json that a sweep may name. Built from the
-// stats.json writer itself (a RunStats with every optional part present and
-// one entry per pipeline stage), plus the level-specific fields the platform
-// adds (platform/top/src/platform.cpp: display_mode, cpu.*; the clipper stage:
-// vertices_unpaired).
+// stats.json writer itself (every key is in every stats.json: a RunStats
+// with one entry per pipeline stage has them all).
 const std::set<std::string>& stats_fields() {
   static const std::set<std::string> fields = [] {
     output::RunStats sample;
     sample.timed = true;
-    sample.zbt = output::ZbtStats{};
-    sample.dvi = output::DviStats{};
     for (const std::string& s : config::stage_names()) sample.stage(s);
-    sample.extra["display_mode"] = "";
-    sample.extra["cpu"] = {{"reads", 0}, {"writes", 0}, {"bus_errors", 0}, {"irq_waits", 0}, {"syncs", 0}};
-    sample.extra["vertices_unpaired"] = 0;
     std::set<std::string> out;
     std::function<void(const json&, const std::string&)> walk = [&](const json& j, const std::string& prefix) {
       if (j.is_object() && !open_count_sections().count(prefix)) {
@@ -222,6 +215,7 @@ BoundingUnit bounding_unit(const json& stats, const config::Config& cfg) {
                                 cfg.platform.clocks.cpu_mhz});
   double most = 0.0;
   for (const Candidate& c : units) most = std::max(most, c.busy_ns);
+  if (most <= 0.0) return {};  // nothing was busy (reference: no time)
   BoundingUnit b;
   b.busy_ns = most;
   for (const Candidate& c : units)

@@ -144,27 +144,7 @@ class Parser {
 
   // The schema keys a sweep key names: itself, or with '*' parts every key
   // that matches part for part.
-  static std::vector<std::string> matching_keys(const std::string& pattern) {
-    if (pattern.find('*') == std::string::npos) return config::find_key(pattern) ? std::vector<std::string>{pattern}
-                                                                                 : std::vector<std::string>{};
-    auto parts = [](const std::string& p) {
-      std::vector<std::string> v;
-      std::size_t start = 0, dot;
-      while ((dot = p.find('.', start)) != std::string::npos) v.push_back(p.substr(start, dot - start)), start = dot + 1;
-      v.push_back(p.substr(start));
-      return v;
-    };
-    const std::vector<std::string> want = parts(pattern);
-    std::vector<std::string> out;
-    for (const config::KeySpec& spec : config::schema()) {
-      const std::vector<std::string> have = parts(spec.path);
-      if (have.size() != want.size()) continue;
-      bool match = true;
-      for (std::size_t i = 0; i < want.size() && match; ++i) match = want[i] == "*" || want[i] == have[i];
-      if (match) out.push_back(spec.path);
-    }
-    return out;
-  }
+  static std::vector<std::string> matching_keys(const std::string& pattern) { return config::matching_keys(pattern); }
 
   // A dotted config key (or pattern) of the schema, whose keys no other
   // entry of the sweep sets; returns the keys it sets.

@@ -1,5 +1,6 @@
 #include "gfx/top/platform.h"
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -24,6 +25,10 @@ pipeline::TimingLevel timing_level(config::Fidelity f) {
 }
 
 namespace {
+
+std::uint64_t picoseconds(const sc_core::sc_time& t) {
+  return static_cast<std::uint64_t>(std::llround(t / sc_core::sc_time(1, sc_core::SC_PS)));
+}
 
 // The scene image the firmware reads (gfx3d_scene.h), over the program's data.
 struct SceneImage {
@@ -141,7 +146,9 @@ output::RunStats run_format(const config::Config& cfg, const program::SceneProgr
   cpu.irq(irq);
 
   int frame = 0;
+  std::vector<std::uint64_t> frame_end_ps;
   accel.on_frame_captured = [&](const CapturedFrame& f) {
+    frame_end_ps.push_back(picoseconds(sc_core::sc_time_stamp()));
     if (sink) sink(frame, f);
     ++frame;
   };
@@ -180,7 +187,8 @@ output::RunStats run_format(const config::Config& cfg, const program::SceneProgr
   stats.timed = true;
   accel.fill_stats(stats);
   stats.frames = frame;
-  stats.sim_time_ns = sc_core::sc_time_stamp().to_seconds() * 1e9;
+  stats.frame_end_ps = std::move(frame_end_ps);
+  stats.sim_time_ps = picoseconds(sc_core::sc_time_stamp());
   // display.mode frame captures each finished frame (no scan-out, so no
   // underruns); timed fills dvi from the scan-out controller.
   if (!stats.dvi) stats.dvi = output::DviStats{static_cast<std::uint64_t>(frame), 0};

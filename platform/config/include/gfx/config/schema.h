@@ -44,6 +44,10 @@ struct KeySpec {
   std::vector<std::string> choices;  // choice
   long long multiple_of = 0;         // integer: must be a multiple of this (0: any)
   bool hex = false;                  // integer: dump as 0x...
+  // string: a file, relative to the config's folder unless absolute (or a
+  // built-in name such as scene.model's "cube"); the effective config that
+  // vp run writes gives it absolute.
+  bool file_path = false;
   std::function<Value(const Config&)> get;
   std::function<void(Config&, const Value&)> set;
   // A key of a list item (ListSpec::items): get/set address item `index`.
@@ -79,6 +83,21 @@ const KeySpec* find_key(const std::string& path);
 // The keys of the one-object short form (scene.model, scene.transform.*,
 // scene.color, scene.animation.*) that scene.objects replaces.
 const std::vector<std::string>& short_form_object_keys();
+
+// The schema keys a dotted pattern names: the key itself, or with '*' parts
+// every key that matches part for part ("ip.*.fifo_depth": one a stage).
+// Empty when none does. --set and sweep files take these patterns.
+std::vector<std::string> matching_keys(const std::string& pattern);
+
+// What a key takes, in words: "an integer in [1, 65536]", "a finite number
+// > 0", "one of reference, lt, at, cycle", "[x, y, z]" (for vp keys and the
+// loader's messages). `integer`: the range as integers (a vec3's components
+// are numbers).
+std::string expectation(const KeySpec& k, bool integer);
+std::string type_text(const KeySpec& k);
+// A value as the YAML a config would give it ("169.578", "[0, 0, 4]",
+// "0x80000000"); dump.cpp.
+std::string value_text(const KeySpec& k, const Value& v);
 
 // Every list of mappings, and the one at this dotted path (or nullptr).
 const std::vector<ListSpec>& list_schema();

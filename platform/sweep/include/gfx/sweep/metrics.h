@@ -1,4 +1,4 @@
-// Metrics of a sweep point, taken from its stats.json (DESIGN.md section 5):
+// Metrics of a sweep point, taken from its stats.json (docs/stats.md):
 //
 // - any field by dotted path: `sim_time_ns`, `zbt.conflict_cycles`,
 //   `cpu.writes`, `lines_rejected_by_reason.<reason>`; `stages.<name>.<field>`
