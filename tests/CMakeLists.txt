@@ -12,7 +12,7 @@ target_link_libraries(gfx_vp_runner PUBLIC fmt::fmt)
 target_compile_definitions(gfx_vp_runner PRIVATE VP_BINARY="$<TARGET_FILE:vp>" GFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(gfx_vp_runner vp)
 
-gfx_add_test(vp_cli_test SOURCES vp/vp_cli_test.cpp LIBS gfx_vp_runner nlohmann_json::nlohmann_json fmt::fmt)
+gfx_add_test(vp_cli_test SOURCES vp/vp_cli_test.cpp LIBS gfx_vp_runner gfx_config nlohmann_json::nlohmann_json fmt::fmt)
 gfx_add_test(platform_run_test SOURCES platform/platform_run_test.cpp
   LIBS gfx_vp_runner gfx_output nlohmann_json::nlohmann_json fmt::fmt)
 gfx_add_test(cycle_run_test SOURCES platform/cycle_run_test.cpp

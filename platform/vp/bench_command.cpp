@@ -560,6 +560,9 @@ Command register_bench(CLI::App& app) {
   cmd->add_option("--formats", opts->formats, "Number formats")->capture_default_str();
   cmd->add_option("--scenes", opts->scenes, "Scenes: names in configs/scenes/ or config paths")->capture_default_str();
   cmd->add_option("--set", opts->overrides, "Override a config key in every run: dotted.key=value (repeatable)");
+  cmd->footer(
+      "Example: vp bench --scenes cube bunny --levels lt at --repeat 3 --out out/bench\n"
+      "Wall-clock time of each run (medians); the config keys for --set: vp keys [PATTERN].");
   return Command{cmd, [opts] { return bench(*opts); }};
 }
 

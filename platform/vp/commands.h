@@ -21,7 +21,10 @@ struct Command {
 // vp run CONFIG [--set key=value]... [--out DIR] [--log-regs]
 Command register_run(CLI::App& app);
 
-// vp unit-bench CONFIG --stage S [--items N] [--line-pixels L] (hidden): one unit alone at cycle, JSON
+// vp keys [PATTERN]: the config keys with their defaults, descriptions and values
+Command register_keys(CLI::App& app);
+
+// vp unit-bench CONFIG --stage S [--items N] [--line-pixels L]: one unit alone at cycle, JSON
 Command register_unit_bench(CLI::App& app);
 
 // vp tradeoff CONFIG [--out DIR]: every fidelity x number format, cost and error
@@ -35,6 +38,9 @@ Command register_bench(CLI::App& app);
 
 // vp reproduce-thesis [--config FILE] [--scene FILE] [--out DIR]: the thesis's figures at cycle
 Command register_reproduce_thesis(CLI::App& app);
+
+// vp's version (the project's, from CMake; run_output.cpp).
+const char* version();
 
 // The path of this vp executable (for commands that run vp in child processes).
 std::string self_path();

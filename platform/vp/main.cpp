@@ -4,6 +4,8 @@
 
 #include <unistd.h>
 
+#include <systemc>
+
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -29,9 +31,16 @@ std::string self_path() {
 int main(int argc, char** argv) {
   CLI::App app{"gfx3d-vp: a virtual platform of the FPGA 3D wireframe graphics accelerator"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("vp ") + gfx::vp::version() + " (gfx3d-vp; SystemC " +
+                                        sc_core::sc_release() + ")");
+  app.footer(
+      "Example: vp run configs/scenes/cube.yaml --set platform.fidelity=at --out out/cube\n"
+      "Each command's --help has its own examples. The config keys: vp keys [PATTERN]; stats.json's fields: "
+      "docs/stats.md.");
 
   const std::vector<gfx::vp::Command> commands = {
       gfx::vp::register_run(app),
+      gfx::vp::register_keys(app),
       gfx::vp::register_unit_bench(app),
       gfx::vp::register_tradeoff(app),
       gfx::vp::register_sweep(app),
@@ -44,6 +53,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     // CLI11 reports an unknown sub-command as "A subcommand is required":

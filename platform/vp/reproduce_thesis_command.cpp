@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "child_run.h"
+#include "cli_checks.h"
 #include "commands.h"
 #include "gfx/config/config.h"
 #include "gfx/scene/mesh.h"
@@ -185,11 +186,15 @@ Command register_reproduce_thesis(CLI::App& app) {
   cmd->add_option("--scene", o->scene, "Config of the integrated-pipeline run (its own clocks)")->capture_default_str();
   cmd->add_option("--set", o->overrides, "Override a config key in every run: dotted.key=value (repeatable)");
   cmd->add_option("--out", o->out_dir, "Output directory")->capture_default_str();
-  cmd->add_option("--items", o->items, "Items fed to each unit alone")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--items", o->items, "Items fed to each unit alone")->capture_default_str()->check(count_at_least(1));
   cmd->add_option("--fill-line-pixels", o->fill_line_pixels, "Line length of the fill-rate run")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(count_at_least(1));
   cmd->add_flag("--skip-pipeline", o->skip_pipeline, "Only the units alone");
+  cmd->footer(
+      "Example: vp reproduce-thesis --out out/thesis\n"
+      "  vp reproduce-thesis --config my_timing.yaml     (the units and the pipeline run take its timing)\n"
+      "The config keys (for the files and --set): vp keys [PATTERN].");
   return Command{cmd, [o] { return reproduce(*o); }};
 }
 

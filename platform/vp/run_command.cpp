@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "cli_checks.h"
 #include "commands.h"
 #include "progress.h"
 #include "run_output.h"
@@ -82,9 +83,21 @@ int run_command(const RunOptions& o) {
   // --out is command-line input: a folder that cannot be made or written is
   // bad input (exit 2), found before any simulation time is spent. A write
   // that fails later (a full disk) is exit 1.
+  const bool out_existed = std::filesystem::exists(o.out_dir);
   if (const std::string why = prepare_out_dir(o.out_dir); !why.empty()) {
     std::fprintf(stderr, "vp run: --out %s: cannot create output directory: %s\n", o.out_dir.c_str(), why.c_str());
     return 2;
+  }
+  // The other files the run will write (they may be in DIR), checked before
+  // it starts; a folder made just now goes again.
+  for (const auto& [option, path] : {std::pair<const char*, std::string>{"--vcd", vcd_file(o.vcd)}, {"--trace", o.trace}}) {
+    if (path.empty()) continue;
+    if (const std::string why = cannot_write(path); !why.empty()) {
+      std::fprintf(stderr, "vp run: %s %s: cannot write: %s\n", option, path.c_str(), why.c_str());
+      std::error_code ec;
+      if (!out_existed) std::filesystem::remove(o.out_dir, ec);  // only if empty
+      return 2;
+    }
   }
   remove_earlier_frames(o.out_dir);
   write_text((std::filesystem::path(o.out_dir) / "config.yaml").string(), effective_config_yaml(cfg, o.overrides));
@@ -160,8 +173,17 @@ Command register_run(CLI::App& app) {
                   "fidelity at or cycle: write per-stage busy/stall intervals and FIFO levels as Chrome trace-event "
                   "JSON (open in Perfetto)");
   cmd->add_option("--trace-max-events", opts->trace_max_events,
-                  "--trace: stop recording after this many events (the file says it was truncated)")
-      ->capture_default_str();
+                  "--trace: stop recording after this many events (the file and stderr say it was cut)")
+      ->capture_default_str()
+      ->check(count_at_least(1));
+  cmd->footer(
+      "Examples:\n"
+      "  vp run configs/scenes/cube.yaml --out out/cube\n"
+      "  vp run configs/scenes/bunny.yaml --set platform.fidelity=at --set 'ip.*.ii_cycles=1' --out out/bunny\n"
+      "  vp run configs/scenes/teapot.yaml --set platform.fidelity=cycle --vcd out/teapot.vcd --trace out/teapot.json\n"
+      "The config keys (for the file and --set): vp keys [PATTERN]; configs/default.yaml sets every one.\n"
+      "DIR gets frame_NNNN.png, stats.json (docs/stats.md names every field) and config.yaml (the effective config,\n"
+      "which vp run takes back to repeat the run).");
   return Command{cmd, [opts] { return run_command(*opts); }};
 }
 

@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <regex>
 #include <system_error>
@@ -30,6 +32,22 @@ std::string prepare_out_dir(const std::string& dir) {
   if (!ec && !fs::is_directory(dir, ec_dir)) ec = ec_dir ? ec_dir : std::make_error_code(std::errc::not_a_directory);
   if (!ec && ::access(dir.c_str(), W_OK | X_OK) != 0) ec = std::error_code(errno, std::generic_category());
   return ec ? ec.message() : std::string();
+}
+
+std::string cannot_write(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return "is a folder";
+  const bool existed = fs::exists(path, ec);
+  std::FILE* f = std::fopen(path.c_str(), "a");
+  if (!f) return std::strerror(errno);
+  std::fclose(f);
+  if (!existed) fs::remove(path, ec);
+  return std::string();
+}
+
+std::string vcd_file(const std::string& option) {
+  if (option.empty()) return option;
+  return option.size() > 4 && option.compare(option.size() - 4, 4, ".vcd") == 0 ? option : option + ".vcd";
 }
 
 int remove_earlier_frames(const std::string& dir) {

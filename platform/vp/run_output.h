@@ -19,6 +19,14 @@ const char* version();
 // "" if `dir` exists or was made and can be written; otherwise why not.
 std::string prepare_out_dir(const std::string& dir);
 
+// "" if a file can be written at `path` (made or replaced; nothing is left
+// behind by asking); otherwise why not ("Permission denied", "is a folder").
+std::string cannot_write(const std::string& path);
+
+// The file `vp run --vcd FILE` writes: FILE if it ends in .vcd, else FILE.vcd
+// (SystemC adds the extension).
+std::string vcd_file(const std::string& option);
+
 // Removes what an earlier run wrote into `dir` and this one will not
 // overwrite: frame_NNNN.png and scanout_NNNN.png (no other file). Returns
 // how many files went.

@@ -25,6 +25,7 @@
 
 #include <fmt/format.h>
 
+#include "cli_checks.h"
 #include "commands.h"
 #include "gfx/config/input_error.h"
 #include "gfx/sweep/plots.h"
@@ -257,12 +258,18 @@ Command register_sweep(CLI::App& app) {
   cmd->add_option("sweep", opts->sweep, "Sweep file (YAML: base, grid, zip, metrics, ...)")->required();
   cmd->add_option("--out", opts->out_dir, "Output directory (default: out/sweeps/<sweep name>; --merge: the first DIR)");
   cmd->add_option("-j,--jobs", opts->jobs, "Points run at once (default: the number of cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(count_at_least(1));
   cmd->add_flag("--resume", opts->resume, "Skip the points that results.csv already has with status ok");
   cmd->add_flag("--list", opts->list, "Print one self-contained shell command per point (for GNU parallel, Slurm)");
   cmd->add_option("--merge", opts->merge, "Gather the points' results found in these folders into results.csv")
       ->expected(1, -1);
   cmd->add_option("--point", opts->point, "Run only this point (what --list prints); leaves points/ID/result.json");
+  cmd->footer(
+      "Examples:\n"
+      "  vp sweep configs/sweeps/clipper_pipelining.yaml -j 2\n"
+      "  vp sweep configs/sweeps/sys_clock.yaml --list | parallel     (then: vp sweep ... --merge DIR)\n"
+      "A sweep file sets config keys (vp keys [PATTERN]; '*' for one part of a path) and names stats.json\n"
+      "fields as metrics (docs/stats.md, docs/sweeps.md).");
   return Command{cmd, [opts] { return sweep_command(*opts); }};
 }
 

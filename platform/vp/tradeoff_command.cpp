@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "child_run.h"
+#include "cli_checks.h"
 #include "commands.h"
 #include "gfx/config/config.h"
 #include "gfx/output/png.h"
@@ -217,7 +218,13 @@ Command register_tradeoff(CLI::App& app) {
   cmd->add_option("config", o->config, "Platform config (YAML)")->required();
   cmd->add_option("--set", o->overrides, "Override a config key for every run (repeatable)");
   cmd->add_option("--out", o->out_dir, "Output directory")->capture_default_str();
-  cmd->add_option("--repeat", o->repeat, "Runs per point; the wall time is their median")->capture_default_str();
+  cmd->add_option("--repeat", o->repeat, "Runs per point; the wall time is their median")
+      ->capture_default_str()
+      ->check(count_at_least(1));
+  cmd->footer(
+      "Example: vp tradeoff configs/scenes/bunny.yaml --repeat 3 --out out/tradeoff\n"
+      "Runs every fidelity level x number format; prints the table and writes tradeoff.csv, .md and .png.\n"
+      "The config keys (for the file and --set): vp keys [PATTERN].");
   return Command{cmd, [o] { return tradeoff(*o); }};
 }
 

@@ -1,6 +1,6 @@
 // `vp unit-bench CONFIG --stage S [--items N] [--line-pixels L] [--set k=v]...`
-// (hidden; for vp reproduce-thesis, which runs it in a child process: one
-// SystemC elaboration per process). Elaborates the one stage at fidelity
+// (vp reproduce-thesis runs it in a child process a unit: one SystemC
+// elaboration per process). Elaborates the one stage at fidelity
 // cycle at its configured clock, feeds it back to back and prints its
 // measured throughput as one JSON object on stdout.
 #include <cstdio>
@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli_checks.h"
 #include "commands.h"
 #include "gfx/config/config.h"
 #include "gfx/top/unit_bench.h"
@@ -53,14 +54,20 @@ int unit_bench_command(const UnitBenchOptions& o) {
 Command register_unit_bench(CLI::App& app) {
   auto opts = std::make_shared<UnitBenchOptions>();
   CLI::App* cmd = app.add_subcommand("unit-bench", "One unit alone at fidelity cycle, back to back; JSON on stdout");
-  cmd->group("");  // hidden: a building block of vp reproduce-thesis
   cmd->add_option("config", opts->config, "Platform config (YAML)")->required();
   cmd->add_option("--set", opts->overrides, "Override a config key: dotted.key=value (repeatable)");
   cmd->add_option("--stage", opts->stage, "input, world, view, clipper, projection, screen, float_to_int, rasterizer")
       ->required();
-  cmd->add_option("--items", opts->items, "Tokens to feed (vertices; lines for the rasterizer)")->capture_default_str();
+  cmd->add_option("--items", opts->items, "Tokens to feed (vertices; lines for the rasterizer)")
+      ->capture_default_str()
+      ->check(count_at_least(1));
   cmd->add_option("--line-pixels", opts->line_pixels, "rasterizer: pixels per line (1 = one-pixel lines)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(count_at_least(1));
+  cmd->footer(
+      "Example: vp unit-bench configs/thesis_virtex5.yaml --stage clipper --items 20000\n"
+      "Prints the unit's throughput at its clock (items/s, pixels/s) as JSON; vp reproduce-thesis runs it a unit.\n"
+      "The config keys: vp keys [PATTERN].");
   return Command{cmd, [opts] { return unit_bench_command(*opts); }};
 }
 

@@ -6,11 +6,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <sstream>
 #include <string>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "gfx/config/schema.h"
 #include "vp_runner.h"
 
 namespace {
@@ -94,6 +97,68 @@ TEST(VpCli, BadCommandLineIsExitTwo) {
   EXPECT_EQ(vp("frobnicate", dir).status, 2);
   EXPECT_EQ(vp("run", dir).status, 2);
   EXPECT_EQ(vp("--help", dir).status, 0);
+}
+
+TEST(VpCli, VersionIsTheOneInStats) {
+  const fs::path dir = scratch("version");
+  const VpResult v = vp("--version", dir);
+  ASSERT_EQ(v.status, 0) << v.err;
+  ASSERT_EQ(v.out.rfind("vp ", 0), 0u) << v.out;
+  const VpResult r = vp(fmt::format("run '{}' --out '{}'", source("configs/scenes/cube.yaml"), (dir / "o").string()), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string version = nlohmann::json::parse(slurp(dir / "o" / "stats.json")).at("version");
+  EXPECT_EQ(v.out.substr(3, version.size() + 1), version + " ") << v.out;
+}
+
+// vp keys lists the schema: every key and every list item key, one line each.
+TEST(VpCli, KeysListsEverySchemaKey) {
+  const fs::path dir = scratch("keys");
+  const VpResult r = vp("keys", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::set<std::string> listed;
+  std::istringstream in(r.out);
+  std::string line;
+  std::getline(in, line);  // the header
+  while (std::getline(in, line)) listed.insert(line.substr(0, line.find(' ')));
+  std::set<std::string> schema;
+  for (const auto& k : gfx::config::schema()) schema.insert(k.path);
+  for (const auto& l : gfx::config::list_schema()) {
+    schema.insert(l.path);
+    for (const auto& k : l.items) schema.insert(l.path + "[]." + k.path);
+  }
+  EXPECT_EQ(listed, schema);
+  EXPECT_NE(r.out.find("platform.fidelity"), std::string::npos);
+  EXPECT_NE(r.out.find("one of reference, lt, at, cycle"), std::string::npos) << "the values a key takes";
+}
+
+TEST(VpCli, KeysPatternSelects) {
+  const fs::path dir = scratch("keys_pattern");
+  const VpResult stars = vp("keys 'ip.*.fifo_depth'", dir);
+  ASSERT_EQ(stars.status, 0) << stars.err;
+  EXPECT_EQ(lines(stars.out), 1 + 8) << stars.out;
+  const VpResult section = vp("keys ip.clipper", dir);
+  EXPECT_EQ(lines(section.out), 1 + 5) << section.out;  // clock, latency, ii, fifo_depth, almost_full
+  const std::size_t at = section.out.find("ip.clipper.ii_cycles ");
+  ASSERT_NE(at, std::string::npos) << section.out;
+  const std::string row = section.out.substr(at, section.out.find('\n', at) - at);
+  EXPECT_NE(row.find(" 30 "), std::string::npos) << "the default: " << row;
+  const VpResult none = vp("keys frobnicate", dir);
+  EXPECT_EQ(none.status, 2);
+  EXPECT_EQ(lines(none.err), 1);
+}
+
+// Every command's --help has an example and says where the keys are listed.
+TEST(VpCli, EveryHelpHasAnExampleAndPointsToTheKeys) {
+  const fs::path dir = scratch("help");
+  for (const char* cmd : {"run", "keys", "tradeoff", "sweep", "bench", "reproduce-thesis", "unit-bench"}) {
+    const VpResult r = vp(fmt::format("{} --help", cmd), dir);
+    EXPECT_EQ(r.status, 0) << cmd;
+    EXPECT_NE(r.out.find("Example"), std::string::npos) << cmd << ":\n" << r.out;
+    EXPECT_NE(r.out.find("vp keys"), std::string::npos) << cmd << ":\n" << r.out;
+  }
+  const VpResult top = vp("--help", dir);
+  for (const char* cmd : {"run", "keys", "tradeoff", "sweep", "bench", "reproduce-thesis", "unit-bench"})
+    EXPECT_NE(top.out.find(std::string("  ") + cmd + " "), std::string::npos) << cmd << " is not listed:\n" << top.out;
 }
 
 }  // namespace
