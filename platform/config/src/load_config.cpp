@@ -565,6 +565,24 @@ void check_documents(const std::string& text, const std::string& file) {
   }
 }
 
+// The first line up to `last` whose indentation has a tab (line, column),
+// if any: yaml-cpp reports it as whatever the tab makes of the structure
+// ("illegal map value"), so a parse error there is named for what it is.
+std::optional<std::pair<int, int>> tab_indentation(const std::string& text, int last) {
+  int line = 1;
+  for (std::size_t pos = 0; pos < text.size() && line <= last; ++line) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string::npos) end = text.size();
+    const std::size_t content = text.find_first_not_of(" \t", pos);
+    if (content < end) {
+      const std::size_t tab = text.find('\t', pos);
+      if (tab < content) return std::make_pair(line, static_cast<int>(tab - pos) + 1);
+    }
+    pos = end + 1;
+  }
+  return std::nullopt;
+}
+
 void apply_override(Config& c, const std::string& text) {
   const std::string where = "--set " + text;
   const std::size_t eq = text.find('=');
@@ -601,6 +619,9 @@ Config parse_config(const std::string& text, const std::string& path, const std:
     check_documents(text, path);  // before LoadAll, which can loop forever
     docs = YAML::LoadAll(text);
   } catch (const YAML::ParserException& e) {
+    if (const auto tab = tab_indentation(text, e.mark.line >= 0 ? e.mark.line + 1 : 1 << 30))
+      throw InputError(path, tab->first, "",
+                       fmt::format("a tab in the indentation (column {}): YAML indents with spaces", tab->second));
     throw InputError(path, e.mark.line >= 0 ? e.mark.line + 1 : 0, "",
                      e.mark.column >= 0 ? fmt::format("not valid YAML: {} (column {})", e.msg, e.mark.column + 1)
                                         : "not valid YAML: " + e.msg);
@@ -622,7 +643,14 @@ Config load_config(const std::string& path, const std::vector<std::string>& over
   if (!in) throw InputError(path, 0, "", std::string("cannot open config: ") + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_config(text.str(), path, overrides);
+  Config c = parse_config(text.str(), path, overrides);
+  // A file with no keys (empty, or comments only) would run the defaults:
+  // more likely the wrong file than a wish for the built-in cube.
+  if (YAML::Load(text.str()).IsNull())
+    throw InputError(path, 0, "",
+                     "empty config: no keys, only comments or nothing (configs/default.yaml sets every key; "
+                     "vp keys lists them)");
+  return c;
 }
 
 void apply_overrides(Config& c, const std::vector<std::string>& overrides) {

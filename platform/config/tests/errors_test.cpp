@@ -1,4 +1,5 @@
 // Every error path of the config loader: one line naming file, line and key.
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -253,6 +254,42 @@ TEST(FileErrors, WhatIsOneLineWhateverThePartsHold) {
 TEST(FileErrors, BinaryWithNulByte) {
   const std::string text("scene:\n  frames: 1\n\x7f" "ELF\0\0\x02", 26);
   EXPECT_EQ(error_of(text), "configs/cfg.yaml:3: not a text file (byte 0x00 at column 5)");
+}
+
+// yaml-cpp calls a tab in the indentation "illegal map value" (or whatever
+// the tab makes of the structure): the error names the tab.
+TEST(FileErrors, TabInTheIndentation) {
+  const std::pair<const char*, int> cases[] = {{"platform:\n  fidelity: at\nscene:\n\tframes: 2\n", 4},
+                                               {"scene:\n  frames: 2\n \t# a comment\n", 3}};
+  for (const auto& [text, line] : cases) {
+    try {
+      parse_config(text, "t.yaml");
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("a tab in the indentation (column "), std::string::npos) << e.what();
+      EXPECT_EQ(e.line, line) << e.what();
+    }
+  }
+  // A tab elsewhere (in a value, after the indentation) is YAML's business.
+  EXPECT_EQ(parse_config("scene:\n  model: \"a\\tb.obj\"\n  frames: 3\n", "t.yaml").scene.frames, 3);
+}
+
+// An empty file or one of comments only is not a config (it would run the
+// defaults); text given to parse_config is the caller's business.
+TEST(FileErrors, EmptyConfigFile) {
+  const std::string dir = ::testing::TempDir();
+  for (const char* text : {"", "# nothing\n\n# here\n", "---\n"}) {
+    const std::string p = dir + "/empty_config_test.yaml";
+    std::ofstream(p) << text;
+    try {
+      load_config(p);
+      ADD_FAILURE() << "no error for \"" << text << "\"";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), p + ": empty config: no keys, only comments or nothing (configs/default.yaml "
+                                           "sets every key; vp keys lists them)");
+    }
+    std::remove(p.c_str());
+  }
 }
 
 TEST(FileErrors, MissingFileAndDirectory) {

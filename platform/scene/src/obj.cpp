@@ -83,6 +83,22 @@ struct Counts {
   std::vector<std::size_t> ignored_tags;  // offsets of the tags of lines other than v, f, l
 };
 
+// The OBJ format's other statements (Wavefront's specification: texture and
+// normal vertices, free-form geometry, grouping, display attributes; and
+// tinyobjloader's vw and t): skipped, they draw no line. Anything else is
+// not OBJ, most likely a typo or another file.
+bool is_other_statement(const std::string& tag) {
+  static const char* const kOther[] = {"vt",    "vn",    "vp",   "p",        "o",        "g",        "s",
+                                       "mg",    "mtllib", "usemtl", "cstype", "deg",     "bmat",     "step",
+                                       "curv",  "curv2", "surf", "parm",     "trim",     "hole",     "scrv",
+                                       "sp",    "end",   "con",  "bevel",    "c_interp", "d_interp", "lod",
+                                       "usemap", "maplib", "shadow_obj", "trace_obj", "ctech", "stech", "call",
+                                       "csh",   "vw",    "t"};
+  for (const char* k : kOther)
+    if (tag == k) return true;
+  return false;
+}
+
 // A positive reference to check once all vertices are known.
 struct ForwardRef {
   int line;
@@ -119,7 +135,13 @@ Counts check_obj(const std::string& text, const std::string& name) {
     }
     const std::vector<std::string> tok = tokens_of(line);
     if (tok.empty() || tok[0][0] == '#') continue;
-    if (tok[0] != "v" && tok[0] != "f" && tok[0] != "l") c.ignored_tags.push_back(line_start + line.find(tok[0]));
+    if (tok[0] != "v" && tok[0] != "f" && tok[0] != "l") {
+      if (!is_other_statement(tok[0]))
+        fail(fmt::format("unknown statement \"{}\" (an OBJ line is v, f or l, a # comment, or a statement this "
+                         "reader skips: vt, vn, vp, p, o, g, s, mtllib, usemtl, ...)",
+                         tok[0].size() <= 24 ? tok[0] : tok[0].substr(0, 21) + "..."));
+      c.ignored_tags.push_back(line_start + line.find(tok[0]));
+    }
 
     if (tok[0] == "v") {
       const std::size_t n = tok.size() - 1;
@@ -170,8 +192,8 @@ Counts check_obj(const std::string& text, const std::string& name) {
       }
       ++(face ? c.faces : c.lines);
     }
-    // Anything else (vt, vn, g, o, s, usemtl, mtllib, p, ...) is ignored,
-    // and hidden from tinyobjloader (see parse_obj).
+    // The other statements (vt, vn, g, o, s, usemtl, mtllib, p, ...) are
+    // skipped, and hidden from tinyobjloader (see parse_obj).
   }
   for (const ForwardRef& r : refs)
     if (r.index > c.vertices)

@@ -273,6 +273,23 @@ TEST(ObjErrors, MalformedLines) {
             "m.obj:4: face vertex \"#\" is not a vertex reference (OBJ indices are non-zero integers)");
 }
 
+// A line that is no OBJ statement is an error, not skipped: "vertex 1 1 1"
+// would otherwise lose a vertex and shift every later index.
+TEST(ObjErrors, UnknownStatementNamesItsLine) {
+  const std::string why =
+      " (an OBJ line is v, f or l, a # comment, or a statement this reader skips: vt, vn, vp, p, o, g, s, mtllib, "
+      "usemtl, ...)";
+  EXPECT_EQ(error_of_text("v 0 0 0\nv 1 0 0\nvertex 0 1 0\nf 1 2 3\n"), "m.obj:3: unknown statement \"vertex\"" + why);
+  EXPECT_EQ(error_of_text("v 0 0 0\nV 1 0 0\n"), "m.obj:2: unknown statement \"V\"" + why) << "statements are lower case";
+  EXPECT_EQ(error_of_text("<html>\n"), "m.obj:1: unknown statement \"<html>\"" + why) << "not an OBJ file";
+  // The format's other statements are skipped.
+  EXPECT_EQ(parse_obj("mtllib a.mtl\no x\ng y\nusemtl m\ns 1\nv 0 0 0\nvt 0 0\nvn 0 0 1\nv 1 0 0\nv 0 1 0\n"
+                      "cstype bspline\ndeg 3\nf 1 2 3\nend\n",
+                      "ok.obj")
+                .edges.size(),
+            3u);
+}
+
 TEST(ObjErrors, MissingFileOrDirectory) {
   EXPECT_EQ(error_of_file("/nonexistent/x.obj"), "/nonexistent/x.obj: cannot open OBJ file: No such file or directory");
   EXPECT_EQ(error_of_file(kData), kData + ": cannot read OBJ file: is a directory");

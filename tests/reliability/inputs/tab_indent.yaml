@@ -1,0 +1,4 @@
+platform:
+  fidelity: at
+scene:
+	frames: 2
