@@ -52,6 +52,23 @@ output::RgbImage to_image(const top::CapturedFrame& f) {
   return img;
 }
 
+// The one line vp run ends with: what ran, how long in simulated time, how
+// fast, what bounds it, what came out, where it went.
+std::string summary(const output::RunStats& s, const std::string& out_dir) {
+  std::string timing = "no simulated time";
+  if (s.sim_time_ps > 0) {
+    const double ns = s.sim_time_ns();
+    const std::string t = ns >= 1e6 ? fmt::format("{:.3f} ms", ns * 1e-6) : fmt::format("{:.3f} us", ns * 1e-3);
+    timing = fmt::format("{} simulated, {:.4g} frames/s", t, s.frames_per_s());
+    if (!s.bounding_stage.empty())
+      timing += fmt::format(", bound by {} (busy {:.1f} %)", s.bounding_stage, s.bounding_stage_busy_pct);
+  }
+  return fmt::format("vp: {} frame{} at {}/{}: {}; {} lines in, {} drawn, {} rejected, {} pixels; wrote {}/frame_*.png, "
+                     "stats.json and config.yaml",
+                     s.frames, s.frames == 1 ? "" : "s", s.fidelity, s.number_format, timing, s.lines_in, s.lines_drawn,
+                     s.lines_rejected, s.pixels_written, out_dir);
+}
+
 void write_text(const std::string& path, const std::string& text) {
   std::ofstream f(path, std::ios::binary);
   f << text;
@@ -102,7 +119,7 @@ int run_command(const RunOptions& o) {
   remove_earlier_frames(o.out_dir);
   write_text((std::filesystem::path(o.out_dir) / "config.yaml").string(), effective_config_yaml(cfg, o.overrides));
 
-  Progress progress(static_cast<int>(prog.frames.size()));
+  Progress progress(static_cast<int>(prog.frames.size()), prog.vertices_per_frame() * prog.frames.size());
   auto write_frame = [&](int k, const frame_buffer::FrameBuffer& fb) {
     output::write_png((std::filesystem::path(o.out_dir) / output::frame_file_name(k)).string(), to_image(fb));
     progress.frame_done(k + 1);
@@ -121,6 +138,7 @@ int run_command(const RunOptions& o) {
     po.vcd_path = o.vcd;
     po.trace_path = o.trace;
     po.trace_max_events = o.trace_max_events;
+    po.on_progress = [&](std::uint64_t vertices) { progress.vertices(vertices); };
     // A timed display: what it showed, frame by frame (scanout_NNNN.png).
     if (cfg.display.mode == config::DisplayMode::timed)
       po.scan_out = [&](const dvi::CapturedFrame& f) {
@@ -149,11 +167,8 @@ int run_command(const RunOptions& o) {
 
   const std::string stats_path = (std::filesystem::path(o.out_dir) / "stats.json").string();
   output::write_stats(stats_path, stats);
-  std::printf("vp: %d frame(s) at %s/%s: %llu lines in, %llu drawn, %llu rejected, %llu pixels; wrote %s/frame_*.png and %s\n",
-              stats.frames, stats.fidelity.c_str(), stats.number_format.c_str(),
-              static_cast<unsigned long long>(stats.lines_in), static_cast<unsigned long long>(stats.lines_drawn),
-              static_cast<unsigned long long>(stats.lines_rejected), static_cast<unsigned long long>(stats.pixels_written),
-              o.out_dir.c_str(), stats_path.c_str());
+  progress.end();
+  std::printf("%s\n", summary(stats, o.out_dir).c_str());
   return 0;
 }
 

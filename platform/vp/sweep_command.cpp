@@ -11,6 +11,7 @@
 // run the points.
 //
 // Exit status: 0 every point ok; 1 some point failed or is missing; 2 bad input.
+#include <signal.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -28,6 +29,7 @@
 #include "cli_checks.h"
 #include "commands.h"
 #include "gfx/config/input_error.h"
+#include "gfx/output/progress_line.h"
 #include "gfx/sweep/plots.h"
 #include "gfx/sweep/points.h"
 #include "gfx/sweep/process.h"
@@ -56,31 +58,28 @@ struct SweepOptions {
 class SweepProgress {
  public:
   SweepProgress(std::size_t total, std::size_t skipped)
-      : total_(total), skipped_(skipped), enabled_(isatty(fileno(stderr)) != 0), t0_(std::chrono::steady_clock::now()) {}
-  ~SweepProgress() { end(); }
+      : total_(total), skipped_(skipped), line_(stderr, isatty(fileno(stderr)) != 0), t0_(std::chrono::steady_clock::now()) {}
   // Ends the progress line (before anything else is printed).
-  void end() {
-    if (enabled_ && drawn_) std::fputc('\n', stderr);
-    drawn_ = false;
-  }
+  void end() { line_.end(); }
   void draw(std::size_t done, std::size_t failed, std::size_t running) {
-    if (!enabled_) return;
+    if (!line_.enabled()) return;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
     const std::size_t ran = done - skipped_, left = total_ - done;
     const std::string eta = ran > 0 ? fmt::format("~{:.0f} s left", elapsed / static_cast<double>(ran) * static_cast<double>(left))
                                     : std::string("time left unknown");
-    std::fprintf(stderr, "\rsweep: %zu/%zu points done, %zu failed, %zu running, %s   ", done, total_, failed, running,
-                 eta.c_str());
-    std::fflush(stderr);
-    drawn_ = true;
+    line_.draw(fmt::format("sweep: {}/{} points done, {} failed, {} running, {}", done, total_, failed, running, eta));
   }
 
  private:
   std::size_t total_, skipped_;
-  bool enabled_;
-  bool drawn_ = false;
+  output::ProgressLine line_;
   std::chrono::steady_clock::time_point t0_;
 };
+
+// Ctrl-C (SIGINT) or SIGTERM: no new point starts, the running ones finish
+// and are recorded, and vp sweep says how to go on (--resume).
+std::atomic<int> g_stop_signal{0};
+extern "C" void on_stop_signal(int sig) { g_stop_signal.store(sig); }
 
 std::string default_out(const SweepOptions& o) {
   if (!o.out_dir.empty()) return o.out_dir;
@@ -195,35 +194,56 @@ int run_all(const SweepOptions& o, const SweepFile& s, const std::vector<Point>&
       const Point* p = nullptr;
       {
         std::lock_guard<std::mutex> lock(m);
-        if (next == todo.size()) return;
+        if (next == todo.size() || g_stop_signal.load() != 0) return;
         p = todo[next++];
         ++running;
       }
       PointResult r = run_point(s, *p, ctx);
       std::lock_guard<std::mutex> lock(m);
       --running;
-      ++finished;
-      failed += !r.ok();
-      results[p->id] = std::move(r);
-      write_results_csv(csv, s, points, results);  // resumable at any time
+      // A point the interrupt ended (the terminal's Ctrl-C reaches the
+      // children too) is not a result: --resume runs it again.
+      if (g_stop_signal.load() == 0 || r.ok()) {
+        ++finished;
+        failed += !r.ok();
+        results[p->id] = std::move(r);
+        write_results_csv(csv, s, points, results);  // resumable at any time
+      }
       cv.notify_all();
     }
   };
 
   const auto t0 = std::chrono::steady_clock::now();
+  struct sigaction stop {}, old_int{}, old_term{};
+  stop.sa_handler = on_stop_signal;
+  sigemptyset(&stop.sa_mask);
+  sigaction(SIGINT, &stop, &old_int);
+  sigaction(SIGTERM, &stop, &old_term);
   SweepProgress progress(points.size(), skipped);
   std::vector<std::thread> pool;
   for (unsigned i = 0; i < jobs && !todo.empty(); ++i) pool.emplace_back(worker);
   {
     std::unique_lock<std::mutex> lock(m);
-    while (finished < todo.size()) {
+    while (finished < todo.size() && !(g_stop_signal.load() != 0 && running == 0)) {
       progress.draw(skipped + finished, failed, running);
-      cv.wait_for(lock, std::chrono::seconds(1));
+      cv.wait_for(lock, std::chrono::milliseconds(200));
     }
     progress.draw(skipped + finished, failed, running);
   }
   for (auto& t : pool) t.join();
   progress.end();
+  sigaction(SIGINT, &old_int, nullptr);
+  sigaction(SIGTERM, &old_term, nullptr);
+  if (const int sig = g_stop_signal.load(); sig != 0 && finished < todo.size()) {
+    write_results_csv(csv, s, points, results);
+    std::size_t ok = 0;
+    for (const auto& [id, r] : results) ok += r.ok();
+    std::fprintf(stderr,
+                 "vp sweep: interrupted (%s) with %zu of %zu points done; %s has them. To run the rest: %s --resume\n",
+                 sig == SIGINT ? "Ctrl-C" : "SIGTERM", ok, points.size(), csv.c_str(),
+                 shell_command({"vp", "sweep", o.sweep, "--out", out}).c_str());
+    return 128 + sig;
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return finish(s, points, results, out,
                 fmt::format("{} run, {} resumed, {} job(s), {:.1f} s", todo.size(), skipped, jobs, wall));

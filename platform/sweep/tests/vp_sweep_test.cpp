@@ -195,6 +195,36 @@ TEST(VpSweep, GnuParallelThenMergeGivesTheSameCsv) {
   EXPECT_EQ(c[3][column(c, "status")], "missing");
 }
 
+// Ctrl-C (here SIGINT from outside) stops the sweep: the points done are in
+// results.csv, it says how to go on, and --resume runs the rest.
+TEST(VpSweep, AnInterruptSaysResumeAndResumeFinishes) {
+  const fs::path dir = scratch("interrupt");
+  std::string clocks;
+  for (int i = 0; i < 40; ++i) clocks += (i ? ", " : "") + std::to_string(100 + i);
+  write(dir / "s.yaml", "base: " + kCube + "\nset: {platform.fidelity: lt}\nmetrics: [frames_per_s]\ngrid:\n"
+                        "  platform.clocks.sys_mhz: [" + clocks + "]\n");
+  const std::string out = (dir / "out").string();
+  // Started in the background; interrupted once the first point is in.
+  const Shell r = sh("VP sweep '" + (dir / "s.yaml").string() + "' -j 1 --out '" + out + "' & pid=$!; "
+                     "i=0; until grep -q ',ok,' '" + out + "/results.csv' 2>/dev/null || [ $i -ge 6000 ]; do sleep 0.01; i=$((i+1)); done; "
+                     "kill -INT $pid; wait $pid; echo \"exit $?\"",
+                     dir);
+  EXPECT_THAT(r.out, HasSubstr("exit 130"));
+  EXPECT_THAT(r.err, HasSubstr("vp sweep: interrupted (Ctrl-C) with "));
+  EXPECT_THAT(r.err, HasSubstr("--resume"));
+  const Rows done = csv(dir / "out" / "results.csv");
+  const int status = column(done, "status");
+  std::size_t ok = 0;
+  for (std::size_t i = 1; i < done.size(); ++i) ok += done[i][status] == "ok";
+  EXPECT_GE(ok, 1u);
+  EXPECT_LT(ok, 40u);
+  for (std::size_t i = 1; i < done.size(); ++i) EXPECT_NE(done[i][status], "failed") << "an interrupted point is not a failure";
+
+  const Shell resumed = sh("VP sweep '" + (dir / "s.yaml").string() + "' -j 2 --resume --out '" + out + "'", dir);
+  EXPECT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_THAT(resumed.out, HasSubstr(fmt::format("{} run, {} resumed", 40 - ok, ok)));
+}
+
 TEST(VpSweep, BadInputExitsTwoWithOneLine) {
   const fs::path dir = scratch("bad");
   write(dir / "s.yaml", "base: " + kCube + "\nmetrics: [frames_per_s]\ngrid:\n  ip.clipper.ii_cycles: [1, many]\n");

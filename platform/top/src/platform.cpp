@@ -153,6 +153,12 @@ output::RunStats run_format(const config::Config& cfg, const program::SceneProgr
     ++frame;
   };
   accel.on_frame_done = [&] { bank.notify_frame_done(); };
+  if (options.on_progress) {
+    std::uint64_t accesses = 0;
+    bank.set_access_observer([&accel, &options, accesses](const register_bank::AccessRecord&) mutable {
+      if (++accesses % 4096 == 0) options.on_progress(accel.counters().vertices_in);
+    });
+  }
 
   int firmware_status = -1;
   const std::uint32_t base = cfg.platform.register_base;

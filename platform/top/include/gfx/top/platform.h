@@ -22,6 +22,9 @@ struct PlatformOptions {
   // display.mode timed: each frame the display scanned out (vp run writes
   // them as scanout_NNNN.png).
   std::function<void(const dvi::CapturedFrame&)> scan_out;
+  // Called every few thousand register accesses with the vertices streamed
+  // so far (vp run's progress inside a long frame).
+  std::function<void(std::uint64_t vertices_in)> on_progress;
 };
 
 using CapturedFrameSink = std::function<void(int frame, const CapturedFrame& f)>;
