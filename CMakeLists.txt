@@ -53,16 +53,23 @@ pkg_check_modules(MPFR IMPORTED_TARGET mpfr)
 enable_testing()
 include(GoogleTest)
 
-# gfx_add_test(NAME src... LIBS lib...): one GoogleTest executable, its cases
-# registered with CTest.
+# gfx_add_test(NAME [SYSTEMC] SOURCES src... LIBS lib...): one GoogleTest
+# executable, its cases registered with CTest. SYSTEMC: a SystemC test bench,
+# whose main() is gfx_sc_gtest_main's (tests/support) instead of gtest_main's.
 function(gfx_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "SYSTEMC" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main GTest::gmock)
+  if(T_SYSTEMC)
+    set(main gfx_sc_gtest_main)
+  else()
+    set(main GTest::gtest_main)
+  endif()
+  target_link_libraries(${name} PRIVATE ${T_LIBS} ${main} GTest::gtest GTest::gmock)
   target_compile_definitions(${name} PRIVATE GFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "GFX_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()
+add_subdirectory(tests/support)
 
 # One folder per hardware block (algorithm core + SystemC module + tests).
 set(GFX_IP_BLOCKS numeric matrix_transform clipper float_to_int rasterizer

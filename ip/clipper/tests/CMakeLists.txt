@@ -6,5 +6,5 @@ gfx_add_test(gfx_clipper_tests
   LIBS gfx_clipper)
 
 # The clipper's SystemC stage in the shared stage test bench (ip/pipeline/tests).
-gfx_add_test(clipper_module_test SOURCES clipper_module_test.cpp
+gfx_add_test(clipper_module_test SYSTEMC SOURCES clipper_module_test.cpp
   LIBS gfx_clipper_module gfx_stage_bench)

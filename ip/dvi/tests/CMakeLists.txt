@@ -5,5 +5,5 @@ gfx_add_test(dvi_scan_out_test SOURCES scan_out_test.cpp LIBS gfx_dvi_core)
 # independent module instances in that one elaboration, and phases are
 # successive sc_start calls.
 foreach(scenario dvi_scan_test dvi_underrun_test dvi_tearing_test)
-  gfx_add_test(${scenario} SOURCES ${scenario}.cpp sc_main_stub.cpp LIBS gfx_dvi)
+  gfx_add_test(${scenario} SYSTEMC SOURCES ${scenario}.cpp LIBS gfx_dvi)
 endforeach()

@@ -1,13 +1,12 @@
 # The stage test bench every block's SystemC tests share (driver, sink,
-# rigs; include/gfx/pipeline/testing/) and its main(): one SystemC
-# elaboration per executable, see sc_gtest_main.cpp. A test executable links
-# gfx_stage_bench and gets sc_gtest_main.cpp compiled in.
+# rigs; include/gfx/pipeline/testing/): one SystemC elaboration per
+# executable, see tests/support/sc_gtest_main.cpp, the main() a test gets
+# with gfx_add_test(... SYSTEMC ...).
 add_library(gfx_stage_bench INTERFACE)
 target_include_directories(gfx_stage_bench INTERFACE include)
-target_sources(gfx_stage_bench INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/sc_gtest_main.cpp)
 target_link_libraries(gfx_stage_bench INTERFACE gfx_numeric gfx_pipeline_stage PkgConfig::SYSTEMC)
 
-gfx_add_test(stage_timing_test SOURCES stage_timing_test.cpp LIBS gfx_stage_bench)
-gfx_add_test(stage_module_test SOURCES stage_module_test.cpp LIBS gfx_stage_bench)
+gfx_add_test(stage_timing_test SYSTEMC SOURCES stage_timing_test.cpp LIBS gfx_stage_bench)
+gfx_add_test(stage_module_test SYSTEMC SOURCES stage_module_test.cpp LIBS gfx_stage_bench)
 # The clocked core of fidelity cycle alone (no SystemC kernel, plain gtest main).
 gfx_add_test(cycle_stage_test SOURCES cycle_stage_test.cpp LIBS gfx_pipeline_cycle)

@@ -1,4 +1,4 @@
-# One SystemC elaboration per executable; sc_gtest_main.cpp explains.
+# One SystemC elaboration per executable; tests/support/sc_gtest_main.cpp explains.
 # The firmware programs are C files compiled as C (with -fexceptions, as the
 # firmware library is, so unwinding may cross them).
 add_library(gfx_cpu_test_firmware STATIC hal_test_firmware.c)
@@ -6,12 +6,12 @@ target_link_libraries(gfx_cpu_test_firmware PUBLIC gfx_firmware_vp)
 target_include_directories(gfx_cpu_test_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(gfx_cpu_test_firmware PRIVATE -fexceptions -pedantic)
 
-gfx_add_test(cpu_hal_test
-  SOURCES cpu_hal_test.cpp sc_gtest_main.cpp
+gfx_add_test(cpu_hal_test SYSTEMC
+  SOURCES cpu_hal_test.cpp
   LIBS gfx_cpu gfx_cpu_test_firmware)
 
-gfx_add_test(draw_scene_test
-  SOURCES draw_scene_test.cpp sc_gtest_main.cpp
+gfx_add_test(draw_scene_test SYSTEMC
+  SOURCES draw_scene_test.cpp
   LIBS gfx_cpu gfx_register_bank)
 
 # Firmware misuse (issue 7): one C program per misuse, run by the CPU model
@@ -21,6 +21,6 @@ target_link_libraries(gfx_cpu_misuse_firmware PUBLIC gfx_firmware_vp)
 target_include_directories(gfx_cpu_misuse_firmware PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(gfx_cpu_misuse_firmware PRIVATE -fexceptions -pedantic)
 
-gfx_add_test(firmware_misuse_test
-  SOURCES firmware_misuse_test.cpp sc_gtest_main.cpp
+gfx_add_test(firmware_misuse_test SYSTEMC
+  SOURCES firmware_misuse_test.cpp
   LIBS gfx_cpu gfx_register_bank gfx_cpu_misuse_firmware)
