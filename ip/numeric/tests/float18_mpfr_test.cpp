@@ -61,7 +61,8 @@ void note(Tally& t, bool ok, Describe describe) {
 std::vector<Tally> check_binary(Mpfr18& ref, BinaryOp op, const std::vector<BinaryFn>& fns,
                                 const std::vector<Pair18>& pairs) {
   std::vector<Tally> tallies(fns.size());
-  for (const auto& [a, b] : pairs) {
+  for (const Pair18& pair : pairs) {
+    const Float18 a = pair.first, b = pair.second;  // captured below: C++17 cannot capture a structured binding
     const Result18 want = ref.binary(op, a, b);
     for (std::size_t i = 0; i < fns.size(); ++i) {
       FloatFlags got_flags;
@@ -143,7 +144,8 @@ TEST_F(Float18Mpfr, HarnessCatchesDoubleRoundingInDivision) {
 TEST_F(Float18Mpfr, ComparisonsMatchMpfr) {
   Mpfr18 ref;
   Tally t;
-  for (const auto& [a, b] : *pairs_) {
+  for (const Pair18& pair : *pairs_) {
+    const Float18 a = pair.first, b = pair.second;  // captured below, as above
     const CompareResult want = ref.compare(a, b);
     FloatFlags lt_f, le_f, gt_f, ge_f;
     const bool lt = N::lt(a, b, lt_f), le = N::le(a, b, le_f), gt = N::gt(a, b, gt_f), ge = N::ge(a, b, ge_f);
