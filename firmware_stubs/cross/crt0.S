@@ -1,5 +1,8 @@
 /* crt0.S: minimal start-up for the bare-metal RV32 build (MicroBlaze V is
- * RISC-V): set the stack, zero .bss, call main, then sleep forever. */
+ * RISC-V): set the global pointer and the stack, zero .bss, call main, then
+ * _exit(main's return value). _exit sleeps forever; the virtual platform's
+ * instruction-set simulator ends the firmware there and reads the exit code
+ * from a0 (firmware may also call _exit itself). */
   .section .text.init, "ax"
   .globl _start
 _start:
@@ -17,6 +20,11 @@ _start:
   j 1b
 2:
   call main
-3:
+  tail _exit
+
+  .globl _exit
+  .type _exit, @function
+_exit:
   wfi
-  j 3b
+  j _exit
+  .size _exit, . - _exit

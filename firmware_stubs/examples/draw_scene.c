@@ -193,3 +193,9 @@ int draw_scene(const struct gfx3d_scene_image* scene, UINTPTR base, enum gfx3d_w
 int draw_scene_main(const struct gfx3d_scene_image* scene) {
   return draw_scene(scene, (UINTPTR)XPAR_GFX3D_0_BASEADDR, GFX3D_WAIT_IRQ);
 }
+
+int draw_scene_firmware(void) {
+  const struct gfx3d_scene_image* scene = gfx3d_scene();
+  if (scene == NULL) return GFX3D_E_INVALID;
+  return draw_scene_main(scene);
+}

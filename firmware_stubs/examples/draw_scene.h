@@ -19,8 +19,13 @@ int draw_scene_check(const struct gfx3d_scene_image* scene);
  * drawn if the scene is invalid). */
 int draw_scene(const struct gfx3d_scene_image* scene, UINTPTR base, enum gfx3d_wait_mode wait);
 
-/* The firmware entry: draw_scene at XPAR_GFX3D_0_BASEADDR, by interrupt. */
+/* draw_scene at XPAR_GFX3D_0_BASEADDR, by interrupt. */
 int draw_scene_main(const struct gfx3d_scene_image* scene);
+
+/* The example firmware's whole program (examples/example_main.c's main):
+ * draws the scene image the platform placed (gfx3d_scene()) with
+ * draw_scene_main; GFX3D_E_INVALID when there is none. */
+int draw_scene_firmware(void);
 
 #ifdef __cplusplus
 }

@@ -1,11 +1,15 @@
 /* gfx3d_scene.h: the scene image the example firmware draws (C99).
  *
- * Plain data in the processor's memory, prepared by the host: on the virtual
- * platform the C++ side fills it and hands its address to the firmware (the
- * firmware reads it directly, like the MicroBlaze reading its local memory:
- * those reads are not bus transactions and cost no simulated time); on bare
- * metal it is linked in. Nothing here is computed by the firmware: every
- * matrix is given per frame, so the firmware needs no maths library.
+ * Plain data in the processor's memory, prepared by the host: the virtual
+ * platform builds it from the config's scene and places it in the
+ * processor's memory, where gfx3d_scene() finds it (the firmware reads it
+ * directly, like the MicroBlaze reading its local memory: those reads are
+ * not register accesses). For host-compiled firmware the image holds host
+ * pointers; on the RV32 instruction-set simulator it is laid out for the
+ * target (ILP32: 32-bit pointers) at XPAR_SCENE_IMAGE_BASEADDR
+ * (xparameters.h), behind a struct gfx3d_scene_header. Firmware may also
+ * link an image in. Nothing here is computed by the firmware: every matrix
+ * is given per frame, so the firmware needs no maths library.
  *
  * Matrices are float[4][4], row-major: m[r][c] is row r, column c, and row r
  * is what gets written to the accelerator as matrix row r (MATRIX_SEL row r,
@@ -76,6 +80,19 @@ struct gfx3d_scene_image {
   const struct gfx3d_object* objects;      /* object_count entries */
   uint32_t line_strip;                     /* 1: stream the strips (CONTROL.LINE_STRIP) */
 };
+
+/* In the processor's memory, the image follows this header (at the
+ * header's address + sizeof(struct gfx3d_scene_header)). */
+#define GFX3D_SCENE_MAGIC 0x53443347U /* "G3DS" in little-endian bytes */
+struct gfx3d_scene_header {
+  uint32_t magic; /* GFX3D_SCENE_MAGIC when an image is there */
+  uint32_t bytes; /* the header, the image and everything it points to */
+};
+
+/* The HAL's (every back end has it): the scene image the platform placed
+ * for the firmware, or NULL when there is none (the config has no scene to
+ * draw, or no image was placed: the header's magic is not there). */
+const struct gfx3d_scene_image* gfx3d_scene(void);
 
 #ifdef __cplusplus
 }

@@ -12,6 +12,20 @@
 /* CPU */
 #define XPAR_CPU_CORE_CLOCK_FREQ_HZ 100000000U
 
+/* Local memory (the MicroBlaze's LMB block RAM): code, data and stack of a
+ * bare-metal firmware (firmware_stubs/cross/link.ld). The virtual platform's
+ * platform.cpu.memory_base and memory_bytes default to the same. */
+#define XPAR_LMB_BRAM_0_BASEADDR 0x00000000U
+#define XPAR_LMB_BRAM_0_HIGHADDR 0x0000FFFFU
+
+/* Where the scene image is placed for the firmware (gfx3d_scene(),
+ * gfx3d_scene.h): a read-only memory region whose size the image gives. The
+ * virtual platform's platform.cpu.scene_base defaults to it; a firmware for
+ * another address is compiled with -DXPAR_SCENE_IMAGE_BASEADDR=... */
+#ifndef XPAR_SCENE_IMAGE_BASEADDR
+#define XPAR_SCENE_IMAGE_BASEADDR 0x10000000U
+#endif
+
 /* gfx3d accelerator: a 4 KiB register bank. The ZBT is reached through the
  * bank's ZBT window registers (GFX3D_REG_ZBT_*), not mapped directly. */
 #define XPAR_GFX3D_NUM_INSTANCES 1U

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "gfx3d_scene.h"
 #include "gfx_hal.h"
 #include "xil_io.h"
 
@@ -14,6 +15,8 @@ static const struct gfx_hal_vp_ops* g_bound_ops;
 void gfx_hal_vp_bind(const struct gfx_hal_vp_ops* ops) { g_bound_ops = ops; }
 
 const struct gfx_hal_vp_ops* gfx_hal_vp_bound(void) { return g_bound_ops; }
+
+uint32_t gfx_hal_vp_abi(void) { return GFX_HAL_VP_ABI; }
 
 static const struct gfx_hal_vp_ops* bound_or_abort(const char* call, UINTPTR addr) {
   if (g_bound_ops == NULL) {
@@ -39,4 +42,9 @@ void Xil_Out32(UINTPTR Addr, u32 Value) {
 void gfx_hal_wait_for_interrupt(void) {
   const struct gfx_hal_vp_ops* ops = bound_or_abort("gfx_hal_wait_for_interrupt", 0);
   ops->wait_for_interrupt(ops->context);
+}
+
+const struct gfx3d_scene_image* gfx3d_scene(void) {
+  const struct gfx_hal_vp_ops* ops = bound_or_abort("gfx3d_scene", 0);
+  return ops->scene != NULL ? ops->scene(ops->context) : NULL;
 }
