@@ -2,13 +2,15 @@
 # thesis's microarchitecture), with a one-line description. Any key can be
 # changed on the command line: vp run configs/default.yaml --set platform.fidelity=at
 #
-# Only the scene differs from the built-in defaults (model: cube, no
-# transform, frames: 1): it draws configs/models/bunny.obj, scaled and
-# moved to fill about two thirds of the 320 x 240 frame.
+# Only two things differ from the built-in defaults: platform.fidelity is lt
+# (the built-in default is reference, where no firmware runs), so the main
+# job runs the example firmware on the platform; and the scene (built-in:
+# model cube, no transform, frames 1) draws configs/models/bunny.obj, scaled
+# and moved to fill about two thirds of the 320 x 240 frame.
 
 # The platform: how it is simulated, its clocks, the frame and the bus.
 platform:
-  fidelity: reference  # how time is modelled (DESIGN.md section 3)
+  fidelity: lt  # how time is modelled: reference, lt, at, cycle (README: What it models)
   number_format: float18  # arithmetic of the pipeline
   clocks:
     sys_mhz: 169.578  # sys_clk: the top module (5.897 ns)
@@ -19,6 +21,7 @@ platform:
     clipper_mhz: 176  # clock: clipper -- the clipper alone (thesis: 176 MHz)
     raster_mhz: 170  # clock: raster -- the rasterizer alone (thesis: 170 MHz)
   quantum_ns: 1000  # lt: temporal-decoupling quantum of the CPU
+  max_sim_time_ms: 1000  # a run that reaches this simulated time is stopped (a hung firmware); 0 = no limit
   cycle_skip_idle: true  # cycle: skip edges where nothing can change (exact; false evaluates every edge)
   resolution:
     width: 320  # frame width in pixels (<= 2^ports.x_bits)
@@ -30,8 +33,14 @@ platform:
   register_base: 0x80000000  # bus address of the register bank
   cpu:
     bus_cycles_per_access: 2  # CPU clock cycles per bus access
+    isa: host  # the processor of the example firmware: host code, or rv32 (the instruction-set simulator)
+    firmware: example  # example (draws the scene, on platform.cpu.isa), or an RV32 ELF or host .so relative to this config
+    cpi: 1  # rv32: clock cycles per instruction, bus accesses aside
+    memory_base: 0x0  # rv32: local memory (code, data, stack) at this address
+    memory_bytes: 65536  # rv32: size of the local memory
+    scene_base: 0x10000000  # rv32: where the scene image is placed (gfx3d_scene())
 
-# Per-stage timing (DESIGN.md section 3): the thesis's microarchitecture.
+# Per-stage timing: the thesis's microarchitecture.
 # A matrix transformation unit (world, view, projection, screen) is an input
 # FIFO and a multiplier: 23 + 3 = 26 cycles, plus 16 for the optional divide
 # by w; the clipper 30; the rasterizer 10 cycles of set-up, then one pixel a

@@ -6,4 +6,4 @@ add_library(gfx_top src/platform.cpp src/accelerator_float18.cpp src/accelerator
 target_include_directories(gfx_top PUBLIC include)
 target_link_libraries(gfx_top PUBLIC gfx_config gfx_program gfx_output gfx_input_converter_module
                       gfx_matrix_unit_module gfx_clipper_module gfx_float_to_int_module gfx_rasterizer_module
-                      gfx_zbt gfx_dvi gfx_register_bank gfx_cpu gfx_firmware_vp)
+                      gfx_zbt gfx_dvi gfx_register_bank gfx_cpu)

@@ -5,7 +5,10 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
+#include <system_error>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -14,6 +17,8 @@
 #include "progress.h"
 #include "run_output.h"
 #include "gfx/config/config.h"
+#include "gfx/cpu/cpu_system.h"
+#include "gfx/cpu/firmware.h"
 #include "gfx/output/png.h"
 #include "gfx/output/stats.h"
 #include "gfx/program/elaboration_plan.h"
@@ -35,6 +40,8 @@ struct RunOptions {
   std::string vcd;             // --vcd FILE (cycle)
   std::string trace;           // --trace FILE.json (at, cycle)
   std::size_t trace_max_events = pipeline::TraceRecorder::kDefaultMaxEvents;
+  std::string firmware;  // --firmware FILE: an RV32 ELF or a host .so
+  int gdb_port = -1;     // --gdb PORT
 };
 
 output::RgbImage to_image(const frame_buffer::FrameBuffer& fb) {
@@ -97,6 +104,32 @@ int run_command(const RunOptions& o) {
     return 2;
   }
 
+  // No firmware runs at reference: the options that are about it are refused.
+  if (level == config::Fidelity::reference) {
+    for (const auto& [given, option, what] :
+         {std::tuple{o.log_registers, "--log-regs", "there are no register accesses"},
+          std::tuple{!o.firmware.empty(), "--firmware", "the reference pipeline draws the scene itself"},
+          std::tuple{o.gdb_port >= 0, "--gdb", "there is nothing to debug"}})
+      if (given) {
+        std::fprintf(stderr, "vp run: %s needs platform.fidelity=lt, at or cycle (no firmware runs at reference: %s)\n",
+                     option, what);
+        return 2;
+      }
+  }
+  // The firmware, checked before anything is written (an unreadable ELF, a
+  // .so without main, ... are bad input).
+  std::optional<cpu::FirmwareSpec> firmware;
+  try {
+    firmware = cpu::resolve_firmware(cfg, o.firmware);
+    cpu::check_debuggable(*firmware, o.gdb_port);
+  } catch (const config::InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  }
+
+  // Ctrl-C from here on: the run writes what it has and exits 130.
+  if (level != config::Fidelity::reference) cpu::catch_sigint();
+
   // --out is command-line input: a folder that cannot be made or written is
   // bad input (exit 2), found before any simulation time is spent. A write
   // that fails later (a full disk) is exit 1.
@@ -117,7 +150,11 @@ int run_command(const RunOptions& o) {
     }
   }
   remove_earlier_frames(o.out_dir);
-  write_text((std::filesystem::path(o.out_dir) / "config.yaml").string(), effective_config_yaml(cfg, o.overrides));
+  {
+    config::Config effective = cfg;  // --firmware is part of what ran
+    if (!o.firmware.empty()) effective.platform.cpu.firmware = std::filesystem::absolute(o.firmware).string();
+    write_text((std::filesystem::path(o.out_dir) / "config.yaml").string(), effective_config_yaml(effective, o.overrides));
+  }
 
   Progress progress(static_cast<int>(prog.frames.size()), prog.vertices_per_frame() * prog.frames.size());
   auto write_frame = [&](int k, const frame_buffer::FrameBuffer& fb) {
@@ -139,6 +176,8 @@ int run_command(const RunOptions& o) {
     po.trace_path = o.trace;
     po.trace_max_events = o.trace_max_events;
     po.on_progress = [&](std::uint64_t vertices) { progress.vertices(vertices); };
+    po.firmware = firmware;
+    po.gdb_port = o.gdb_port;
     // A timed display: what it showed, frame by frame (scanout_NNNN.png).
     if (cfg.display.mode == config::DisplayMode::timed)
       po.scan_out = [&](const dvi::CapturedFrame& f) {
@@ -160,6 +199,15 @@ int run_command(const RunOptions& o) {
     } catch (const config::InputError& e) {
       std::fprintf(stderr, "%s\n", e.what());
       return 2;
+    } catch (top::RunStopped& e) {
+      // Cut short or failed: what it did so far, then one line.
+      e.stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      add_run_facts(e.stats, cfg, o.overrides);
+      progress.end();
+      output::write_stats((std::filesystem::path(o.out_dir) / "stats.json").string(), e.stats);
+      std::fprintf(stderr, "vp: %s (%d frame(s) and stats.json written to %s)\n", e.what(), e.stats.frames,
+                   o.out_dir.c_str());
+      return e.exit_status;
     }
   }
   stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -181,6 +229,13 @@ Command register_run(CLI::App& app) {
   cmd->add_option("--set", opts->overrides, "Override a config key: dotted.key=value (repeatable)");
   cmd->add_option("--out", opts->out_dir, "Output directory")->capture_default_str();
   cmd->add_flag("--log-regs", opts->log_registers, "Log every register access: time, register, value");
+  cmd->add_option("--firmware", opts->firmware,
+                  "Run this firmware instead of the example: an RV32 ELF (instruction-set simulator) or a host .so "
+                  "(firmware_stubs/build-firmware rv32|host)");
+  cmd->add_option("--gdb", opts->gdb_port,
+                  "RV32 firmware: wait for GDB on 127.0.0.1:PORT (0: any free port, printed) before the first "
+                  "instruction")
+      ->check(CLI::Range(0, 65535));
   cmd->add_option("--vcd", opts->vcd,
                   "fidelity cycle: write valid/ready, FIFO levels, ZBT grants and DVI syncs as VCD (FILE.vcd; "
                   "evaluates every clock edge)");

@@ -63,7 +63,9 @@ int remove_earlier_frames(const std::string& dir) {
 
 namespace {
 
-bool names_a_file(const std::string& v) { return !v.empty() && v != "none" && !scene::is_builtin_model(v); }
+bool names_a_file(const std::string& v) {
+  return !v.empty() && v != "none" && v != "example" && !scene::is_builtin_model(v);  // example: the firmware's
+}
 
 std::string absolute_file(const config::Config& cfg, const std::string& v) {
   return fs::absolute(cfg.resolve_path(v)).lexically_normal().string();

@@ -89,6 +89,8 @@ std::string display_mode_name(DisplayMode m) {
 
 std::string projection_name(Projection p) { return p == Projection::parallel ? "parallel" : "perspective"; }
 
+std::string isa_name(Isa i) { return i == Isa::rv32 ? "rv32" : "host"; }
+
 std::string elaborate_name(Elaborate e) {
   return e == Elaborate::all ? "all" : e == Elaborate::minimal ? "minimal" : "scene";
 }

@@ -25,6 +25,7 @@ Value to_value(Fidelity v) { return fidelity_name(v); }
 Value to_value(DisplayMode v) { return display_mode_name(v); }
 Value to_value(Projection v) { return projection_name(v); }
 Value to_value(Elaborate v) { return elaborate_name(v); }
+Value to_value(Isa v) { return isa_name(v); }
 Value to_value(const Lines2d& v) { return v; }
 Value to_value(numeric::Format v) { return std::string(numeric::format_name(v)); }
 Value to_value(Primitive v) { return primitive_name(v); }
@@ -55,6 +56,7 @@ void from_value(const Value& v, Elaborate& out) {
   const std::string& s = std::get<std::string>(v);
   out = s == "all" ? Elaborate::all : s == "minimal" ? Elaborate::minimal : Elaborate::scene;
 }
+void from_value(const Value& v, Isa& out) { out = std::get<std::string>(v) == "rv32" ? Isa::rv32 : Isa::host; }
 void from_value(const Value& v, Lines2d& out) { out = std::get<Lines2d>(v); }
 void from_value(const Value& v, Primitive& out) {
   out = std::get<std::string>(v) == "line_strip" ? Primitive::line_strip : Primitive::line_list;
@@ -149,6 +151,10 @@ std::vector<KeySpec> build() {
                  [](auto& c) -> auto& { return c.platform.clocks.raster_mhz; }));
   positive(t.add("platform.quantum_ns", KeyType::real, "lt: temporal-decoupling quantum of the CPU",
                  [](auto& c) -> auto& { return c.platform.quantum_ns; }));
+  t.add("platform.max_sim_time_ms", KeyType::real,
+        "a run that reaches this simulated time is stopped (a hung firmware); 0 = no limit",
+        [](auto& c) -> auto& { return c.platform.max_sim_time_ms; })
+      .min = 0.0;
   t.add("platform.cycle_skip_idle", KeyType::boolean,
         "cycle: skip edges where nothing can change (exact; false evaluates every edge)",
         [](auto& c) -> auto& { return c.platform.cycle_skip_idle; });
@@ -180,6 +186,36 @@ std::vector<KeySpec> build() {
   between(t.add("platform.cpu.bus_cycles_per_access", KeyType::integer, "CPU clock cycles per bus access",
                 [](auto& c) -> auto& { return c.platform.cpu.bus_cycles_per_access; }),
           1, kMaxCycles);
+  choices(t.add("platform.cpu.isa", KeyType::choice,
+                "the processor of the example firmware: host code, or rv32 (the instruction-set simulator)",
+                [](auto& c) -> auto& { return c.platform.cpu.isa; }),
+          {"host", "rv32"});
+  t.add("platform.cpu.firmware", KeyType::string,
+        "example (draws the scene, on platform.cpu.isa), or an RV32 ELF or host .so relative to this config",
+        [](auto& c) -> auto& { return c.platform.cpu.firmware; })
+      .file_path = true;
+  {
+    KeySpec& k = t.add("platform.cpu.cpi", KeyType::real, "rv32: clock cycles per instruction, bus accesses aside",
+                       [](auto& c) -> auto& { return c.platform.cpu.cpi; });
+    between(k, 0, 1000);
+    k.min_exclusive = true;
+  }
+  auto page_address = [&](const char* path, const char* doc, auto ref) {
+    KeySpec& k = t.add(path, KeyType::integer, doc, ref);
+    between(k, 0, 4294963200.0, "a 32-bit address");
+    k.multiple_of = 4096;
+    k.hex = true;
+  };
+  page_address("platform.cpu.memory_base", "rv32: local memory (code, data, stack) at this address",
+               [](auto& c) -> auto& { return c.platform.cpu.memory_base; });
+  {
+    KeySpec& k = t.add("platform.cpu.memory_bytes", KeyType::integer, "rv32: size of the local memory",
+                       [](auto& c) -> auto& { return c.platform.cpu.memory_bytes; });
+    between(k, 4096, 268435456.0, "4 KiB to 256 MiB");
+    k.multiple_of = 4096;
+  }
+  page_address("platform.cpu.scene_base", "rv32: where the scene image is placed (gfx3d_scene())",
+               [](auto& c) -> auto& { return c.platform.cpu.scene_base; });
 
   for (const std::string& s : stage_names()) {
     const std::string p = "ip." + s + ".";

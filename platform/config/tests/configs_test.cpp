@@ -44,14 +44,16 @@ TEST(Configs, DefaultYamlSetsEveryKeyToItsDefaultWithAComment) {
     const int line = c.origins.at(k.path).line;
     ASSERT_GE(line, 1);
     EXPECT_NE(lines[line - 1].find('#'), std::string::npos) << k.path << " has no comment";
-    // The scene is the bunny; everything else is the built-in default.
-    static const std::set<std::string> scene_keys = {"scene.model", "scene.transform.translate",
+    // The scene is the bunny and the level lt; everything else is the
+    // built-in default.
+    static const std::set<std::string> scene_keys = {"platform.fidelity", "scene.model", "scene.transform.translate",
                                                      "scene.transform.scale", "scene.frames",
                                                      "scene.animation.rotate_deg_per_frame"};
     if (!scene_keys.count(k.path)) {
       EXPECT_EQ(k.get(c), k.get(defaults)) << k.path;
     }
   }
+  EXPECT_EQ(c.platform.fidelity, Fidelity::lt);
   EXPECT_EQ(c.scene.model, "models/bunny.obj");
   EXPECT_TRUE(fs::exists(c.resolve_path(c.scene.model)));
   EXPECT_EQ(c.scene.frames, 2);

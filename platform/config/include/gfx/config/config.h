@@ -58,8 +58,23 @@ struct Ports {
   int y_bits = 8;
 };
 
+// platform.cpu.isa: the processor that runs the example firmware: host
+// code, or the RV32 instruction-set simulator (the example's RV32 build).
+enum class Isa { host, rv32 };
+
 struct Cpu {
   int bus_cycles_per_access = 2;  // CPU clock cycles per register access
+  Isa isa = Isa::host;
+  // "example" (the built-in example firmware, drawing the scene, on `isa`),
+  // or a file relative to the config: an RV32 ELF (instruction-set
+  // simulator) or a host shared object (.so). vp run --firmware overrides it.
+  std::string firmware = "example";
+  double cpi = 1.0;  // RV32: clock cycles per instruction (bus accesses not included)
+  // RV32 memory map (4 KiB pages): local memory for code, data and stack,
+  // and where the scene image is placed (xparameters.h has the defaults).
+  std::uint32_t memory_base = 0x00000000u;
+  std::uint32_t memory_bytes = 64 * 1024;
+  std::uint32_t scene_base = 0x10000000u;
 };
 
 struct Platform {
@@ -67,6 +82,9 @@ struct Platform {
   numeric::Format number_format = numeric::Format::float18;
   Clocks clocks;
   double quantum_ns = 1000.0;  // lt: temporal-decoupling quantum
+  // A run that reaches this simulated time is stopped (a firmware that
+  // hangs); 0 = no limit. No standard scene comes near the default.
+  double max_sim_time_ms = 1000.0;
   // cycle: skip clock edges at which nothing can change (exact: the same
   // results as evaluating every edge, faster).
   bool cycle_skip_idle = true;
@@ -251,6 +269,7 @@ std::string fidelity_name(Fidelity f);
 std::string display_mode_name(DisplayMode m);
 std::string projection_name(Projection p);
 std::string elaborate_name(Elaborate e);
+std::string isa_name(Isa i);
 std::string primitive_name(Primitive p);
 // (number formats: numeric::format_name / numeric::parse_format)
 

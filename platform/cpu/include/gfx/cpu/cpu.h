@@ -1,24 +1,33 @@
-// The MicroBlaze-like CPU: a TLM-2.0 initiator that runs one C firmware
-// program on an SC_THREAD. While the firmware runs, the CPU is bound to the
-// C HAL (firmware_stubs/hal/vp): each Xil_In32 / Xil_Out32 becomes a
-// b_transport on `bus` costing bus_cycles_per_access CPU cycles, and
-// gfx_hal_wait_for_interrupt() waits until the `irq` input is high.
+// The MicroBlaze-like CPU: a TLM-2.0 initiator that runs one firmware on an
+// SC_THREAD. Host-compiled firmware calls the C HAL (firmware_stubs/hal/vp):
+// each Xil_In32 / Xil_Out32 becomes a b_transport on `bus` costing
+// bus_cycles_per_access CPU cycles, gfx_hal_wait_for_interrupt() waits
+// until the `irq` input is high, gfx3d_scene() returns the scene image set
+// with set_scene(). The RV32 instruction-set simulator (rv32_iss.h) runs on
+// the same thread and calls the same operations from its MMIO callbacks,
+// adding its instructions' time with compute().
 //
-// Timing: loosely timed (the default) keeps a local time offset with a
+// Timing: loosely timed (fidelity lt) keeps a local time offset with a
 // tlm_quantumkeeper whose quantum is this CPU's own (CpuOptions::quantum,
 // aligned to multiples of it, like the global quantum; the global quantum
 // is not touched): each access passes the offset plus its cost as the
 // b_transport delay, takes back the annotated delay and syncs when the
-// quantum is used up (Accellera's lt_td_initiator pattern). Strict timing
-// waits the cost plus the annotated delay at every access. Both modes give
-// the same sequence of accesses at the same (local) times as long as no
-// other process interacts within a quantum. Waiting for the interrupt
-// syncs first.
+// quantum is used up (Accellera's lt_td_initiator pattern); compute time
+// adds to the offset. Strict timing (at, cycle) waits the compute time so
+// far before each access, then the access's cost plus the annotated delay
+// (back-pressure stalls the access). Waiting for the interrupt syncs first.
+//
+// Hangs: with set_interrupt_source(), a wait for the interrupt when the
+// line is low and the source says nothing can raise it is a deadlock, found
+// at once: the CPU stops the simulation (stop()). After a stop the CPU
+// issues no more transactions and never waits, so a firmware (or the
+// instruction-set simulator) runs on to its end without simulated time.
 //
 // The HAL binding is a process-wide pointer (see gfx_hal_vp.h). The CPU
 // binds its operations when its thread enters the firmware and again before
 // every return from a HAL callback (the only places its thread can have
-// been suspended), so several CPUs can run firmware in one simulation.
+// been suspended), so several CPUs can run firmware in one simulation;
+// set_hal_binder() names the binding function of a host firmware .so.
 // Only one firmware runs per CPU at a time: load_firmware() before or
 // between runs.
 #pragma once
@@ -26,6 +35,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <string>
 
 #include <systemc>
 #include <tlm>
@@ -56,7 +66,22 @@ struct CpuStats {
   std::uint64_t irq_waits = 0;   // gfx_hal_wait_for_interrupt calls
   std::uint64_t syncs = 0;       // quantum keeper synchronisations
   sc_core::sc_time irq_wait_time = sc_core::SC_ZERO_TIME;
+  // Time bus accesses were held beyond their own cycles (back-pressure).
+  sc_core::sc_time bus_wait_time = sc_core::SC_ZERO_TIME;
 };
+
+// The last register access, for the line that says what a stopped CPU did.
+struct LastAccess {
+  bool valid = false;
+  bool write = false;
+  std::uint64_t addr = 0;
+  std::uint32_t value = 0;
+  sc_core::sc_time time;  // the CPU's local time when it was issued
+};
+
+// Why a run was cut (stats.json "stopped").
+enum class StopReason { none, deadlock, sim_time_limit, interrupted, bus_error, illegal_instruction, debugger_kill };
+const char* stop_reason_name(StopReason r);
 
 class Cpu : public sc_core::sc_module {
  public:
@@ -80,12 +105,46 @@ class Cpu : public sc_core::sc_module {
   const CpuStats& stats() const { return stats_; }
   sc_core::sc_time access_time() const { return access_time_; }
   // The CPU's time, local offset included (>= sc_time_stamp()).
-  sc_core::sc_time local_time() const { return qk_.get_current_time(); }
+  sc_core::sc_time local_time() const;
 
   // The HAL operations (what Xil_In32 / Xil_Out32 / wait_for_interrupt do).
-  std::uint32_t read32(std::uint64_t addr);
-  void write32(std::uint64_t addr, std::uint32_t value);
+  std::uint32_t read32(std::uint64_t addr) { return read(addr, 4); }
+  void write32(std::uint64_t addr, std::uint32_t value) { write(addr, value, 4); }
+  // An access of 1, 2 or 4 bytes (the ISS's loads and stores; the register
+  // bank answers all but whole words with an error).
+  std::uint32_t read(std::uint64_t addr, unsigned length);
+  void write(std::uint64_t addr, std::uint32_t value, unsigned length);
   void wait_for_interrupt();
+  // Time the firmware spent computing (the ISS's instructions x CPI).
+  void compute(sc_core::sc_time t);
+  // A debugger's access: transport_dbg, no time, no side effects. Bytes done.
+  unsigned debug_access(bool write, std::uint64_t addr, unsigned char* data, unsigned length);
+
+  // What gfx3d_scene() returns to host firmware.
+  void set_scene(const gfx3d_scene_image* image) { scene_ = image; }
+  // The HAL binding function of the firmware's own HAL (a .so's).
+  void set_hal_binder(void (*bind)(const gfx_hal_vp_ops*)) { bind_ = bind; }
+  // Why nothing in the simulation can raise irq now, or "" if something can.
+  void set_interrupt_source(std::function<std::string()> why_not) { why_no_irq_ = std::move(why_not); }
+  // After a stop, HAL calls return at once (the ISS ends its own loop);
+  // otherwise (the default: host firmware cannot be made to return) the
+  // firmware's thread is parked for good at its next HAL call.
+  void set_returns_after_stop(bool on) { returns_after_stop_ = on; }
+  // One line on what the firmware is doing (the ISS: PC and function);
+  // describe_state() adds the last register access.
+  void set_describer(std::function<std::string()> f) { describer_ = std::move(f); }
+  std::string describe_state() const;
+  // Names a register address for describe_state() ("" if unknown).
+  void set_register_namer(std::function<std::string(std::uint64_t)> f) { namer_ = std::move(f); }
+
+  // Ends the run (sc_stop) with a reason and one line; from the CPU's thread
+  // or outside. The first stop counts.
+  void stop(StopReason reason, const std::string& message);
+  StopReason stop_reason() const { return stop_reason_; }
+  const std::string& stop_message() const { return stop_message_; }
+  bool stopped() const { return stop_reason_ != StopReason::none; }
+  bool in_interrupt_wait() const { return in_irq_wait_; }
+  const LastAccess& last_access() const { return last_; }
 
  private:
   // tlm_quantumkeeper with this CPU's quantum instead of the global one.
@@ -98,13 +157,18 @@ class Cpu : public sc_core::sc_module {
   };
 
   void run();  // SC_THREAD
-  void access(tlm::tlm_command cmd, std::uint64_t addr, std::uint32_t& data);
-  void rebind() { gfx_hal_vp_bind(&ops_); }
+  void access(tlm::tlm_command cmd, std::uint64_t addr, std::uint32_t& data, unsigned length);
+  void rebind() { bind_(&ops_); }
+  void wait_compute();  // strict: the compute time so far, in SystemC time
+  // After a stop: true if the caller is to return at once; parks otherwise.
+  bool halt_if_stopped();
 
   CpuOptions options_;
   sc_core::sc_time access_time_;
   QuantumKeeper qk_;
   gfx_hal_vp_ops ops_{};
+  void (*bind_)(const gfx_hal_vp_ops*) = &gfx_hal_vp_bind;
+  const gfx3d_scene_image* scene_ = nullptr;
   tlm::tlm_generic_payload tx_;
   std::function<int()> firmware_;
   bool running_ = false;
@@ -112,6 +176,16 @@ class Cpu : public sc_core::sc_module {
   sc_core::sc_event load_event_;
   sc_core::sc_event done_event_;
   CpuStats stats_;
+  sc_core::sc_time pending_compute_ = sc_core::SC_ZERO_TIME;  // strict
+  std::function<std::string()> why_no_irq_;
+  bool returns_after_stop_ = false;
+  sc_core::sc_event never_;  // parks a stopped host firmware
+  std::function<std::string()> describer_;
+  std::function<std::string(std::uint64_t)> namer_;
+  StopReason stop_reason_ = StopReason::none;
+  std::string stop_message_;
+  bool in_irq_wait_ = false;
+  LastAccess last_;
 };
 
 }  // namespace gfx::cpu

@@ -1,13 +1,16 @@
 // Fidelity `lt`, `at` and `cycle`: the whole virtual platform elaborated from a config
-// — the MicroBlaze-like CPU running the example firmware through the HAL, the
-// register bank, the accelerator (stage modules on TLM FIFOs), the ZBT — run
-// to the end of the firmware.
+// — the MicroBlaze-like CPU running the firmware (platform/cpu: host code or
+// the RV32 instruction-set simulator), the register bank, the accelerator
+// (stage modules on TLM FIFOs), the ZBT — run to the end of the firmware.
 #pragma once
 
 #include <functional>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "gfx/config/config.h"
+#include "gfx/cpu/firmware.h"
 #include "gfx/output/stats.h"
 #include "gfx/program/scene_program.h"
 #include "gfx/top/accelerator.h"
@@ -25,12 +28,30 @@ struct PlatformOptions {
   // Called every few thousand register accesses with the vertices streamed
   // so far (vp run's progress inside a long frame).
   std::function<void(std::uint64_t vertices_in)> on_progress;
+  // The firmware (gfx/cpu/firmware.h: vp run --firmware, checked before the
+  // run); unset: the config's (platform.cpu.firmware, platform.cpu.isa).
+  std::optional<cpu::FirmwareSpec> firmware;
+  int gdb_port = -1;  // vp run --gdb PORT (RV32 firmware); -1: none
+};
+
+// A run that did not complete: the firmware's main returned non-zero, or
+// the run was cut (platform.max_sim_time_ms, a deadlock, SIGINT, a bus error
+// or illegal instruction on the ISS). `stats` hold what it did up to there
+// (stats.json "stopped" says why); the frames finished so far went to the
+// sink. vp run writes the stats, prints what() on one line and exits with
+// exit_status (1, or 130 after SIGINT).
+struct RunStopped : std::runtime_error {
+  RunStopped(output::RunStats s, int status, const std::string& message)
+      : std::runtime_error(message), stats(std::move(s)), exit_status(status) {}
+  output::RunStats stats;
+  int exit_status;
 };
 
 using CapturedFrameSink = std::function<void(int frame, const CapturedFrame& f)>;
 
 // One simulation per process (SystemC elaborates once). Throws
-// config::InputError for a config the platform cannot be built from.
+// config::InputError for a config the platform cannot be built from, and
+// RunStopped for a run that did not complete.
 output::RunStats run_platform(const config::Config& cfg, const program::SceneProgram& program,
                               const PlatformOptions& options, const CapturedFrameSink& sink);
 

@@ -1,0 +1,3 @@
+platform:
+  cpu:
+    firmware: elf_rv64.elf

@@ -1,0 +1,4 @@
+platform:
+  fidelity: lt
+  cpu:
+    firmware: no_such_firmware.elf
