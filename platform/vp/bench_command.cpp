@@ -4,6 +4,10 @@
 // process), repeated; medians of the wall time, the speed ratio, simulated
 // sys-clock cycles per wall second and frames per second, and the goals of
 // issue 4 as ratios from this one run. Writes DIR/bench.json and DIR/bench.md.
+// At the timed levels the example firmware runs on each processor of
+// --isas (host code, and its RV32 build on the instruction-set simulator);
+// the goal for the simulator is its wall time over the host firmware's on
+// the 70,000-triangle sphere at lt.
 //
 // Which wall time: `wall_s` is the pipeline run as `vp run` measures it
 // (stats.json: the fidelity level's run, i.e. elaboration, simulation and
@@ -11,10 +15,6 @@
 // level shares); the goals use it. Each run also records the child process's
 // own wall time (spawn to exit) and CPU time (user + system, from wait4),
 // since other load on the machine stretches wall times but not CPU time.
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <fcntl.h>
-#include <spawn.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -33,17 +33,17 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "bench_util.h"
 #include "commands.h"
 #include "gfx/config/config.h"
 #include "gfx/output/png.h"
-
-extern char** environ;
 
 namespace gfx::vp {
 
 namespace {
 
 namespace fs = std::filesystem;
+using namespace bench_util;
 using Json = nlohmann::ordered_json;
 
 struct BenchOptions {
@@ -52,134 +52,12 @@ struct BenchOptions {
   std::vector<std::string> levels = {"reference", "lt", "at", "cycle"};
   std::vector<std::string> formats = {"float18", "float32"};
   std::vector<std::string> scenes = {"cube", "teapot", "bunny", "sphere70k"};
+  std::vector<std::string> isas = {"host", "rv32"};  // platform.cpu.isa at the timed levels
   std::vector<std::string> overrides;  // --set, passed to every run
 };
 
-// One child process: exit status, output, and what it cost.
-struct ChildRun {
-  int exit_status = -1;  // -1 if it died of a signal
-  int signal = 0;
-  std::string output;
-  double wall_s = 0;  // spawn to exit
-  double cpu_s = 0;   // user + system
-  long max_rss_kb = 0;
-};
-
-ChildRun run_timed(const std::vector<std::string>& args) {
-  char tmpl[] = "/tmp/gfx_vp_bench_XXXXXX";
-  const int fd = mkstemp(tmpl);
-  if (fd < 0) throw std::runtime_error("cannot create a temporary file for a child's output");
-  const std::string exe = self_path();
-  std::vector<char*> argv{const_cast<char*>(exe.c_str())};
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_adddup2(&fa, fd, STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&fa, fd, STDERR_FILENO);
-  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  ChildRun r;
-  pid_t pid = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc == 0) {
-    int status = 0;
-    rusage ru{};
-    while (wait4(pid, &status, 0, &ru) < 0) {
-    }
-    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.cpu_s = ru.ru_utime.tv_sec + ru.ru_utime.tv_usec * 1e-6 + ru.ru_stime.tv_sec + ru.ru_stime.tv_usec * 1e-6;
-    r.max_rss_kb = ru.ru_maxrss;
-    if (WIFEXITED(status)) r.exit_status = WEXITSTATUS(status);
-    if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
-  }
-  if (std::FILE* f = std::fopen(tmpl, "r")) {
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) r.output.append(buf, n);
-    std::fclose(f);
-  }
-  close(fd);
-  std::remove(tmpl);
-  if (rc != 0) throw std::runtime_error("cannot start " + exe);
-  return r;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-std::string first_line(const std::string& s) {
-  const auto nl = s.find('\n');
-  return nl == std::string::npos ? s : s.substr(0, nl);
-}
-
-// A scene name (configs/scenes/NAME.yaml, looked up from the working
-// directory, then beside the vp executable's source tree) or a config path.
-std::optional<fs::path> find_scene(const std::string& s) {
-  if (s.find('/') != std::string::npos || (s.size() > 5 && s.substr(s.size() - 5) == ".yaml")) {
-    if (fs::exists(s)) return fs::path(s);
-    return std::nullopt;
-  }
-  const fs::path exe_dir = fs::path(self_path()).parent_path();
-  for (const fs::path& root : {fs::current_path(), exe_dir.parent_path(), exe_dir}) {
-    const fs::path p = root / "configs" / "scenes" / (s + ".yaml");
-    if (fs::exists(p)) return p;
-  }
-  return std::nullopt;
-}
-
-std::string trim(std::string s) {
-  const auto b = s.find_first_not_of(" \t");
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return b == std::string::npos ? std::string() : s.substr(b, e - b + 1);
-}
-
-std::string cpu_model() {
-  if (std::FILE* p = popen("lscpu 2>/dev/null", "r")) {
-    char line[512];
-    std::string model;
-    while (std::fgets(line, sizeof line, p))
-      if (std::string l(line); l.rfind("Model name:", 0) == 0) model = trim(l.substr(11));
-    pclose(p);
-    if (!model.empty()) return model;
-  }
-  std::ifstream f("/proc/cpuinfo");
-  for (std::string l; std::getline(f, l);)
-    if (l.rfind("model name", 0) == 0 && l.find(':') != std::string::npos) return trim(l.substr(l.find(':') + 1));
-  return "unknown";
-}
-
-std::string load_average() {
-  std::ifstream f("/proc/loadavg");
-  std::string a, b, c;
-  f >> a >> b >> c;
-  return a + " " + b + " " + c;
-}
-
-std::string utc_now() {
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
-
-bool same_file(const fs::path& a, const fs::path& b) {
-  std::ifstream x(a, std::ios::binary), y(b, std::ios::binary);
-  if (!x || !y) return false;
-  std::ostringstream sx, sy;
-  sx << x.rdbuf();
-  sy << y.rdbuf();
-  return sx.str() == sy.str();
-}
-
-// One point: a scene at a level in a format, and its repeats.
 struct Point {
-  std::string scene, level, format;
+  std::string scene, level, format, isa = "host";
   fs::path config, dir;
   double sys_mhz = 0;
   std::vector<double> wall_s, process_wall_s, process_cpu_s;
@@ -209,51 +87,6 @@ struct Point {
 
 Json opt_json(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
 
-// A goal measured on each scene (or on one): value per scene, target, met.
-struct Goal {
-  std::string name, unit, comparison;  // comparison: "<=" or ">="
-  double target = 0;
-  std::string format;
-  std::map<std::string, std::optional<double>> by_scene;  // scene -> value (nullopt: n/a)
-  std::map<std::string, std::optional<double>> by_scene_cpu;  // the same from process CPU time
-  std::string note;  // why n/a
-
-  std::optional<double> worst() const {
-    std::optional<double> w;
-    for (const auto& [s, v] : by_scene)
-      if (v && (!w || (comparison == "<=" ? *v > *w : *v < *w))) w = v;
-    return w;
-  }
-  std::optional<bool> met() const {
-    const auto w = worst();
-    if (!w) return std::nullopt;
-    return comparison == "<=" ? *w <= target : *w >= target;
-  }
-};
-
-Goal make_goal(std::string name, std::string unit, std::string comparison, double target, std::string format) {
-  Goal g;
-  g.name = std::move(name);
-  g.unit = std::move(unit);
-  g.comparison = std::move(comparison);
-  g.target = target;
-  g.format = std::move(format);
-  return g;
-}
-
-// Three significant digits, without exponent notation for ordinary sizes.
-std::string sig3(double v) {
-  if (v == 0) return "0";
-  const double a = std::fabs(v);
-  if (a >= 100) return fmt::format("{:.0f}", v);
-  if (a >= 10) return fmt::format("{:.1f}", v);
-  if (a >= 1) return fmt::format("{:.2f}", v);
-  if (a >= 0.001) return fmt::format("{:.3g}", v);
-  return fmt::format("{:.2e}", v);
-}
-
-std::string sig3_opt(const std::optional<double>& v) { return v ? sig3(*v) : std::string("n/a"); }
-
 int bench(const BenchOptions& o) {
   static const std::vector<std::string> known_levels = {"reference", "lt", "at", "cycle"};
   static const std::vector<std::string> known_formats = {"float18", "float32", "double"};
@@ -265,6 +98,11 @@ int bench(const BenchOptions& o) {
   for (const auto& f : o.formats)
     if (std::find(known_formats.begin(), known_formats.end(), f) == known_formats.end()) {
       std::fprintf(stderr, "vp bench: --formats: unknown number format '%s' (float18, float32, double)\n", f.c_str());
+      return 2;
+    }
+  for (const auto& i : o.isas)
+    if (i != "host" && i != "rv32") {
+      std::fprintf(stderr, "vp bench: --isas: unknown processor '%s' (host, rv32)\n", i.c_str());
       return 2;
     }
   if (o.repeat < 1) {
@@ -293,16 +131,19 @@ int bench(const BenchOptions& o) {
   }
   for (const auto& s : o.scenes)
     for (const auto& l : o.levels)
-      for (const auto& f : o.formats) {
-        Point p;
-        p.scene = s;
-        p.level = l;
-        p.format = f;
-        p.config = scene_config[s];
-        p.dir = out / "runs" / fs::path(s).stem() / (l + "_" + f);
-        p.sys_mhz = scene_mhz[s];
-        points.push_back(p);
-      }
+      for (const auto& f : o.formats)
+        for (const auto& isa : o.isas) {
+          if (l == "reference" && isa != o.isas.front()) continue;  // no processor at reference
+          Point p;
+          p.scene = s;
+          p.level = l;
+          p.format = f;
+          p.isa = l == "reference" ? "-" : isa;
+          p.config = scene_config[s];
+          p.dir = out / "runs" / fs::path(s).stem() / (l + "_" + f + (isa == "rv32" && l != "reference" ? "_rv32" : ""));
+          p.sys_mhz = scene_mhz[s];
+          points.push_back(p);
+        }
   fs::create_directories(out / "runs");
 
   Json machine;
@@ -327,6 +168,7 @@ int bench(const BenchOptions& o) {
       for (const auto& s : o.overrides) args.insert(args.end(), {"--set", s});
       args.insert(args.end(), {"--set", "platform.fidelity=" + p.level, "--set", "platform.number_format=" + p.format,
                                "--out", p.dir.string()});
+      if (p.timed()) args.insert(args.end(), {"--set", "platform.cpu.isa=" + p.isa});
       if (tty) {
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
         std::fprintf(stderr, "\rvp bench: run %zu/%zu (pass %d/%d) %s %s/%s, %.0f s so far          ", done, total,
@@ -365,9 +207,14 @@ int bench(const BenchOptions& o) {
   machine["load_average_end"] = load_average();
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
 
-  auto find = [&](const std::string& s, const std::string& l, const std::string& f) -> const Point* {
+  // The point of a scene, level and format: with the host firmware (or at
+  // reference, with none), or on `isa`.
+  auto find = [&](const std::string& s, const std::string& l, const std::string& f,
+                  const std::string& isa = "host") -> const Point* {
     for (const auto& p : points)
-      if (p.scene == s && p.level == l && p.format == f && !p.wall_s.empty()) return &p;
+      if (p.scene == s && p.level == l && p.format == f && !p.wall_s.empty() &&
+          (l == "reference" || p.isa == isa))
+        return &p;
     return nullptr;
   };
   for (auto& p : points) {  // the pixels must not depend on the level
@@ -386,6 +233,7 @@ int bench(const BenchOptions& o) {
     Goal g2 = make_goal("lt speed ratio on sphere70k", "sim s / wall s", ">=", 1.0, f);
     Goal g3 = make_goal("at speed ratio", "sim s / wall s", ">=", 0.1, f);
     Goal g4 = make_goal("cycle simulated sys-clock cycles per wall second", "cycles/s", ">=", 2e6, f);
+    Goal g5 = make_goal("lt wall time on the RV32 ISS / with the host firmware on sphere70k", "x", "<=", 2.0, f);
     for (const auto& s : o.scenes) {
       const Point* ref = find(s, "reference", f);
       const Point* lt = find(s, "lt", f);
@@ -407,11 +255,16 @@ int bench(const BenchOptions& o) {
         g4.by_scene[s] = cy->cycles_per_s();
         g4.by_scene_cpu[s] = cy->sim_time_ns * cy->sys_mhz / 1000.0 / cy->cpu();
       }
+      const Point* iss = find(s, "lt", f, "rv32");
+      if (lt && iss && fs::path(s).stem() == "sphere70k") {
+        g5.by_scene[s] = iss->wall() / lt->wall();
+        g5.by_scene_cpu[s] = iss->cpu() / lt->cpu();
+      }
     }
-    for (Goal* g : {&g1, &g2, &g3, &g4}) {
+    for (Goal* g : {&g1, &g2, &g3, &g4, &g5}) {
       for (const auto& [level, why] : absent)
         if ((g == &g1 && (level == "lt" || level == "reference")) || (g == &g2 && level == "lt") ||
-            (g == &g3 && level == "at") || (g == &g4 && level == "cycle"))
+            (g == &g3 && level == "at") || (g == &g4 && level == "cycle") || (g == &g5 && level == "lt"))
           g->note = fmt::format("`{}` not built", level);
       if (g->by_scene.empty() && g->note.empty()) g->note = "not measured in this run";
       goals.push_back(*g);
@@ -439,6 +292,7 @@ int bench(const BenchOptions& o) {
     r["config"] = p.config.string();
     r["fidelity"] = p.level;
     r["number_format"] = p.format;
+    r["cpu_isa"] = p.isa;
     if (!p.failure.empty()) r["failure"] = p.failure;
     r["runs"] = p.wall_s.size();
     r["frames"] = p.frames;
@@ -487,18 +341,18 @@ int bench(const BenchOptions& o) {
                     machine["nproc"].get<int>(), machine["cpu_model"].get<std::string>(),
                     machine["date"].get<std::string>(), machine["load_average_start"].get<std::string>(),
                     machine["load_average_end"].get<std::string>(), o.repeat, total_s);
-  md << "| scene | fidelity | format | frames | wall s | process s | CPU s | sim. time ms | speed ratio | "
+  md << "| scene | fidelity | format | CPU | frames | wall s | process s | CPU s | sim. time ms | speed ratio | "
         "sim. Mcycles/s | frames/s | = reference |\n"
-        "|---|---|---|--:|--:|--:|--:|--:|--:|--:|--:|:-:|\n";
+        "|---|---|---|---|--:|--:|--:|--:|--:|--:|--:|--:|:-:|\n";
   for (const auto& p : points) {
     if (absent.count(p.level)) continue;
     if (!p.failure.empty()) {
-      md << fmt::format("| {} | {} | {} | failed: {} |||||||||\n", p.scene, p.level, p.format, p.failure);
+      md << fmt::format("| {} | {} | {} | {} | failed: {} |||||||||\n", p.scene, p.level, p.format, p.isa, p.failure);
       continue;
     }
     const auto cps = p.cycles_per_s();
-    md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", p.scene, p.level, p.format,
-                      p.frames, sig3(p.wall()), sig3(median(p.process_wall_s)), sig3(p.cpu()),
+    md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", p.scene, p.level,
+                      p.format, p.isa, p.frames, sig3(p.wall()), sig3(median(p.process_wall_s)), sig3(p.cpu()),
                       p.timed() ? sig3(p.sim_time_ns * 1e-6) : "-", p.timed() ? sig3_opt(p.speed_ratio()) : "-",
                       p.timed() ? sig3_opt(cps ? std::optional<double>(*cps * 1e-6) : std::nullopt) : "-",
                       sig3_opt(p.frames_per_s()),
@@ -534,7 +388,8 @@ int bench(const BenchOptions& o) {
     const auto met = g.met();
     md << " " << (met ? (*met ? "yes" : "**no**") : "n/a" + (g.note.empty() ? "" : ": " + g.note)) << " |\n";
   }
-  md << "\nwall s: the pipeline run as `vp run` measures it (stats.json `wall_s`: elaboration, simulation, PNG "
+  md << "\nCPU: the processor of the example firmware (host: host code; rv32: its RV32 build on the instruction-set "
+        "simulator; - at reference, where no firmware runs). wall s: the pipeline run as `vp run` measures it (stats.json `wall_s`: elaboration, simulation, PNG "
         "writing; config and mesh loading excluded). process s / CPU s: the child `vp run` process's wall time and "
         "CPU time (user + system). speed ratio = simulated seconds per wall second; sim. Mcycles/s = simulated "
         "sys-clock cycles (sim. time x sys_mhz) per wall second; = reference: the frames are byte-identical to "
@@ -559,6 +414,9 @@ Command register_bench(CLI::App& app) {
   cmd->add_option("--levels", opts->levels, "Fidelity levels (absent ones are reported)")->capture_default_str();
   cmd->add_option("--formats", opts->formats, "Number formats")->capture_default_str();
   cmd->add_option("--scenes", opts->scenes, "Scenes: names in configs/scenes/ or config paths")->capture_default_str();
+  cmd->add_option("--isas", opts->isas,
+                  "Processors of the example firmware at the timed levels: host, rv32 (the instruction-set simulator)")
+      ->capture_default_str();
   cmd->add_option("--set", opts->overrides, "Override a config key in every run: dotted.key=value (repeatable)");
   cmd->footer(
       "Example: vp bench --scenes cube bunny --levels lt at --repeat 3 --out out/bench\n"

@@ -209,8 +209,11 @@ BoundingUnit bounding_unit(const json& stats, const config::Config& cfg) {
     }
   }
   if (units.empty()) return {};
+  // The CPU's cycles: its instructions x CPI (RV32) and its bus accesses.
   const auto reads = number_at(stats, "cpu.reads"), writes = number_at(stats, "cpu.writes");
-  if (reads && writes)
+  if (const auto cycles = number_at(stats, "cpu.cycles"))
+    units.push_back({"cpu", *cycles * 1e3 / cfg.platform.clocks.cpu_mhz});
+  else if (reads && writes)
     units.push_back({"cpu", (*reads + *writes) * cfg.platform.cpu.bus_cycles_per_access * 1e3 /
                                 cfg.platform.clocks.cpu_mhz});
   double most = 0.0;

@@ -95,6 +95,16 @@ TEST(Metrics, TheCpusStreamingCanBound) {
   EXPECT_EQ(eval("bounding_stage", s, cfg), "clipper");
 }
 
+TEST(Metrics, AnRv32CpusInstructionsCountInItsBusyTime) {
+  // cpu.cycles (instructions x CPI + bus cycles) at 100 MHz: 3000 cycles =
+  // 30000 ns, more than the clipper's 17690 ns, though only 100 accesses.
+  json s = timed_stats();
+  s["cpu"] = {{"reads", 0}, {"writes", 100}, {"cycles", 3000}};
+  EXPECT_EQ(eval("bounding_stage", s), "cpu");
+  s["cpu"]["cycles"] = 1000;
+  EXPECT_EQ(eval("bounding_stage", s), "clipper");
+}
+
 TEST(Metrics, NoBusyCyclesNoBoundingStage) {
   json s = timed_stats();
   s["stages"] = {{{"name", "world"}, {"items_in", 2}, {"items_out", 2}}};  // reference fidelity

@@ -9,8 +9,10 @@
 //   per wall second of the simulation (stats.json wall_s).
 // - bounding_stage: the unit with the most busy time, where a stage's busy
 //   time is its busy_cycles at its own clock (ip.<stage>.clock) and the CPU's
-//   ("cpu") is its bus accesses (cpu.reads + cpu.writes) times
-//   platform.cpu.bus_cycles_per_access at platform.clocks.cpu_mhz. Exact ties
+//   ("cpu") is cpu.cycles (RV32: instructions x platform.cpu.cpi plus the bus
+//   accesses' cycles; host firmware: the bus accesses' cycles) at
+//   platform.clocks.cpu_mhz; without cpu.cycles, (cpu.reads + cpu.writes)
+//   times platform.cpu.bus_cycles_per_access. Exact ties
 //   are joined with '+' in pipeline order ("world+view+projection+screen").
 //   bounding_stage_busy_pct: that busy time as a percentage of the simulated
 //   time (near 100: the unit bounds the frame; well below: nothing is saturated).

@@ -1,0 +1,70 @@
+// Helpers of `vp bench`: a timed child `vp` process, medians, the scene
+// lookup, the machine's description, file comparison, number formatting.
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gfx::vp::bench_util {
+
+// One child process: exit status, output, and what it cost.
+struct ChildRun {
+  int exit_status = -1;  // -1 if it died of a signal
+  int signal = 0;
+  std::string output;
+  double wall_s = 0;  // spawn to exit
+  double cpu_s = 0;   // user + system
+  long max_rss_kb = 0;
+};
+
+// This vp with args; stdout and stderr together in `output`.
+ChildRun run_timed(const std::vector<std::string>& args);
+double median(std::vector<double> v);
+std::string first_line(const std::string& s);
+// A scene name (configs/scenes/NAME.yaml, looked up from the working
+// directory, then beside the vp executable's source tree) or a config path.
+std::optional<std::filesystem::path> find_scene(const std::string& s);
+std::string cpu_model();     // lscpu's model name
+std::string load_average();  // /proc/loadavg's three numbers
+std::string utc_now();
+bool same_file(const std::filesystem::path& a, const std::filesystem::path& b);
+// Three significant digits, without exponent notation for ordinary sizes.
+std::string sig3(double v);
+std::string sig3_opt(const std::optional<double>& v);
+
+// A goal measured on each scene (or on one): value per scene, target, met.
+struct Goal {
+  std::string name, unit, comparison;  // comparison: "<=" or ">="
+  double target = 0;
+  std::string format;
+  std::map<std::string, std::optional<double>> by_scene;  // scene -> value (nullopt: n/a)
+  std::map<std::string, std::optional<double>> by_scene_cpu;  // the same from process CPU time
+  std::string note;  // why n/a
+
+  std::optional<double> worst() const {
+    std::optional<double> w;
+    for (const auto& [s, v] : by_scene)
+      if (v && (!w || (comparison == "<=" ? *v > *w : *v < *w))) w = v;
+    return w;
+  }
+  std::optional<bool> met() const {
+    const auto w = worst();
+    if (!w) return std::nullopt;
+    return comparison == "<=" ? *w <= target : *w >= target;
+  }
+};
+
+inline Goal make_goal(std::string name, std::string unit, std::string comparison, double target, std::string format) {
+  Goal g;
+  g.name = std::move(name);
+  g.unit = std::move(unit);
+  g.comparison = std::move(comparison);
+  g.target = target;
+  g.format = std::move(format);
+  return g;
+}
+
+}  // namespace gfx::vp::bench_util
