@@ -24,3 +24,7 @@ target_compile_options(gfx_cpu_misuse_firmware PRIVATE -fexceptions -pedantic)
 gfx_add_test(firmware_misuse_test SYSTEMC
   SOURCES firmware_misuse_test.cpp
   LIBS gfx_cpu gfx_register_bank gfx_cpu_misuse_firmware)
+
+# The RV32 simulator's parts without a simulation: decoding, the ELF reader,
+# the scene image in the target's layout.
+gfx_add_test(rv32_parts_test SOURCES rv32_parts_test.cpp LIBS gfx_cpu)
