@@ -6,6 +6,8 @@
 # (exit 2, one line), and a small CMake project built with the toolchain
 # file.   tests/build_firmware_test.sh OUT_DIR
 set -uo pipefail
+# readelf is never piped into grep -q: grep stops at the first match, readelf
+# then dies of SIGPIPE and pipefail turns a found string into a failure.
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="${1:?usage: build_firmware_test.sh OUT_DIR}"
 rm -rf "$out"
@@ -19,18 +21,18 @@ fail() {
 ex=("$here/examples/example_main.c" "$here/examples/draw_scene.c")
 
 "$bf" rv32 -o "$out/ex.elf" -Werror -pedantic "${ex[@]}" >"$out/rv32.log" 2>&1 || fail "rv32 build: $(cat "$out/rv32.log")"
-readelf -h "$out/ex.elf" 2>/dev/null | grep -q "ELF32" || fail "rv32: not ELF32"
-readelf -h "$out/ex.elf" 2>/dev/null | grep -q "RISC-V" || fail "rv32: not RISC-V"
-readelf -S "$out/ex.elf" 2>/dev/null | grep -q "debug_info" || fail "rv32: no -g debug information"
-readelf -s "$out/ex.elf" 2>/dev/null | grep -q " _exit$" || fail "rv32: no _exit (crt0)"
+grep -q "ELF32" <<<"$(readelf -h "$out/ex.elf" 2>/dev/null)" || fail "rv32: not ELF32"
+grep -q "RISC-V" <<<"$(readelf -h "$out/ex.elf" 2>/dev/null)" || fail "rv32: not RISC-V"
+grep -q "debug_info" <<<"$(readelf -S "$out/ex.elf" 2>/dev/null)" || fail "rv32: no -g debug information"
+grep -q " _exit$" <<<"$(readelf -s "$out/ex.elf" 2>/dev/null)" || fail "rv32: no _exit (crt0)"
 
 "$bf" host -o "$out/ex.so" -Werror -pedantic "${ex[@]}" >"$out/host.log" 2>&1 || fail "host build: $(cat "$out/host.log")"
-readelf -h "$out/ex.so" 2>/dev/null | grep -q "DYN" || fail "host: not a shared object"
+grep -q "DYN" <<<"$(readelf -h "$out/ex.so" 2>/dev/null)" || fail "host: not a shared object"
 for sym in main gfx_hal_vp_bind gfx_hal_vp_abi; do
-  readelf --dyn-syms "$out/ex.so" | grep -q " $sym$" || fail "host: $sym not exported"
+  grep -q " $sym$" <<<"$(readelf --dyn-syms "$out/ex.so" 2>/dev/null)" || fail "host: $sym not exported"
 done
-readelf --dyn-syms "$out/ex.so" | grep -q " Xil_Out32$" && fail "host: the HAL's Xil_Out32 is exported (it must stay local)"
-readelf -S "$out/ex.so" | grep -q "debug_info" || fail "host: no -g debug information"
+grep -q " Xil_Out32$" <<<"$(readelf --dyn-syms "$out/ex.so" 2>/dev/null)" && fail "host: the HAL's Xil_Out32 is exported (it must stay local)"
+grep -q "debug_info" <<<"$(readelf -S "$out/ex.so" 2>/dev/null)" || fail "host: no -g debug information"
 
 # A compile error: the compiler's message (file and line), non-zero, no output.
 printf 'int main(void) {\n  return undeclared_thing;\n}\n' >"$out/bad.c"
@@ -71,8 +73,8 @@ CMAKE
 if cmake -S "$proj" -B "$proj/build" -DCMAKE_TOOLCHAIN_FILE="$here/cross/rv32-toolchain.cmake" \
   -DCMAKE_C_COMPILER="${RV32_CC:-riscv64-unknown-elf-gcc}" >"$out/cmake.log" 2>&1 &&
   cmake --build "$proj/build" >>"$out/cmake.log" 2>&1; then
-  readelf -h "$proj/build/user_firmware.elf" | grep -q "RISC-V" || fail "toolchain file: not a RISC-V ELF"
-  readelf -s "$proj/build/user_firmware.elf" | grep -q " _exit$" || fail "toolchain file: no crt0"
+  grep -q "RISC-V" <<<"$(readelf -h "$proj/build/user_firmware.elf" 2>/dev/null)" || fail "toolchain file: not a RISC-V ELF"
+  grep -q " _exit$" <<<"$(readelf -s "$proj/build/user_firmware.elf" 2>/dev/null)" || fail "toolchain file: no crt0"
 else
   fail "toolchain file: $(tail -20 "$out/cmake.log")"
 fi
