@@ -60,14 +60,16 @@ TEST(ExampleRv32, StripsAndTwoDOnlyScenesToo) {
 }
 
 TEST(ExampleRv32, InstructionCountIsTheSameOnTwoRuns) {
-  const FwRun a = run_fw("bunny", "lt", "--set platform.cpu.isa=rv32", "count_a");
-  const FwRun b = run_fw("bunny", "lt", "--set platform.cpu.isa=rv32", "count_b");
-  ASSERT_EQ(a.result.status, 0) << a.result.err;
-  ASSERT_EQ(b.result.status, 0) << b.result.err;
-  EXPECT_GT(a.stats.at("cpu").at("instructions").get<std::uint64_t>(), 100000u);
-  for (const char* k : {"instructions", "cycles", "bus_wait_ns", "reads", "writes"})
-    EXPECT_EQ(a.stats.at("cpu").at(k), b.stats.at("cpu").at(k)) << k;
-  EXPECT_EQ(a.stats.at("sim_time_ns"), b.stats.at("sim_time_ns"));
+  for (const std::string level : {"lt", "at", "cycle"}) {
+    const FwRun a = run_fw("bunny", level, "--set platform.cpu.isa=rv32", "count_a" + level);
+    const FwRun b = run_fw("bunny", level, "--set platform.cpu.isa=rv32", "count_b" + level);
+    ASSERT_EQ(a.result.status, 0) << a.result.err;
+    ASSERT_EQ(b.result.status, 0) << b.result.err;
+    EXPECT_GT(a.stats.at("cpu").at("instructions").get<std::uint64_t>(), 100000u);
+    for (const char* k : {"instructions", "cycles", "bus_wait_ns", "reads", "writes"})
+      EXPECT_EQ(a.stats.at("cpu").at(k), b.stats.at("cpu").at(k)) << level << " " << k;
+    EXPECT_EQ(a.stats.at("sim_time_ps"), b.stats.at("sim_time_ps")) << level;
+  }
 }
 
 // The processor's time: a slower CPU (CPI 4) takes longer on a scene its
@@ -122,6 +124,27 @@ TEST(UserFirmware, BuiltBothWaysDrawsTheSameFramesWithEveryUnit) {
             << unit << " at " << level;
     }
   }
+}
+
+// The config key names the firmware as --firmware does, and the run's
+// config.yaml (which records --firmware as the key) repeats the run.
+TEST(UserFirmware, TheConfigKeyAndTheRunsConfigYamlRunItToo) {
+  const std::string elf = firmware_path("user_lines.elf");
+  const FwRun option = run_fw("cube", "at", fmt::format("--firmware '{}'", elf), "key_option");
+  const FwRun key = run_fw("cube", "at", fmt::format("--set 'platform.cpu.firmware={}'", elf), "key_set");
+  ASSERT_EQ(option.result.status, 0) << option.result.err;
+  ASSERT_EQ(key.result.status, 0) << key.result.err;
+  expect_same_frames(option, key, "--set platform.cpu.firmware");
+  const std::filesystem::path dir = scratch_dir("fw_key_again");
+  FwRun again;
+  again.dir = dir / "o";
+  again.result = run_vp(fmt::format("run '{}' --out '{}'", (option.dir / "config.yaml").string(), again.dir.string()), dir);
+  ASSERT_EQ(again.result.status, 0) << again.result.err;
+  again.stats = nlohmann::json::parse(slurp(again.dir / "stats.json"));
+  expect_same_frames(option, again, "config.yaml");
+  EXPECT_EQ(again.stats.at("cpu").at("firmware"), elf);
+  for (const char* k : {"instructions", "cycles", "writes"})
+    EXPECT_EQ(again.stats.at("cpu").at(k), option.stats.at("cpu").at(k)) << k;
 }
 
 TEST(UserFirmware, TheSceneImageReadsTheSameInBothLayouts) {

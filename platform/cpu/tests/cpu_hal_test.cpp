@@ -15,6 +15,7 @@
 
 #include "gfx/cpu/cpu.h"
 #include "hal_test_firmware.h"
+#include "gfx3d_scene.h"
 #include "xil_io.h"
 
 namespace gfx::cpu::test {
@@ -246,6 +247,33 @@ TEST(CpuHal, WaitForInterruptReturnsAtOnceWhenTheLineIsHigh) {
     EXPECT_EQ(t.log[0].effective, started + sc_time(40, SC_NS));
     EXPECT_EQ(cpu->stats().irq_waits, waits_before + 2);
     EXPECT_EQ(cpu->exit_code(), 7);
+  }
+}
+
+// The instruction-set simulator's time: compute() delays the next access by
+// that much at both timings (the quantum keeper's offset at lt, a wait before
+// the access when strict), and the scene image reaches gfx3d_scene().
+TEST(CpuHal, ComputeTimeDelaysTheNextAccessAtBothTimings) {
+  Bench& b = bench();
+  b.fresh();
+  for (auto [cpu, target] : {std::pair{&b.lt, &b.target_lt}, std::pair{&b.strict, &b.target_strict}}) {
+    Cpu* c = cpu;
+    static const gfx3d_scene_image image{};
+    c->set_scene(&image);
+    c->load_firmware([c] {
+      c->write32(kBase, 1);
+      c->compute(sc_time(100, SC_NS));
+      c->write32(kBase + 4, 2);
+      return gfx3d_scene() == &image ? 0 : 1;
+    });
+    b.run_until_done({c});
+    EXPECT_EQ(c->exit_code(), 0) << c->name() << ": gfx3d_scene() did not return the CPU's scene image";
+    c->set_scene(nullptr);
+    ASSERT_EQ(target->log.size(), 2u) << c->name();
+    // 40 ns access + 7 ns annotated by the target + 100 ns computing.
+    EXPECT_EQ(target->log[1].effective - target->log[0].effective, sc_time(147, SC_NS)) << c->name();
+    EXPECT_EQ(c->last_access().addr, kBase + 4);
+    EXPECT_TRUE(c->last_access().write);
   }
 }
 
