@@ -10,7 +10,7 @@ target_link_libraries(gfx_pipeline INTERFACE gfx_numeric gfx_matrix_transform gf
 # (scheduler, FIFOs, stage state machine) and the Chrome trace recorder.
 add_library(gfx_pipeline_cycle src/cycle_scheduler.cpp src/trace_recorder.cpp)
 target_include_directories(gfx_pipeline_cycle PUBLIC include)
-target_link_libraries(gfx_pipeline_cycle PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(gfx_pipeline_cycle PRIVATE fmt::fmt)
 
 add_library(gfx_pipeline_stage src/stage_timing.cpp src/cycle_engine.cpp)
 target_include_directories(gfx_pipeline_stage PUBLIC include)

@@ -1,7 +1,11 @@
 // `vp run`: load the config and scene, build the scene program, run it at the
 // configured fidelity, write one PNG per frame and stats.json.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -42,6 +46,8 @@ struct RunOptions {
   std::size_t trace_max_events = pipeline::TraceRecorder::kDefaultMaxEvents;
   std::string firmware;  // --firmware FILE: an RV32 ELF or a host .so
   int gdb_port = -1;     // --gdb PORT
+  std::string trace_window;  // --trace-window START_US:END_US
+  std::string trace_stages;  // --trace-stages LIST
 };
 
 output::RgbImage to_image(const frame_buffer::FrameBuffer& fb) {
@@ -74,6 +80,47 @@ std::string summary(const output::RunStats& s, const std::string& out_dir) {
                      "stats.json and config.yaml",
                      s.frames, s.frames == 1 ? "" : "s", s.fidelity, s.number_format, timing, s.lines_in, s.lines_drawn,
                      s.lines_rejected, s.pixels_written, out_dir);
+}
+
+// START_US:END_US of simulated time, either side may be empty ("100:" from
+// 100 us to the end). "" if fine, else why not.
+std::string parse_trace_window(const std::string& text, pipeline::TraceOptions& t) {
+  if (text.empty()) return "";
+  const std::size_t colon = text.find(':');
+  const std::string bad = "expected START_US:END_US (microseconds of simulated time, START < END; either may be left "
+                          "out: 100: or :250.5)";
+  if (colon == std::string::npos || text.find(':', colon + 1) != std::string::npos) return bad;
+  auto number = [](const std::string& s, double& out) {
+    if (s.empty()) return true;
+    if (s.find_first_not_of("0123456789.eE+") != std::string::npos) return false;
+    char* end = nullptr;
+    out = std::strtod(s.c_str(), &end);
+    return *end == '\0' && std::isfinite(out);
+  };
+  double start = 0.0, end = std::numeric_limits<double>::infinity();
+  if (!number(text.substr(0, colon), start) || !number(text.substr(colon + 1), end) || !(start < end)) return bad;
+  t.window_start_us = start;
+  t.window_end_us = end;
+  return "";
+}
+
+// A comma-separated list of stages (and cpu, zbt). "" if fine, else why not.
+std::string parse_trace_stages(const std::string& text, pipeline::TraceOptions& t) {
+  if (text.empty()) return "";
+  std::vector<std::string> known = config::stage_names();
+  known.insert(known.end(), {"cpu", "zbt"});
+  std::string names;
+  for (const std::string& k : known) names += (names.empty() ? "" : ", ") + k;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', start);
+    const std::string name = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (std::find(known.begin(), known.end(), name) == known.end())
+      return fmt::format("no track \"{}\" (a comma-separated list of {})", name, names);
+    t.stages.push_back(name);
+    if (comma == std::string::npos) return "";
+    start = comma + 1;
+  }
 }
 
 void write_text(const std::string& path, const std::string& text) {
@@ -127,6 +174,22 @@ int run_command(const RunOptions& o) {
     return 2;
   }
 
+  pipeline::TraceOptions trace_options;
+  trace_options.max_events = o.trace_max_events;
+  if (o.trace.empty() && (!o.trace_window.empty() || !o.trace_stages.empty())) {
+    std::fprintf(stderr, "vp run: %s needs --trace FILE.json\n",
+                 o.trace_window.empty() ? "--trace-stages" : "--trace-window");
+    return 2;
+  }
+  if (const std::string why = parse_trace_window(o.trace_window, trace_options); !why.empty()) {
+    std::fprintf(stderr, "vp run: --trace-window %s: %s\n", o.trace_window.c_str(), why.c_str());
+    return 2;
+  }
+  if (const std::string why = parse_trace_stages(o.trace_stages, trace_options); !why.empty()) {
+    std::fprintf(stderr, "vp run: --trace-stages %s: %s\n", o.trace_stages.c_str(), why.c_str());
+    return 2;
+  }
+
   // Ctrl-C from here on: the run writes what it has and exits 130.
   if (level != config::Fidelity::reference) cpu::catch_sigint();
 
@@ -174,7 +237,7 @@ int run_command(const RunOptions& o) {
     po.log_registers = o.log_registers;
     po.vcd_path = o.vcd;
     po.trace_path = o.trace;
-    po.trace_max_events = o.trace_max_events;
+    po.trace = trace_options;
     po.on_progress = [&](std::uint64_t vertices) { progress.vertices(vertices); };
     po.firmware = firmware;
     po.gdb_port = o.gdb_port;
@@ -240,12 +303,16 @@ Command register_run(CLI::App& app) {
                   "fidelity cycle: write valid/ready, FIFO levels, ZBT grants and DVI syncs as VCD (FILE.vcd; "
                   "evaluates every clock edge)");
   cmd->add_option("--trace", opts->trace,
-                  "fidelity at or cycle: write per-stage busy/stall intervals and FIFO levels as Chrome trace-event "
-                  "JSON (open in Perfetto)");
+                  "fidelity at or cycle: write per-stage busy/stall intervals, FIFO levels, the CPU's bus accesses "
+                  "and the ZBT's grants as Chrome trace-event JSON (open in Perfetto)");
   cmd->add_option("--trace-max-events", opts->trace_max_events,
                   "--trace: stop recording after this many events (the file and stderr say it was cut)")
       ->capture_default_str()
       ->check(count_at_least(1));
+  cmd->add_option("--trace-window", opts->trace_window,
+                  "--trace: only what overlaps START_US:END_US of simulated time (100:250, 100:, :250)");
+  cmd->add_option("--trace-stages", opts->trace_stages,
+                  "--trace: only these tracks, comma-separated: stages (their FIFOs too), cpu, zbt");
   cmd->footer(
       "Examples:\n"
       "  vp run configs/scenes/cube.yaml --out out/cube\n"

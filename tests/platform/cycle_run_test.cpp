@@ -6,6 +6,7 @@
 // cycles.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -88,6 +89,7 @@ struct Vcd {
   std::string timescale;
   std::map<std::string, std::string> id_of;           // scope.name -> identifier
   std::map<std::string, std::vector<std::string>> values;  // identifier -> values in time order
+  std::map<std::string, std::vector<std::pair<std::uint64_t, std::string>>> changes;  // identifier -> (time, value)
   std::vector<std::uint64_t> times;
   bool definitions_end = false;
 };
@@ -129,8 +131,10 @@ Vcd parse_vcd(const std::string& text) {
       std::string id;
       in >> id;
       v.values[id].push_back(tok.substr(1));
+      v.changes[id].emplace_back(v.times.empty() ? 0 : v.times.back(), tok.substr(1));
     } else {
       v.values[tok.substr(1)].push_back(tok.substr(0, 1));
+      v.changes[tok.substr(1)].emplace_back(v.times.empty() ? 0 : v.times.back(), tok.substr(0, 1));
     }
   }
   return v;
@@ -168,6 +172,62 @@ TEST(CycleRun, VcdHasTheHandshakesFifoLevelsAndZbtGrants) {
   EXPECT_GT(v.values.at(v.id_of.at("world.fifo_level")).size(), 2u);
 }
 
+// Time (ps) a 1-bit signal is 1, up to `end`.
+std::uint64_t time_high(const Vcd& v, const std::string& signal, std::uint64_t end) {
+  const auto& c = v.changes.at(v.id_of.at(signal));
+  std::uint64_t high = 0, since = 0;
+  bool on = false;
+  for (const auto& [t, value] : c) {
+    if (on && value == "0") high += t - since;
+    if (!on && value == "1") since = t;
+    on = value == "1";
+  }
+  return on ? high + end - since : high;
+}
+
+// `busy` is high while a stage works on a token and not while it is frozen
+// by back-pressure, so its time adds up to stats.json's busy_cycles (the
+// clipper and projection of this scene read 200 % more before, frozen
+// in the middle of their initiation interval).
+TEST(CycleRun, VcdBusyIsStatsBusyAndEachDomainHasAClock) {
+  const fs::path dir = scratch_dir("cycle_vcd_busy");
+  const fs::path vcd = dir / "sphere.vcd";
+  const VpResult r = run_vp(fmt::format("run '{}' --set platform.fidelity=cycle --set scene.model=sphere "
+                                        "--set scene.model_params.sphere.triangles=200 --set ip.clipper.clock=clipper "
+                                        "--vcd '{}' --out '{}'",
+                                        repo_path("configs/scenes/cube.yaml"), vcd.string(), (dir / "o").string()),
+                            dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.find("Info"), std::string::npos) << "SystemC's info reports stay out of the output: " << r.out;
+  EXPECT_EQ(r.err.find("Info"), std::string::npos) << r.err;
+  const json stats = json::parse(slurp(dir / "o" / "stats.json"));
+  const Vcd v = parse_vcd(slurp(vcd));
+  const std::uint64_t end = stats.at("sim_time_ps");
+  std::uint64_t stalled = 0;
+  for (const json& st : stats.at("stages")) {
+    const std::string name = st.at("name");
+    const double period_ps = 1e6 / st.at("clock_mhz").get<double>();
+    const double vcd_busy = static_cast<double>(time_high(v, name + ".busy", end)) / period_ps;
+    const double busy = st.at("busy_cycles").get<double>();
+    EXPECT_NEAR(vcd_busy, busy, 0.005 * busy + 1) << name;
+    stalled += st.at("stall_out_cycles").get<std::uint64_t>();
+  }
+  EXPECT_GT(stalled, 0u) << "the scene back-pressures its stages";
+  // clk.<domain>: rising every period from time 0.
+  for (const auto& [domain, mhz] : std::map<std::string, double>{{"sys", 169.578}, {"clipper", 176.0}, {"zbt", 169.578},
+                                                                 {"cpu", 100.0}}) {
+    ASSERT_TRUE(v.id_of.count("clk." + domain)) << domain;
+    const auto& c = v.changes.at(v.id_of.at("clk." + domain));
+    std::vector<std::uint64_t> rising;
+    for (const auto& [t, value] : c)
+      if (value == "1") rising.push_back(t);
+    ASSERT_GT(rising.size(), 100u) << domain;
+    EXPECT_EQ(rising.front(), 0u) << domain;
+    EXPECT_NEAR(static_cast<double>(rising[100] - rising[0]) / 100.0, 1e6 / mhz, 1.0) << domain;
+  }
+  EXPECT_FALSE(v.id_of.count("clk.vga")) << "no timed display, no pixel clock";
+}
+
 TEST(CycleRun, VcdAndTraceAreRefusedWhereTheyCannotBeMade) {
   const VpRunResult vcd_at = vp_run("vcd_at", "configs/scenes/cube.yaml", "--set platform.fidelity=at --vcd /tmp/never.vcd");
   EXPECT_EQ(vcd_at.r.status, 2);
@@ -198,10 +258,12 @@ TEST_P(TraceTest, OneTrackPerStageAndFifoEventsOrderedBusyAddsUp) {
   EXPECT_FALSE(t.at("otherData").at("truncated").get<bool>());
   EXPECT_EQ(t.at("otherData").at("fidelity"), level);
 
-  std::map<int, std::string> stage_tid, fifo_tid;
+  std::map<int, std::string> stage_tid, fifo_tid, other_tid;
   std::map<std::string, std::uint64_t> busy;
+  std::map<std::string, std::uint64_t> items_named;  // stage -> busy slices named "<noun> <n>"
   std::map<std::string, double> busy_us;
   std::set<int> counters_seen;
+  std::map<std::string, std::size_t> other_slices;
   double last_ts = -1;
   std::size_t stalls = 0;
   for (const json& e : t.at("traceEvents")) {
@@ -211,19 +273,27 @@ TEST_P(TraceTest, OneTrackPerStageAndFifoEventsOrderedBusyAddsUp) {
       const std::string name = e.at("args").at("name");
       const int tid = e.at("tid");
       if (name.size() > 5 && name.compare(name.size() - 5, 5, " fifo") == 0) fifo_tid[tid] = name.substr(0, name.size() - 5);
-      else stage_tid[tid] = name;
+      else if (std::find(kStages.begin(), kStages.end(), name) != kStages.end()) stage_tid[tid] = name;
+      else other_tid[tid] = name;
       continue;
     }
     const double ts = e.at("ts");
     EXPECT_GE(ts, last_ts) << "events ordered by time";
     last_ts = ts;
     const int tid = e.at("tid");
-    if (ph == "X") {
+    if (ph == "X" && other_tid.count(tid)) {
+      ++other_slices[other_tid[tid]];
+    } else if (ph == "X") {
       ASSERT_TRUE(stage_tid.count(tid)) << "an interval on a track that is not a stage: " << e.dump();
       EXPECT_GE(e.at("dur").get<double>(), 0.0);
       if (e.at("cat") == "busy") {
-        busy[stage_tid[tid]] += e.at("args").at("cycles").get<std::uint64_t>();
-        busy_us[stage_tid[tid]] += e.at("dur").get<double>();
+        const std::string& stage = stage_tid[tid];
+        busy[stage] += e.at("args").at("cycles").get<std::uint64_t>();
+        busy_us[stage] += e.at("dur").get<double>();
+        const std::string noun = stage == "rasterizer" ? "line " : "vertex ";
+        const std::string n = e.at("name");
+        if (n.rfind(noun, 0) == 0 && n.find_first_not_of("0123456789", noun.size()) == std::string::npos)
+          ++items_named[stage];
       } else {
         ++stalls;
       }
@@ -238,11 +308,17 @@ TEST_P(TraceTest, OneTrackPerStageAndFifoEventsOrderedBusyAddsUp) {
   EXPECT_EQ(stage_names, std::set<std::string>(kStages.begin(), kStages.end()));
   EXPECT_EQ(fifo_names, std::set<std::string>(kStages.begin(), kStages.end()));
   EXPECT_EQ(counters_seen.size(), kStages.size()) << "every FIFO has a level";
+  // The CPU's bus accesses and the ZBT's grants have tracks of their own.
+  EXPECT_GE(other_slices["cpu"], stats.at("cpu").at("reads").get<std::size_t>() + stats.at("cpu").at("writes").get<std::size_t>())
+      << "every bus access";
+  EXPECT_GT(other_slices["zbt rasterizer"], 0u);
+  EXPECT_EQ(other_slices["zbt clear"], 1u) << "one frame, one clear burst";
   EXPECT_GT(stalls, 0u) << "the frame clear back-pressures the pipeline";
   const double period_us = 1.0 / 169.578;  // every stage on sys_clk in the default config
   for (const json& st : stats.at("stages")) {
     const std::string name = st.at("name");
     EXPECT_EQ(busy[name], st.at("busy_cycles").get<std::uint64_t>()) << name;
+    EXPECT_EQ(items_named[name], st.at("items_in").get<std::uint64_t>()) << name << ": an item is named by its number";
     EXPECT_NEAR(busy_us[name], static_cast<double>(busy[name]) * period_us, 1e-3 * busy_us[name] + 1e-3) << name;
   }
 }
@@ -268,6 +344,61 @@ TEST(CycleRun, TraceStopsAtItsCapAndSaysSo) {
   }
   EXPECT_EQ(kept, 50u);
   EXPECT_TRUE(note);
+  EXPECT_NE(r.err.find("vp run: --trace " + file.string() + ": cut after 50 events (--trace-max-events): it covers"),
+            std::string::npos)
+      << "the cut is said: " << r.err;
+}
+
+// --trace-window keeps what overlaps the window (the FIFOs' levels as they
+// were when it opened); --trace-stages keeps only the tracks named.
+TEST(CycleRun, TraceWindowAndStages) {
+  for (const char* level : {"at", "cycle"}) {
+    const fs::path dir = scratch_dir(std::string("trace_window_") + level);
+    const fs::path file = dir / "w.json";
+    const VpResult r = run_vp(fmt::format("run '{}' --set platform.fidelity={} --set scene.model=sphere "
+                                          "--set scene.model_params.sphere.triangles=200 --trace '{}' "
+                                          "--trace-window 100:150 --out '{}'",
+                                          repo_path("configs/scenes/cube.yaml"), level, file.string(),
+                                          (dir / "o").string()),
+                              dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json t = json::parse(slurp(file));
+    std::size_t x = 0;
+    std::set<int> levels_at_start;
+    for (const json& e : t.at("traceEvents")) {
+      if (e.at("ph") == "X") {
+        ++x;
+        EXPECT_GE(e.at("ts").get<double>() + e.at("dur").get<double>(), 100.0) << e.dump();
+        EXPECT_LE(e.at("ts").get<double>(), 150.0) << e.dump();
+      } else if (e.at("ph") == "C") {
+        EXPECT_GE(e.at("ts").get<double>(), 100.0) << e.dump();
+        EXPECT_LE(e.at("ts").get<double>(), 150.0) << e.dump();
+        if (e.at("ts").get<double>() == 100.0) levels_at_start.insert(e.at("tid").get<int>());
+      }
+    }
+    EXPECT_GT(x, 0u) << level;
+    EXPECT_EQ(levels_at_start.size(), kStages.size()) << level << ": every FIFO's level when the window opens";
+    EXPECT_EQ(t.at("otherData").at("window_start_us"), 100.0);
+
+    const fs::path only = dir / "s.json";
+    const VpResult s = run_vp(fmt::format("run '{}' --set platform.fidelity={} --trace '{}' --trace-stages clipper,zbt "
+                                          "--out '{}'",
+                                          repo_path("configs/scenes/cube.yaml"), level, only.string(),
+                                          (dir / "o2").string()),
+                              dir);
+    ASSERT_EQ(s.status, 0) << s.err;
+    std::set<std::string> tracks;
+    std::size_t events = 0;
+    const json st = json::parse(slurp(only));
+    for (const json& e : st.at("traceEvents")) {
+      if (e.at("name") == "thread_name") tracks.insert(e.at("args").at("name").get<std::string>());
+      events += e.at("ph") != "M";
+    }
+    EXPECT_EQ(tracks, (std::set<std::string>{"clipper", "clipper fifo", "zbt dvi", "zbt cpu", "zbt rasterizer",
+                                             "zbt clear"}))
+        << level;
+    EXPECT_GT(events, 24u) << level;
+  }
 }
 
 // --- one unit alone ---------------------------------------------------------

@@ -10,3 +10,5 @@ gfx_add_test(stage_timing_test SYSTEMC SOURCES stage_timing_test.cpp LIBS gfx_st
 gfx_add_test(stage_module_test SYSTEMC SOURCES stage_module_test.cpp LIBS gfx_stage_bench)
 # The clocked core of fidelity cycle alone (no SystemC kernel, plain gtest main).
 gfx_add_test(cycle_stage_test SOURCES cycle_stage_test.cpp LIBS gfx_pipeline_cycle)
+# The Chrome trace writer alone (plain C++).
+gfx_add_test(trace_recorder_test SOURCES trace_recorder_test.cpp LIBS gfx_pipeline_cycle nlohmann_json::nlohmann_json)

@@ -160,6 +160,7 @@ std::uint64_t ZbtArbiter::grant(Port p, std::uint64_t requested_cycle, Access a)
   const bool late = requested_cycle < window_begin();
   const std::uint64_t granted = take(requested_cycle, 1, nullptr);
   count(p, a, 1, granted - requested_cycle, late);
+  if (observer_) observer_(p, a, requested_cycle, granted, 1);
   return granted;
 }
 
@@ -169,6 +170,7 @@ std::uint64_t ZbtArbiter::grant_burst(Port p, std::uint64_t requested_cycle, std
   const bool late = requested_cycle < window_begin();
   const std::uint64_t last = take(requested_cycle, n, cycles);
   count(p, a, n, last - requested_cycle - (n - 1), late);
+  if (observer_) observer_(p, a, requested_cycle, last, n);
   return last;
 }
 
@@ -252,6 +254,10 @@ std::vector<ArbiterGrant> ZbtArbiter::arbitrate(const std::vector<ArbiterRequest
     }
     ++cycle;
   }
+  if (observer_)
+    for (std::size_t i = 0; i < requests.size(); ++i)
+      if (requests[i].count > 0)
+        observer_(requests[i].port, requests[i].access, requests[i].cycle, grants[i].last, requests[i].count);
   return grants;
 }
 

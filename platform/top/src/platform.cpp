@@ -1,5 +1,6 @@
 #include "gfx/top/platform.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -8,6 +9,7 @@
 
 #include "gfx/cpu/cpu_system.h"
 #include "gfx/register_bank/register_bank.h"
+#include "trace_tracks.h"
 
 namespace gfx::top {
 
@@ -37,11 +39,21 @@ output::RunStats run_format(const config::Config& cfg, const program::SceneProgr
   bank_opts.base = cfg.platform.register_base;
   bank_opts.log_registers = options.log_registers;
 
+  // SystemC's own informational reports ("Info: (I703) tracing timescale
+  // unit set") are not the user's business.
+  sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
+
   std::unique_ptr<pipeline::TraceRecorder> trace;
+  std::unique_ptr<CpuTrack> cpu_track;
   if (!options.trace_path.empty()) {
     if (level == pipeline::TimingLevel::lt)
       throw cfg.error_at("platform.fidelity", "--trace needs fidelity at or cycle (lt moves batches, not a timeline)");
-    trace = std::make_unique<pipeline::TraceRecorder>(options.trace_max_events);
+    pipeline::TraceOptions to = options.trace;
+    for (const std::string& s : config::stage_names()) to.item_nouns.emplace(s, s == "rasterizer" ? "line" : "vertex");
+    trace = std::make_unique<pipeline::TraceRecorder>(to);
+    cpu_track = std::make_unique<CpuTrack>(
+        *trace, sc_core::sc_time(1000.0 / cfg.platform.clocks.cpu_mhz, sc_core::SC_NS) *
+                    static_cast<double>(cfg.platform.cpu.bus_cycles_per_access));
   }
   AcceleratorOptions accel_opts;
   accel_opts.trace = trace.get();
@@ -64,14 +76,24 @@ output::RunStats run_format(const config::Config& cfg, const program::SceneProgr
     ++frame;
   };
   accel.on_frame_done = [&] { bank.notify_frame_done(); };
-  if (options.on_progress) {
+  if (options.on_progress || cpu_track) {
     std::uint64_t accesses = 0;
-    bank.set_access_observer([&accel, &options, accesses](const register_bank::AccessRecord&) mutable {
-      if (++accesses % 4096 == 0) options.on_progress(accel.counters().vertices_in);
+    bank.set_access_observer([&accel, &options, &cpu_track, accesses](const register_bank::AccessRecord& a) mutable {
+      if (cpu_track) cpu_track->access(a);
+      if (options.on_progress && ++accesses % 4096 == 0) options.on_progress(accel.counters().vertices_in);
     });
+  }
+  std::unique_ptr<ZbtTracks> zbt_tracks;
+  if (trace) {
+    zbt_tracks = std::make_unique<ZbtTracks>(*trace, accel.zbt().clock_period());
+    accel.zbt().arbiter().set_grant_observer(
+        [t = zbt_tracks.get()](zbt::Port p, zbt::Access a, std::uint64_t asked, std::uint64_t last, std::uint64_t n) {
+          t->grant(p, a, asked, last, n);
+        });
   }
 
   sc_core::sc_trace_file* vcd = nullptr;
+  std::vector<std::unique_ptr<sc_core::sc_clock>> vcd_clocks;
   if (!options.vcd_path.empty()) {
     if (level != pipeline::TimingLevel::cycle)
       throw cfg.error_at("platform.fidelity", "--vcd needs fidelity cycle (the signals exist only at the cycle level)");
@@ -80,14 +102,31 @@ output::RunStats run_format(const config::Config& cfg, const program::SceneProgr
     vcd = sc_core::sc_create_vcd_trace_file(base.c_str());
     vcd->set_time_unit(1, sc_core::SC_PS);
     accel.trace_vcd(vcd);
+    // A clock a domain the run uses (clk.sys, clk.zbt, ...), high in the
+    // first half of each period from time 0, as the stages' edges are.
+    std::vector<std::string> domains{"cpu", "zbt"};
+    for (const std::string& s : config::stage_names())
+      if (std::find(domains.begin(), domains.end(), cfg.ip.stage(s).clock) == domains.end())
+        domains.push_back(cfg.ip.stage(s).clock);
+    if (cfg.display.mode == config::DisplayMode::timed && std::find(domains.begin(), domains.end(), "vga") == domains.end())
+      domains.push_back("vga");
+    for (const std::string& d : domains) {
+      vcd_clocks.push_back(std::make_unique<sc_core::sc_clock>(
+          ("clk_" + d).c_str(), sc_core::sc_time(1000.0 / cfg.platform.clocks.mhz(d), sc_core::SC_NS)));
+      sc_core::sc_trace(vcd, *vcd_clocks.back(), "clk." + d);
+    }
   }
 
-  sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);  // e.g. "stopped by user"
   const cpu::RunOutcome outcome = cpu.run();
   accel.end_of_run();
   if (vcd) sc_core::sc_close_vcd_trace_file(vcd);
-  if (trace && !trace->write(options.trace_path))
-    throw std::runtime_error(options.trace_path + ": cannot write the trace");
+  if (trace) {
+    zbt_tracks->flush();
+    if (!trace->write(options.trace_path)) throw std::runtime_error(options.trace_path + ": cannot write the trace");
+    if (trace->truncated())
+      std::fprintf(stderr, "vp run: --trace %s: %s\n", options.trace_path.c_str(),
+                   trace->cut_note(sc_core::sc_time_stamp().to_seconds() * 1e6).c_str());
+  }
 
   output::RunStats stats;
   stats.fidelity = std::string(config::fidelity_name(cfg.platform.fidelity));

@@ -148,7 +148,7 @@ class CycleStage final : public Clocked {
 
   struct Probe {
     bool valid = false;  // a result is valid at the output register
-    bool busy = false;
+    bool busy = false;   // working on a token, not frozen (the cycles it is high are busy_cycles)
     bool stall_out = false;
   };
 
@@ -232,7 +232,9 @@ class CycleStage final : public Clocked {
 
     // The next cycle it must see, and what the cycles until then are.
     const std::uint64_t p1 = blocked ? p : p + 1;  // pipeline time at n + 1
-    probe_.busy = busy_until_p_ > p;
+    // busy: working on a token this cycle; a frozen stage is not (it is
+    // stalled), so the cycles busy is high add up to busy_cycles.
+    probe_.busy = !blocked && busy_until_p_ > p;
     if (blocked) {
       held_ = Held::stall_out;
       return kNever;  // until the next stage pops

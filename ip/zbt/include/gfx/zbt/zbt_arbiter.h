@@ -36,6 +36,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace gfx::zbt {
@@ -96,6 +97,12 @@ class ZbtArbiter {
   // above); one grant per request, in the order given.
   std::vector<ArbiterGrant> arbitrate(const std::vector<ArbiterRequest>& requests);
 
+  // Told of every grant (vp run --trace): the port, the access, the cycle it
+  // asked for, the cycle its last access got, how many accesses. Unset: no
+  // cost.
+  using GrantObserver = std::function<void(Port, Access, std::uint64_t asked, std::uint64_t last, std::uint64_t n)>;
+  void set_grant_observer(GrantObserver o) { observer_ = std::move(o); }
+
   bool booked(std::uint64_t cycle) const;
   std::uint64_t first_free(std::uint64_t cycle) const;
   // Booked cycles in [begin, end) (utilisation); cycles older than the
@@ -125,6 +132,7 @@ class ZbtArbiter {
   std::vector<std::uint64_t> full_;  // bit w % 64 of full_[w / 64]: bits_[w] fully booked
   std::uint64_t base_word_ = 0;      // a multiple of 64, so full_ stays aligned
   std::uint64_t horizon_ = 0;
+  GrantObserver observer_;
 };
 
 }  // namespace gfx::zbt

@@ -89,6 +89,7 @@ class Accelerator : public sc_core::sc_module, public register_bank::Accelerator
   // The run's counters in stats.json form (fills stages, lines, pixels, zbt).
   void fill_stats(output::RunStats& stats) const;
   std::vector<std::string> modules() const;
+  zbt::Zbt& zbt() { return zbt_; }  // its arbiter's grants for vp run --trace
   // Fidelity cycle: handshakes (valid/ready), FIFO levels, busy/stall per
   // stage, the CPU's pending write, ZBT grants and port accesses, the DVI's
   // syncs; before sc_start. Runs every clock edge (no idle skip) from then on.

@@ -21,7 +21,7 @@ struct PlatformOptions {
   bool log_registers = false;  // vp run --log-regs: one line per register access
   std::string vcd_path;        // vp run --vcd FILE (fidelity cycle; FILE without .vcd is given to SystemC)
   std::string trace_path;      // vp run --trace FILE.json (fidelity at and cycle)
-  std::size_t trace_max_events = pipeline::TraceRecorder::kDefaultMaxEvents;
+  pipeline::TraceOptions trace;  // its window, stages and size (item nouns are the platform's)
   // display.mode timed: each frame the display scanned out (vp run writes
   // them as scanout_NNNN.png).
   std::function<void(const dvi::CapturedFrame&)> scan_out;
