@@ -10,7 +10,7 @@
 
 # The platform: how it is simulated, its clocks, the frame and the bus.
 platform:
-  fidelity: lt  # how time is modelled: reference, lt, at, cycle (README: What it models)
+  fidelity: lt  # how time is modelled: reference, lt, at, cycle (docs/design.md)
   number_format: float18  # arithmetic of the pipeline
   clocks:
     sys_mhz: 169.578  # sys_clk: the top module (5.897 ns)

@@ -2,7 +2,7 @@
 # the clock it reached alone (thesis sections 5.1-5.5): the matrix
 # transformation units at 309 MHz, the clipper at 176 MHz, the rasterizer at
 # 170 MHz; the rest of the top module at 169.578 MHz. `vp reproduce-thesis`
-# (issue 4) feeds each unit alone at its own clock and compares with the
+# feeds each unit alone at its own clock and compares with the
 # thesis's figures: 309/23 = 13.43 M vertices/s (multiplier), 309/26 = 11.88 M
 # (transformation unit), 176/30 = 5.87 M (clipper), 170/10 = 17 M lines/s
 # (rasterizer).

@@ -35,3 +35,9 @@ add_subdirectory(fuzz)
 
 # Reliability: determinism at every fidelity level, docs/errors.md checked.
 add_subdirectory(reliability)
+
+# The repository stands alone: no file cites design notes outside it or issue
+# numbers (the check, and the check that it finds planted mentions).
+add_test(NAME repo_stands_alone COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repo/stands_alone_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME repo_stands_alone_selftest
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repo/stands_alone_selftest.sh ${CMAKE_CURRENT_BINARY_DIR}/stands_alone_selftest)

@@ -1,4 +1,4 @@
-# Throughput sweeps (issue 5): sweep files (a base config, a grid, zips,
+# Throughput sweeps: sweep files (a base config, a grid, zips,
 # metrics), their points, running one point as a child `vp run` with a time
 # limit, metrics from stats.json, results.csv and gnuplot plots. Plain C++
 # and POSIX; no SystemC. The `vp sweep` command is platform/vp/sweep_command.cpp.

@@ -2,8 +2,8 @@
 // the standard scenes at every fidelity level that is built, in float18 and
 // float32, each run a child `vp run` process (SystemC elaborates once per
 // process), repeated; medians of the wall time, the speed ratio, simulated
-// sys-clock cycles per wall second and frames per second, and the goals of
-// issue 4 as ratios from this one run. Writes DIR/bench.json and DIR/bench.md.
+// sys-clock cycles per wall second and frames per second, and the speed
+// goals as ratios from this one run. Writes DIR/bench.json and DIR/bench.md.
 // At the timed levels the example firmware runs on each processor of
 // --isas (host code, and its RV32 build on the instruction-set simulator);
 // the goal for the simulator is its wall time over the host firmware's on
@@ -226,7 +226,7 @@ int bench(const BenchOptions& o) {
     p.frames_equal_reference = eq;
   }
 
-  // The goals of issue 4, per format.
+  // The speed goals (README, "Speed against accuracy"), per format.
   std::vector<Goal> goals;
   for (const auto& f : o.formats) {
     Goal g1 = make_goal("lt wall time / reference wall time", "x", "<=", 3.0, f);
@@ -361,7 +361,7 @@ int bench(const BenchOptions& o) {
   for (const auto& [level, why] : absent)
     md << fmt::format("\nLevel `{}` is absent: `vp run` said \"{}\".\n", level, why);
 
-  md << "\nGoals (issue 4), from the wall times above; in brackets the same from the child process's CPU time.\n\n"
+  md << "\nGoals, from the wall times above; in brackets the same from the child process's CPU time.\n\n"
         "| goal | format | target |";
   for (const auto& s : o.scenes) md << " " << s << " |";
   md << " met |\n|---|---|---|";
@@ -408,7 +408,7 @@ int bench(const BenchOptions& o) {
 Command register_bench(CLI::App& app) {
   auto opts = std::make_shared<BenchOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "bench", "Wall time, speed ratio and the issue-4 goals: standard scenes x fidelity levels x formats");
+      "bench", "Wall time, speed ratio and the speed goals: standard scenes x fidelity levels x formats");
   cmd->add_option("--out", opts->out_dir, "Output directory (bench.json, bench.md, runs/)")->capture_default_str();
   cmd->add_option("--repeat", opts->repeat, "Runs a point (medians)")->capture_default_str();
   cmd->add_option("--levels", opts->levels, "Fidelity levels (absent ones are reported)")->capture_default_str();

@@ -1,4 +1,4 @@
-# Reliability tests (issue 7): determinism of `vp run` at every fidelity
+# Reliability tests: determinism of `vp run` at every fidelity
 # level, and docs/errors.md checked against what `vp` really says for every
 # bad input (inputs/ holds the files its rows use).
 gfx_add_test(determinism_test SOURCES determinism_test.cpp

@@ -1,4 +1,4 @@
-// Numerical extremes end to end (issue 7): a scene program whose vertices
+// Numerical extremes end to end: a scene program whose vertices
 // sit at the float18 extremes (near 65528, near 2^-14, below it), behind the
 // eye, on the eye, on lines crossing the eye plane, NaN and +-infinity, and
 // frames whose world matrix makes w = 0, w = -1, w = NaN or scales by 65528,

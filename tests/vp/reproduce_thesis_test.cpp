@@ -1,4 +1,4 @@
-// `vp reproduce-thesis`: the table has the thesis's rows and the issue's
+// `vp reproduce-thesis`: the table has the thesis's rows and the documented
 // columns, the units' figures are what the configured clocks and cycles give
 // (so they come from the runs, not from constants), and changing a clock or
 // a latency in the config moves the measured value by as much. Small item

@@ -1,5 +1,5 @@
 // `vp tradeoff`: one row per fidelity level and number format, with the
-// columns the issue names, and errors that can be checked: double frames
+// columns the README names, and errors that can be checked: double frames
 // equal reference/double, timed rows have a speed ratio, reference has none.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 # Cost of the matrix transformation unit's arithmetic per number format
-# (issue 4, benchmarks). Built only when Google Benchmark is found.
+# (benchmarks). Built only when Google Benchmark is found.
 if(TARGET benchmark::benchmark)
   add_executable(gfx_matrix_transform_bench matrix_unit_bench.cpp)
   target_link_libraries(gfx_matrix_transform_bench PRIVATE gfx_matrix_transform benchmark::benchmark

@@ -21,7 +21,7 @@ TEST(Configs, EveryPlatformConfigLoads) {
   int loaded = 0;
   for (const auto& entry : fs::recursive_directory_iterator(kConfigs)) {
     if (entry.path().extension() != ".yaml") continue;
-    // Sweep files (configs/sweeps/, issue 5) are not platform configs.
+    // Sweep files (configs/sweeps/) are not platform configs.
     if (entry.path().parent_path().filename() == "sweeps") continue;
     SCOPED_TRACE(entry.path().string());
     EXPECT_NO_THROW(load_config(entry.path().string()));

@@ -14,7 +14,7 @@ gfx_add_test(draw_scene_test SYSTEMC
   SOURCES draw_scene_test.cpp
   LIBS gfx_cpu gfx_register_bank)
 
-# Firmware misuse (issue 7): one C program per misuse, run by the CPU model
+# Firmware misuse: one C program per misuse, run by the CPU model
 # through the HAL against the register bank and a fake accelerator.
 add_library(gfx_cpu_misuse_firmware STATIC misuse_firmware.c)
 target_link_libraries(gfx_cpu_misuse_firmware PUBLIC gfx_firmware_vp)

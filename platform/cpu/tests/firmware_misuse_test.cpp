@@ -1,4 +1,4 @@
-// Firmware misuse (issue 7; gfx3d_regs.h "Misuse"; docs/firmware_misuse.md):
+// Firmware misuse (gfx3d_regs.h "Misuse"; docs/firmware_misuse.md):
 // each test runs one small C firmware program (misuse_firmware.c) on the CPU
 // model, through the HAL, against the real register bank in front of a fake
 // accelerator, and checks that the misuse has its defined behaviour: its

@@ -8,7 +8,7 @@
 
 # The platform: how it is simulated, its clocks, the frame and the bus.
 platform:
-  fidelity: reference  # how time is modelled (DESIGN.md section 3)
+  fidelity: reference  # how time is modelled (docs/design.md)
   number_format: float18  # arithmetic of the pipeline
   clocks:
     sys_mhz: 169.578  # sys_clk: the top module (5.897 ns)
@@ -26,7 +26,7 @@ platform:
   cpu:
     bus_cycles_per_access: 2  # CPU clock cycles per bus access
 
-# Per-stage timing (DESIGN.md section 3): the thesis's microarchitecture.
+# Per-stage timing (docs/design.md): the thesis's microarchitecture.
 # A matrix transformation unit (world, view, projection, screen) is an input
 # FIFO and a multiplier: 23 + 3 = 26 cycles, plus 16 for the optional divide
 # by w; the clipper 30; the rasterizer 10 cycles of set-up, then one pixel a

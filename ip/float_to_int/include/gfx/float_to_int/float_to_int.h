@@ -3,7 +3,7 @@
 // format) into the integer pixel the rasterizer's ports take (x: 9 bits,
 // y: 8 bits for 320 x 240).
 //
-// Convention (foundation issue): screen origin top left, y grows downwards;
+// Convention (docs/design.md): screen origin top left, y grows downwards;
 // pixel (i, j) covers [i, i+1) x [j, j+1). So
 //
 //   pixel = floor(coordinate), saturated to [0, width-1] x [0, height-1].

@@ -3,7 +3,7 @@
 //
 // From 8-bit host colours (scene.color, scene.background) each channel
 // keeps its top six bits (c >> 2). To 8-bit PNG each 6-bit channel c is
-// expanded as (c << 2) | (c >> 4), so 0 -> 0 and 63 -> 255 (foundation issue).
+// expanded as (c << 2) | (c >> 4), so 0 -> 0 and 63 -> 255 (docs/design.md).
 #pragma once
 
 #include <cstdint>

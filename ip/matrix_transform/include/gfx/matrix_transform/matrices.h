@@ -6,7 +6,7 @@
 // GLM is column-major: m[col][row]. Every matrix here acts on column
 // vectors, p' = M * p, as in the thesis's equations 3.1-3.3.
 //
-// Conventions (foundation issue): right-handed world space; the camera looks
+// Conventions (docs/design.md): right-handed world space; the camera looks
 // from eye to target with up, fov_y_deg / near / far as in gluPerspective.
 // The platform's default pipeline is Foley and van Dam's chain:
 //

@@ -1,6 +1,6 @@
 // The platform configuration: every key of a YAML platform config as a typed
-// member, with the defaults of the thesis's microarchitecture (DESIGN.md
-// section 1; issue 3 "Configs"). A default-constructed Config is the default
+// member, with the defaults of the thesis's microarchitecture
+// (docs/design.md). A default-constructed Config is the default
 // configuration; configs/default.yaml spells out the same values.
 //
 // Keys and their types, ranges and one-line descriptions live in one table
@@ -100,7 +100,7 @@ struct Platform {
   Cpu cpu;
 };
 
-// Timing of one pipeline stage (DESIGN.md section 3). Keys that a stage does
+// Timing of one pipeline stage (docs/design.md, stage parameters). Keys that a stage does
 // not have in the schema keep these values: divide_latency_cycles exists for
 // the four matrix transformation units (world, view, projection, screen),
 // cycles_per_pixel for the rasterizer only.
@@ -147,7 +147,7 @@ struct Rgb {
   friend bool operator!=(const Rgb& a, const Rgb& c) { return !(a == c); }
 };
 
-// Model matrix = T(translate) * Rz * Ry * Rx * S(scale) (issue 2 conventions).
+// Model matrix = T(translate) * Rz * Ry * Rx * S(scale) (docs/design.md, conventions).
 struct Transform {
   glm::dvec3 translate{0.0, 0.0, 0.0};
   glm::dvec3 rotate_deg{0.0, 0.0, 0.0};
@@ -197,7 +197,7 @@ struct Object {
   Animation animation;
 };
 
-// scene.primitive: how the host streams the edges (issue 5).
+// scene.primitive: how the host streams the edges.
 enum class Primitive { line_list, line_strip };
 
 struct Scene {
