@@ -5,7 +5,13 @@
 // draws; a user's firmware built both ways by build-firmware draws the same
 // frames, with every unit elaborated; the scene image reads the same in
 // both layouts (or is NULL without a scene); the instruction count is the
-// same on two runs; a firmware's exit code reaches stats.json.
+// same on two runs; a firmware's exit code reaches stats.json; a truncated
+// .so is bad input (exit 2), never a crash in dlopen.
+#include <elf.h>
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <tuple>
 
 #include "firmware_helpers.h"
@@ -177,6 +183,44 @@ TEST(UserFirmware, ANonZeroExitCodeIsExitOneWithOneLine) {
     EXPECT_EQ(r.stats.at("stopped"), "") << "it ended, it was not cut";
   }
 }
+
+#if defined(__x86_64__)
+// dlopen maps a .so's loadable segments from the file; cut short, touching
+// a page past its end was a SIGBUS. Every length that cuts the headers or a
+// loadable segment is bad input, one line naming the file; one that cuts
+// only what follows (the section headers) loads and runs.
+TEST(HostSharedObject, ATruncatedOneIsBadInputAtEveryLength) {
+  std::ifstream in(firmware_path("user_lines.so"), std::ios::binary);
+  const std::string so((std::istreambuf_iterator<char>(in)), {});
+  ASSERT_GT(so.size(), sizeof(Elf64_Ehdr));
+  Elf64_Ehdr eh;
+  std::memcpy(&eh, so.data(), sizeof eh);
+  std::size_t loads_end = eh.e_phoff + std::size_t{eh.e_phnum} * eh.e_phentsize;
+  for (int i = 0; i < eh.e_phnum; ++i) {
+    Elf64_Phdr ph;
+    std::memcpy(&ph, so.data() + eh.e_phoff + static_cast<std::size_t>(i) * eh.e_phentsize, sizeof ph);
+    if (ph.p_type == PT_LOAD) loads_end = std::max<std::size_t>(loads_end, ph.p_offset + ph.p_filesz);
+  }
+  ASSERT_LT(loads_end, so.size()) << "the section headers follow the segments";
+  const std::filesystem::path dir = scratch_dir("so_truncated");
+  int cut = 0;
+  for (std::size_t len : {std::size_t{10}, std::size_t{100}, std::size_t{2000}, std::size_t{5000}, loads_end / 2,
+                          loads_end - 1, loads_end, so.size() - 1}) {
+    const std::string file = (dir / fmt::format("cut_{}.so", len)).string();
+    std::ofstream(file, std::ios::binary).write(so.data(), static_cast<std::streamsize>(len));
+    const FwRun r = run_fw("cube", "lt", fmt::format("--firmware '{}'", file), fmt::format("so_cut_{}", len));
+    if (len < loads_end) {
+      ++cut;
+      EXPECT_EQ(r.result.status, 2) << len << " bytes: " << r.result.err;
+      EXPECT_EQ(count_lines(r.result.err), 1) << r.result.err;
+      EXPECT_EQ(r.result.err.rfind(file + ": truncated", 0), 0u) << r.result.err;
+    } else {
+      EXPECT_EQ(r.result.status, 0) << len << " bytes (the segments whole): " << r.result.err;
+    }
+  }
+  EXPECT_GE(cut, 5);
+}
+#endif
 
 }  // namespace
 }  // namespace gfx::test

@@ -154,6 +154,28 @@ std::optional<std::uint32_t> ElfImage::symbol(const std::string& name) const {
   return std::nullopt;
 }
 
+void check_shared_object_file(const std::string& path) {
+  const std::vector<char> bytes = read_all(path);
+  elf_version(EV_CURRENT);
+  std::vector<char> copy(bytes);
+  std::unique_ptr<Elf, ElfCloser> elf(elf_memory(copy.data(), copy.size()));
+  GElf_Ehdr eh;
+  if (!elf || elf_kind(elf.get()) != ELF_K_ELF || !gelf_getehdr(elf.get(), &eh))
+    fail(path, fmt::format("truncated: {} bytes, shorter than an ELF header", bytes.size()));
+  const std::uint64_t ph_end = eh.e_phoff + std::uint64_t{eh.e_phnum} * eh.e_phentsize;
+  if (ph_end > bytes.size())
+    fail(path, fmt::format("truncated: the program headers end at byte {}, the file has {}", ph_end, bytes.size()));
+  // dlopen maps each loadable segment from the file: a page past its end
+  // would be a SIGBUS when the loader touches it, not an error it returns.
+  for (int i = 0; i < eh.e_phnum; ++i) {
+    GElf_Phdr ph;
+    if (!gelf_getphdr(elf.get(), i, &ph)) fail(path, "truncated: a program header cannot be read");
+    if (ph.p_type == PT_LOAD && ph.p_offset + ph.p_filesz > bytes.size())
+      fail(path, fmt::format("truncated: segment {} ends at byte {}, the file has {}", i, ph.p_offset + ph.p_filesz,
+                              bytes.size()));
+  }
+}
+
 FirmwareFileKind firmware_file_kind(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   unsigned char h[20] = {};

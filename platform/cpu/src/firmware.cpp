@@ -25,6 +25,7 @@ namespace fs = std::filesystem;
 }
 
 std::shared_ptr<const SharedObject> open_shared_object(const std::string& path) {
+  check_shared_object_file(path);
   auto so = std::make_shared<SharedObject>();
   const std::string p = path.find('/') == std::string::npos ? "./" + path : path;
   so->handle = dlopen(p.c_str(), RTLD_NOW | RTLD_LOCAL);

@@ -61,4 +61,9 @@ class ElfImage {
 enum class FirmwareFileKind { rv32_elf, host_shared_object, other };
 FirmwareFileKind firmware_file_kind(const std::string& path);
 
+// A host shared object's headers and loadable segments all in the file
+// (before dlopen, which would die of SIGBUS on a truncated one); throws
+// config::InputError ("PATH: truncated: ...") otherwise.
+void check_shared_object_file(const std::string& path);
+
 }  // namespace gfx::cpu

@@ -11,7 +11,8 @@
 // Bad input is a config::InputError (exit 2, one line): a missing file, one
 // that is neither an RV32 executable nor a host .so (elf_image.h says how),
 // an ELF whose segments are not all in the local memory, a .so without
-// main or the vp HAL (or of another HAL ABI), a user firmware at fidelity
+// main or the vp HAL (or of another HAL ABI), a truncated .so (checked
+// before dlopen, which would die of SIGBUS on it), a user firmware at fidelity
 // reference (no firmware runs there), memory regions that overlap, and the
 // example's RV32 build on a memory map other than the one xparameters.h
 // gave it.
