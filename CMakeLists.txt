@@ -72,7 +72,7 @@ endfunction()
 add_subdirectory(tests/support)
 
 # One folder per hardware block (algorithm core + SystemC module + tests).
-set(GFX_IP_BLOCKS numeric matrix_transform clipper float_to_int rasterizer
+set(GFX_IP_BLOCKS log numeric matrix_transform clipper float_to_int rasterizer
     frame_buffer pipeline input_converter zbt dvi register_bank)
 foreach(block ${GFX_IP_BLOCKS})
   if(EXISTS ${PROJECT_SOURCE_DIR}/ip/${block}/CMakeLists.txt)

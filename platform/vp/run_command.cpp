@@ -30,6 +30,7 @@
 #include "gfx/reference/reference_pipeline.h"
 #include "gfx/scene/mesh.h"
 #include "gfx/frame_buffer/rgb666.h"
+#include "gfx/log/log.h"
 #include "gfx/top/platform.h"
 
 namespace gfx::vp {
@@ -40,7 +41,8 @@ struct RunOptions {
   std::string config;
   std::vector<std::string> overrides;  // --set key=value
   std::string out_dir = "out";
-  bool log_registers = false;  // --log-regs
+  bool log_registers = false;  // --log-regs (= --log regs=debug)
+  std::vector<std::string> log;  // --log LEVEL | MODULE=LEVEL, in order
   std::string vcd;             // --vcd FILE (cycle)
   std::string trace;           // --trace FILE.json (at, cycle)
   std::size_t trace_max_events = pipeline::TraceRecorder::kDefaultMaxEvents;
@@ -130,6 +132,13 @@ void write_text(const std::string& path, const std::string& text) {
 }
 
 int run_command(const RunOptions& o) {
+  try {
+    if (o.log_registers) gfx::log::apply("regs=debug");
+    for (const std::string& spec : o.log) gfx::log::apply(spec);
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "vp run: %s\n", e.what());
+    return 2;
+  }
   config::Config cfg;
   program::SceneProgram prog;
   try {
@@ -234,7 +243,6 @@ int run_command(const RunOptions& o) {
     stats.extra["units_left_out"] = plan.left_out;
   } else {
     top::PlatformOptions po;
-    po.log_registers = o.log_registers;
     po.vcd_path = o.vcd;
     po.trace_path = o.trace;
     po.trace = trace_options;
@@ -291,7 +299,12 @@ Command register_run(CLI::App& app) {
   cmd->add_option("config", opts->config, "Platform config (YAML)")->required();
   cmd->add_option("--set", opts->overrides, "Override a config key: dotted.key=value (repeatable)");
   cmd->add_option("--out", opts->out_dir, "Output directory")->capture_default_str();
-  cmd->add_flag("--log-regs", opts->log_registers, "Log every register access: time, register, value");
+  cmd->add_flag("--log-regs", opts->log_registers,
+                "Log every register access: time in ns, W/R, register, value (floats decoded); = --log regs=debug");
+  cmd->add_option("--log", opts->log,
+                  "Log level, for every module (LEVEL) or one (MODULE=LEVEL), repeatable, later ones winning; "
+                  "levels trace, debug, info, warn (default), error, off; modules regs (debug: every register "
+                  "access; warn: misuse), cpu, cycle (debug: the engine's counts), systemc (SystemC's reports)");
   cmd->add_option("--firmware", opts->firmware,
                   "Run this firmware instead of the example: an RV32 ELF (instruction-set simulator) or a host .so "
                   "(firmware_stubs/build-firmware rv32|host)");
@@ -318,6 +331,7 @@ Command register_run(CLI::App& app) {
       "  vp run configs/scenes/cube.yaml --out out/cube\n"
       "  vp run configs/scenes/bunny.yaml --set platform.fidelity=at --set 'ip.*.ii_cycles=1' --out out/bunny\n"
       "  vp run configs/scenes/teapot.yaml --set platform.fidelity=cycle --vcd out/teapot.vcd --trace out/teapot.json\n"
+      "  vp run configs/scenes/cube.yaml --set platform.fidelity=cycle --log-regs --log cycle=debug\n"
       "The config keys (for the file and --set): vp keys [PATTERN]; configs/default.yaml sets every one.\n"
       "DIR gets frame_NNNN.png, stats.json (docs/stats.md names every field) and config.yaml (the effective config,\n"
       "which vp run takes back to repeat the run).");

@@ -43,6 +43,7 @@
 #include <tlm_utils/simple_initiator_socket.h>
 
 #include "fuzz_check.h"
+#include "gfx/log/log.h"
 #include "gfx/register_bank/register_bank.h"
 
 // libsystemc refers to sc_main; libFuzzer owns main().
@@ -201,15 +202,15 @@ struct Initiator : sc_core::sc_module {
 struct Bench {
   FakeAccelerator accel{"accel"};
   sc_core::sc_signal<bool> irq{"irq"};
-  RegisterBank bank{"bank", accel, BankOptions{kBase, sc_time(1, SC_NS), false}};
+  RegisterBank bank{"bank", accel, BankOptions{kBase, sc_time(1, SC_NS)}};
   Initiator cpu{"cpu"};
   std::vector<std::string> log;
+  gfx::log::Capture capture{[this](const std::string& line) { log.push_back(line); }};  // module regs and the rest
 
   Bench() {
     accel.bank = &bank;
     cpu.socket.bind(bank.bus);
     bank.irq(irq);
-    bank.set_log_sink([this](const std::string& line) { log.push_back(line); });
   }
 
   void run(std::function<void()> script) {

@@ -7,6 +7,11 @@
 // balance. Each run is its own `vp` process: SystemC elaborates once.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
+#include <regex>
+#include <sstream>
+
 #include <string>
 #include <vector>
 #include <set>
@@ -280,6 +285,64 @@ TEST(PlatformTest, LogRegsPrintsOneLinePerAccess) {
   for (std::size_t p = 0; (p = log.find("VERTEX_W", p)) != std::string::npos; ++p) ++vertex_w;
   EXPECT_EQ(vertex_w, s.at("vertices_in").get<std::uint64_t>()) << "one line per VERTEX_W write";
   EXPECT_GE(static_cast<std::uint64_t>(count_lines(r.err)), accesses);
+}
+
+// --log-regs: one time unit (ns with three decimals) on every line, the
+// float registers decoded beside their hex.
+TEST(PlatformTest, LogRegsInNanosecondsWithFloatsDecoded) {
+  const fs::path dir = scratch_dir("logregs_ns");
+  const VpResult r = run_vp(fmt::format("run '{}' --set platform.fidelity=at --log-regs --out '{}'",
+                                        repo_path("configs/scenes/cube.yaml"), (dir / "o").string()),
+                            dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::regex access(R"(^ *[0-9]+\.[0-9]{3} ns [WR] ([A-Z_0-9]+) +0x([0-9a-f]{8})( \((.*)\))?$)");
+  std::istringstream in(r.err);
+  std::size_t lines = 0, floats = 0;
+  for (std::string line; std::getline(in, line);) {
+    std::smatch m;
+    if (!std::regex_match(line, m, access)) continue;
+    ++lines;
+    const std::string reg = m[1];
+    const bool is_float = reg.rfind("VERTEX_", 0) == 0 || reg.rfind("MATRIX_DATA", 0) == 0 || reg == "CLIP_ZMIN";
+    EXPECT_EQ(m[3].matched, is_float) << line;
+    if (!m[3].matched) continue;
+    ++floats;
+    const std::uint32_t bits = static_cast<std::uint32_t>(std::stoul(m[2].str(), nullptr, 16));
+    float f;
+    std::memcpy(&f, &bits, sizeof f);
+    if (std::isfinite(f)) {
+      EXPECT_EQ(std::stof(m[4].str()), f) << line;
+    }
+  }
+  const json s = json::parse(slurp(dir / "o" / "stats.json"));
+  EXPECT_EQ(lines, s.at("cpu").at("reads").get<std::size_t>() + s.at("cpu").at("writes").get<std::size_t>())
+      << "every access in ns: " << r.err.substr(0, 2000);
+  EXPECT_GE(floats, 4 * s.at("vertices_in").get<std::size_t>()) << "x, y, z, w of every vertex";
+}
+
+// --log LEVEL and --log MODULE=LEVEL: the cycle engine's counts at debug,
+// SystemC's info reports at info, both hidden by default.
+TEST(PlatformTest, LogLevelsPerModule) {
+  auto run = [](const std::string& name, const std::string& args) {
+    const fs::path dir = scratch_dir("log_" + name);
+    return run_vp(fmt::format("run '{}' --set platform.fidelity=cycle {} --out '{}'",
+                              repo_path("configs/scenes/cube.yaml"), args, (dir / "o").string()),
+                  dir);
+  };
+  const VpResult quiet = run("quiet", "");
+  ASSERT_EQ(quiet.status, 0) << quiet.err;
+  EXPECT_EQ(quiet.err.find("cycle: "), std::string::npos) << quiet.err;
+  EXPECT_EQ(quiet.err.find("SystemC"), std::string::npos) << quiet.err;
+  const VpResult cycle = run("cycle", "--log cycle=debug");
+  ASSERT_EQ(cycle.status, 0) << cycle.err;
+  EXPECT_TRUE(std::regex_search(cycle.err, std::regex("cycle: [1-9][0-9]* activations, [0-9]+ passes, [0-9]+ evaluations")))
+      << cycle.err;
+  EXPECT_EQ(cycle.err.find("SystemC"), std::string::npos) << "only module cycle: " << cycle.err;
+  const VpResult all = run("all", "--log info --log cycle=off");
+  ASSERT_EQ(all.status, 0) << all.err;
+  EXPECT_NE(all.err.find("SystemC: Info"), std::string::npos) << "SystemC's info at level info: " << all.err;
+  EXPECT_EQ(all.err.find("cycle: "), std::string::npos) << "the later --log wins: " << all.err;
+  EXPECT_EQ(all.err.find(" ns W "), std::string::npos) << "register accesses are debug: " << all.err;
 }
 
 }  // namespace

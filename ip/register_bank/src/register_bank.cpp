@@ -3,9 +3,10 @@
 
 #include <algorithm>
 #include <cstring>
-#include <iostream>
 
 #include <fmt/format.h>
+
+#include "gfx/log/log.h"
 
 namespace gfx::register_bank {
 namespace {
@@ -19,6 +20,12 @@ float as_float(std::uint32_t bits) {
 const char* matrix_name(unsigned matrix) {
   static const char* const names[] = {"WORLD", "VIEW", "PROJECTION", "SCREEN"};
   return matrix < 4 ? names[matrix] : "?";
+}
+
+// Module regs of the one logger (looked up once: it is asked at every access).
+spdlog::logger& regs_log() {
+  static spdlog::logger& logger = gfx::log::get("regs");
+  return logger;
 }
 
 const char* command_name(tlm::tlm_command cmd) {
@@ -84,7 +91,6 @@ RegisterBank::RegisterBank(const sc_core::sc_module_name& name, AcceleratorPort&
     sc_assert(by_word_[r->offset() / 4] == nullptr);  // two registers at one offset
     by_word_[r->offset() / 4] = r;
   }
-  log_sink_ = [](const std::string& line) { std::cerr << line << '\n'; };
   bind_callbacks();
 
   bus.register_b_transport(this, &RegisterBank::b_transport);
@@ -417,7 +423,7 @@ void RegisterBank::zbt_write(std::uint32_t low, sc_core::sc_time& delay) {
 void RegisterBank::notify_frame_done() {
   if (frame_state_ != FrameState::drawing) {
     log(fmt::format("{}: {}: frame done reported with no frame drawing: ignored", name(),
-                    sc_core::sc_time_stamp().to_string()));
+                    ns(sc_core::sc_time_stamp())));
     return;
   }
   frame_state_ = FrameState::idle;
@@ -442,7 +448,7 @@ void RegisterBank::raise_error(std::uint32_t bits, const std::string& reason) {
   // Inside a bus access: the initiator's time of the access (as --log-regs
   // shows it; a loosely-timed CPU runs ahead of SystemC time).
   const sc_core::sc_time when = in_access_ ? access_issued_ : sc_core::sc_time_stamp();
-  log(fmt::format("{}: {}: {}", name(), when.to_string(), reason));
+  log(fmt::format("{}: {}: {}", name(), ns(when), reason));
   set_irq_status(GFX3D_IRQ_ERROR);
 }
 
@@ -479,9 +485,7 @@ void RegisterBank::update_irq() {
 
 void RegisterBank::drive_irq() { irq.write(irq_level_); }
 
-void RegisterBank::log(const std::string& line) const {
-  if (log_sink_) log_sink_(line);
-}
+void RegisterBank::log(const std::string& line) const { regs_log().warn(line); }
 
 // ---- the bus ----------------------------------------------------------------
 
@@ -563,10 +567,7 @@ void RegisterBank::b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& d
 
   const AccessRecord record{issued, is_write, reg->offset(), reg->name(), value};
   if (observer_) observer_(record);
-  if (options_.log_registers) {
-    log(fmt::format("{:>14} {} {:<22} 0x{:08x}", issued.to_string(), is_write ? "W" : "R",
-                    reg->name(), value));
-  }
+  if (regs_log().should_log(spdlog::level::debug)) regs_log().debug(access_line(record));
 }
 
 unsigned int RegisterBank::transport_dbg(tlm::tlm_generic_payload& tx) {

@@ -17,6 +17,7 @@
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
 
+#include "gfx/log/log.h"
 #include "gfx/register_bank/register_bank.h"
 
 namespace gfx::register_bank::test {
@@ -146,15 +147,15 @@ struct Bench {
   static constexpr std::uint64_t base = 0x80000000u;
   FakePort port;
   sc_core::sc_signal<bool> irq{"irq"};
-  RegisterBank bank{"bank", port, BankOptions{base, sc_core::SC_ZERO_TIME, false}};
+  RegisterBank bank{"bank", port, BankOptions{base, sc_core::SC_ZERO_TIME}};
   ScriptInitiator cpu{"cpu"};
   std::vector<std::string> log;
+  gfx::log::Capture capture{[this](const std::string& line) { log.push_back(line); }};  // module regs and the rest
   std::vector<AccessRecord> accesses;
 
   Bench() {
     cpu.socket.bind(bank.bus);
     bank.irq(irq);
-    bank.set_log_sink([this](const std::string& line) { log.push_back(line); });
     bank.set_access_observer([this](const AccessRecord& r) { accesses.push_back(r); });
   }
 
@@ -167,7 +168,7 @@ struct Bench {
 
   // Soft reset through the bus, then forget what the port and log saw.
   void fresh() {
-    bank.set_log_registers(false);
+    gfx::log::apply("regs=warn");
     port.depth = 4;
     run([this] { write(GFX3D_REG_CONTROL, GFX3D_CONTROL_SOFT_RESET); });
     port.clear();

@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 
+#include "gfx/log/log.h"
 #include "bank_bench.h"
 
 namespace gfx::register_bank::test {
@@ -641,22 +642,31 @@ TEST(RegisterBank, AccessLogHasOneLinePerAccessWithTimeNameAndValue) {
   b.fresh();
   const std::uint64_t writes_before = b.bank.stats().writes;
   const std::uint64_t color_writes_before = b.bank.color.writes();
-  b.bank.set_log_registers(true);
+  gfx::log::apply("regs=debug");  // what vp run --log-regs sets
   b.run([&] {
     b.write(GFX3D_REG_COLOR, 0xABCD);
     b.read(GFX3D_REG_COLOR);
+    b.write(GFX3D_REG_VERTEX_X, 0x3FC00000u);  // 1.5f
+    b.write(GFX3D_REG_CLIP_ZMIN, 0xBDCCCCCDu);  // -0.1f
   });
-  b.bank.set_log_registers(false);
-  ASSERT_EQ(b.log.size(), 2u);
+  gfx::log::apply("regs=warn");
+  ASSERT_EQ(b.log.size(), 4u);
   EXPECT_NE(b.log[0].find(" W COLOR"), std::string::npos) << b.log[0];
   EXPECT_NE(b.log[0].find("0x0000abcd"), std::string::npos) << b.log[0];
-  EXPECT_NE(b.log[0].find(" ns"), std::string::npos) << b.log[0];
+  EXPECT_EQ(b.log[0].find('('), std::string::npos) << "COLOR is no float: " << b.log[0];
   EXPECT_NE(b.log[1].find(" R COLOR"), std::string::npos) << b.log[1];
-  ASSERT_EQ(b.accesses.size(), 2u);
+  // One time unit throughout: ns with three decimals, whatever the time.
+  for (std::size_t k = 0; k < b.accesses.size(); ++k) {
+    const std::string t = fmt::format("{:.3f} ns ", b.accesses[k].time.to_seconds() * 1e9);
+    EXPECT_NE(b.log[k].find(t), std::string::npos) << b.log[k] << " has not " << t;
+  }
+  EXPECT_NE(b.log[2].find("0x3fc00000 (1.5)"), std::string::npos) << "a float register decoded: " << b.log[2];
+  EXPECT_NE(b.log[3].find("0xbdcccccd (-0.1)"), std::string::npos) << b.log[3];
+  ASSERT_EQ(b.accesses.size(), 4u);
   EXPECT_TRUE(b.accesses[0].write);
   EXPECT_EQ(b.accesses[0].offset, GFX3D_REG_COLOR);
   EXPECT_LT(b.accesses[0].time, b.accesses[1].time);
-  EXPECT_EQ(b.bank.stats().writes, writes_before + 1);
+  EXPECT_EQ(b.bank.stats().writes, writes_before + 3);
   EXPECT_EQ(b.bank.color.writes(), color_writes_before + 1);
 }
 

@@ -2,11 +2,21 @@
 #include "gfx/cpu/cpu.h"
 
 #include <iostream>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "gfx/log/log.h"
+
 namespace gfx::cpu {
 namespace {
+
+// A CPU model used against its contract: said at level error of module cpu,
+// then thrown (a bug in the platform, not bad input).
+[[noreturn]] void contract_broken(const std::string& what) {
+  gfx::log::get("cpu").error("gfx::cpu: {}", what);
+  throw std::logic_error("gfx::cpu: " + what);
+}
 
 // The C HAL's operations table calls these with the Cpu as context.
 std::uint32_t hal_read32(void* context, std::uintptr_t addr) {
@@ -41,7 +51,7 @@ sc_core::sc_time Cpu::QuantumKeeper::compute_local_quantum() {
 Cpu::Cpu(const sc_core::sc_module_name& name, const CpuOptions& options)
     : sc_module(name), bus("bus"), irq("irq"), options_(options) {
   if (!(options_.clock_mhz > 0.0)) {
-    SC_REPORT_ERROR("gfx/cpu", "CpuOptions::clock_mhz must be positive");
+    contract_broken("CpuOptions::clock_mhz must be positive");
   }
   access_time_ = sc_core::sc_time(options_.bus_cycles_per_access * 1000.0 / options_.clock_mhz,
                                   sc_core::SC_NS);
@@ -60,8 +70,7 @@ Cpu::Cpu(const sc_core::sc_module_name& name, const CpuOptions& options)
 
 void Cpu::load_firmware(std::function<int()> entry) {
   if (running_) {
-    SC_REPORT_ERROR("gfx/cpu", "load_firmware while a firmware is running on this CPU");
-    return;
+    contract_broken("load_firmware while a firmware is running on this CPU");
   }
   firmware_ = std::move(entry);
   exit_code_.reset();

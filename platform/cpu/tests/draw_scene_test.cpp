@@ -12,6 +12,7 @@
 #include <systemc>
 
 #include "draw_scene.h"
+#include "gfx/log/log.h"
 #include "gfx/cpu/cpu.h"
 #include "gfx/register_bank/register_bank.h"
 
@@ -81,6 +82,7 @@ struct Bench {
   Cpu cpu{"cpu"};  // loosely timed, default quantum
   std::vector<rb::AccessRecord> accesses;
   std::vector<std::string> log;
+  gfx::log::Capture capture{[this](const std::string& line) { log.push_back(line); }};  // module regs and the rest
 
   Bench() {
     accel.bank = &bank;
@@ -88,7 +90,6 @@ struct Bench {
     bank.irq(irq);
     cpu.irq(irq);
     bank.set_access_observer([this](const rb::AccessRecord& r) { accesses.push_back(r); });
-    bank.set_log_sink([this](const std::string& line) { log.push_back(line); });
   }
   int run(std::function<int()> firmware) {
     accesses.clear();

@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 #include <systemc>
 
+#include "gfx/log/log.h"
 #include "gfx/cpu/cpu.h"
 #include "gfx/register_bank/register_bank.h"
 #include "gfx3d.h"
@@ -138,6 +139,7 @@ struct Bench {
   Cpu cpu{"cpu"};  // loosely timed, default quantum
   IrqWatch watch{"watch"};
   std::vector<std::string> log;
+  gfx::log::Capture capture{[this](const std::string& line) { log.push_back(line); }};  // module regs and the rest
   std::vector<rb::AccessRecord> accesses;
   misuse_report report{};
 
@@ -147,7 +149,6 @@ struct Bench {
     bank.irq(irq);
     cpu.irq(irq);
     watch.line(irq);
-    bank.set_log_sink([this](const std::string& line) { log.push_back(line); });
     bank.set_access_observer([this](const rb::AccessRecord& r) { accesses.push_back(r); });
   }
   // Runs one firmware program to its end (a hang fails the test).
@@ -195,7 +196,7 @@ void expect_one_line(const Bench& b, const std::string& reg, std::uint32_t offse
   if (by_access) {
     bool timed = false;
     for (const rb::AccessRecord& a : b.accesses) {
-      timed = timed || (a.offset == offset && line.rfind("bank: " + a.time.to_string() + ": ", 0) == 0);
+      timed = timed || (a.offset == offset && line.rfind("bank: " + rb::ns(a.time) + ": ", 0) == 0);
     }
     EXPECT_TRUE(timed) << "no access to the register at the time of: " << line;
   }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gfx/cpu/cpu_system.h"
+#include "gfx/log/log.h"
 #include "gfx/register_bank/register_bank.h"
 #include "trace_tracks.h"
 
@@ -37,11 +38,10 @@ output::RunStats run_format(const config::Config& cfg, const program::SceneProgr
 
   register_bank::BankOptions bank_opts;
   bank_opts.base = cfg.platform.register_base;
-  bank_opts.log_registers = options.log_registers;
 
   // SystemC's own informational reports ("Info: (I703) tracing timescale
   // unit set") are not the user's business.
-  sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
+  gfx::log::take_systemc_reports();  // e.g. "stopped by user": level info of module systemc (--log systemc=info)
 
   std::unique_ptr<pipeline::TraceRecorder> trace;
   std::unique_ptr<CpuTrack> cpu_track;

@@ -7,6 +7,7 @@
 #include <functional>
 #include <memory>
 
+#include "gfx/log/log.h"
 #include "gfx/top/accelerator_impl.h"
 
 namespace gfx::top {
@@ -46,7 +47,7 @@ UnitThroughput run_alone(pipeline::StageModule<In, Out>& module, const config::C
     t = make(k++);
     return true;
   });
-  sc_core::sc_report_handler::set_actions(sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
+  gfx::log::take_systemc_reports();  // SystemC's info reports at level info of module systemc
   sc_core::sc_start();
   engine.finish();
 

@@ -51,8 +51,6 @@ struct BankOptions {
   std::uint64_t base = XPAR_GFX3D_0_BASEADDR;
   // Added to the delay of every bus access (the bank's own response time).
   sc_core::sc_time access_delay = sc_core::SC_ZERO_TIME;
-  // One log line per register access (vp run --log-regs).
-  bool log_registers = false;
 };
 
 // One register access, as seen by the access observer and the log.
@@ -63,6 +61,16 @@ struct AccessRecord {
   const char* name = "";
   std::uint32_t value = 0;  // written or read
 };
+
+// Log module `regs` (gfx/log/log.h): misuse at warn, every access at debug
+// (vp run --log-regs), as access_line() writes it: the time in ns with
+// decimals, W or R, the register, the value in hex and, for the float32
+// registers (MATRIX_DATA0..3, CLIP_ZMIN, VERTEX_X..W), decoded beside it.
+std::string access_line(const AccessRecord& access);
+// A time as vp's logs give it: nanoseconds with three decimals ("5.897 ns").
+std::string ns(const sc_core::sc_time& t);
+// The float32 registers.
+bool holds_float(std::uint32_t offset);
 
 struct BankStats {
   std::uint64_t reads = 0;            // bus reads that reached a register
@@ -148,9 +156,6 @@ class RegisterBank : public sc_core::sc_module {
   void notify_accelerator_error(const std::string& reason);
 
   // Observation.
-  void set_log_registers(bool on) { options_.log_registers = on; }
-  // Where log lines go (one call per line, no newline); default std::cerr.
-  void set_log_sink(std::function<void(const std::string&)> sink) { log_sink_ = std::move(sink); }
   // Called for every register access that reached a register.
   void set_access_observer(std::function<void(const AccessRecord&)> observer) {
     observer_ = std::move(observer);
@@ -201,7 +206,6 @@ class RegisterBank : public sc_core::sc_module {
   BankOptions options_;
   std::vector<Register*> registers_;
   std::vector<Register*> by_word_;  // offset / 4 -> register or nullptr
-  std::function<void(const std::string&)> log_sink_;
   std::function<void(const AccessRecord&)> observer_;
   BankStats stats_;
   FrameState frame_state_ = FrameState::idle;

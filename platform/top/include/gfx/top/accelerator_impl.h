@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "gfx/log/log.h"
 #include "gfx/pipeline/cycle_engine.h"
 #include "gfx/top/accelerator.h"
 #include "gfx/top/zbt_monitor.h"
@@ -311,11 +312,8 @@ void Accelerator<T>::end_of_run() {
   if (!cycle_) return;
   CycleModel& m = *cycle_;
   m.engine->finish();
-  if (std::getenv("GFX_CYCLE_DEBUG"))
-    std::fprintf(stderr, "cycle: %llu activations, %llu passes, %llu evaluations\n",
-                 static_cast<unsigned long long>(m.engine->activations()),
-                 static_cast<unsigned long long>(m.scheduler.passes()),
-                 static_cast<unsigned long long>(m.scheduler.evaluations()));
+  gfx::log::get("cycle").debug("cycle: {} activations, {} passes, {} evaluations", m.engine->activations(),
+                          m.scheduler.passes(), m.scheduler.evaluations());
   const std::uint64_t end = sc_core::sc_time_stamp().value();
   for (auto* s : {m.world.get(), m.view.get(), m.clipper.get(), m.projection.get(), m.screen.get()})
     if (s) s->close_trace(end);

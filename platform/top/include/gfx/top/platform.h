@@ -18,7 +18,6 @@
 namespace gfx::top {
 
 struct PlatformOptions {
-  bool log_registers = false;  // vp run --log-regs: one line per register access
   std::string vcd_path;        // vp run --vcd FILE (fidelity cycle; FILE without .vcd is given to SystemC)
   std::string trace_path;      // vp run --trace FILE.json (fidelity at and cycle)
   pipeline::TraceOptions trace;  // its window, stages and size (item nouns are the platform's)
