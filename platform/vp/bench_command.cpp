@@ -2,7 +2,7 @@
 // the standard scenes at every fidelity level that is built, in float18 and
 // float32, each run a child `vp run` process (SystemC elaborates once per
 // process), repeated; medians of the wall time, the speed ratio, simulated
-// sys-clock cycles per wall second and frames per second, and the speed
+// sys-clock cycles per wall second and frames per wall second, and the speed
 // goals as ratios from this one run. Writes DIR/bench.json and DIR/bench.md.
 // At the timed levels the example firmware runs on each processor of
 // --isas (host code, and its RV32 build on the instruction-set simulator);
@@ -79,7 +79,8 @@ struct Point {
     if (!timed() || wall() <= 0) return std::nullopt;
     return sim_time_ns * sys_mhz / 1000.0 / wall();
   }
-  std::optional<double> frames_per_s() const {
+  // Frames per wall-clock second of the run (not the simulated frames/s).
+  std::optional<double> wall_frames_per_s() const {
     if (wall() <= 0) return std::nullopt;
     return frames / wall();
   }
@@ -305,7 +306,7 @@ int bench(const BenchOptions& o) {
     r["sim_time_ns"] = p.sim_time_ns;
     r["speed_ratio"] = opt_json(p.speed_ratio());
     r["sim_cycles_per_s"] = opt_json(p.cycles_per_s());
-    r["frames_per_s"] = opt_json(p.frames_per_s());
+    r["wall_frames_per_s"] = opt_json(p.wall_frames_per_s());
     r["max_rss_kb"] = p.max_rss_kb;
     r["frames_equal_reference"] = p.frames_equal_reference ? Json(*p.frames_equal_reference) : Json(nullptr);
     r["wall_s_runs"] = p.wall_s;
@@ -342,7 +343,7 @@ int bench(const BenchOptions& o) {
                     machine["date"].get<std::string>(), machine["load_average_start"].get<std::string>(),
                     machine["load_average_end"].get<std::string>(), o.repeat, total_s);
   md << "| scene | fidelity | format | CPU | frames | wall s | process s | CPU s | sim. time ms | speed ratio | "
-        "sim. Mcycles/s | frames/s | = reference |\n"
+        "sim. Mcycles/s | frames per wall s | = reference |\n"
         "|---|---|---|---|--:|--:|--:|--:|--:|--:|--:|--:|:-:|\n";
   for (const auto& p : points) {
     if (absent.count(p.level)) continue;
@@ -355,7 +356,7 @@ int bench(const BenchOptions& o) {
                       p.format, p.isa, p.frames, sig3(p.wall()), sig3(median(p.process_wall_s)), sig3(p.cpu()),
                       p.timed() ? sig3(p.sim_time_ns * 1e-6) : "-", p.timed() ? sig3_opt(p.speed_ratio()) : "-",
                       p.timed() ? sig3_opt(cps ? std::optional<double>(*cps * 1e-6) : std::nullopt) : "-",
-                      sig3_opt(p.frames_per_s()),
+                      sig3_opt(p.wall_frames_per_s()),
                       p.frames_equal_reference ? (*p.frames_equal_reference ? "yes" : "**no**") : "-");
   }
   for (const auto& [level, why] : absent)

@@ -31,9 +31,12 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+constexpr const char* kDefaultConfig = "configs/thesis_virtex5.yaml";
+constexpr const char* kDefaultScene = "configs/scenes/sphere70k.yaml";
+
 struct ReproduceOptions {
-  std::string config = "configs/thesis_virtex5.yaml";
-  std::string scene = "configs/scenes/sphere70k.yaml";
+  std::string config;  // "" = kDefaultConfig, found by repo_file()
+  std::string scene;   // "" = kDefaultScene
   std::vector<std::string> overrides;
   std::string out_dir = "out/thesis";
   std::size_t items = 10000;
@@ -89,7 +92,39 @@ void write_tables(const fs::path& out, const std::vector<Row>& rows, const std::
   md << md_tail;
 }
 
-int reproduce(const ReproduceOptions& o) {
+// A file of the repository named relative to its root: from the working
+// directory if it is there, else beside the vp binary (build/vp ->
+// build/..), else in the source tree vp was built from.
+std::string repo_file(const std::string& relative) {
+  if (fs::exists(relative)) return relative;
+  const fs::path self = fs::path(self_path()).parent_path();
+  for (const fs::path& root : {self.parent_path(), self, fs::path(GFX_SOURCE_DIR)})
+    if (fs::exists(root / relative)) return (root / relative).string();
+  return relative;  // not found: load_config names it
+}
+
+// The integrated pipeline takes --config's timing: every stage's cycle
+// counts and FIFO, the top module's and the ZBT's clocks. Each stage runs at
+// the top module's clock (the units' own clocks are for the units alone).
+std::vector<std::string> pipeline_timing(const config::Config& cfg) {
+  std::vector<std::string> set = {fmt::format("platform.clocks.sys_mhz={}", cfg.platform.clocks.sys_mhz),
+                                  fmt::format("platform.clocks.zbt_mhz={}", cfg.platform.clocks.zbt_mhz)};
+  for (const std::string& name : config::stage_names()) {
+    const config::StageTiming& t = cfg.ip.stage(name);
+    for (const auto& [key, value] : {std::pair{"latency_cycles", t.latency_cycles}, {"ii_cycles", t.ii_cycles},
+                                     {"fifo_depth", t.fifo_depth}, {"almost_full", t.almost_full}})
+      set.push_back(fmt::format("ip.{}.{}={}", name, key, value));
+    set.push_back(fmt::format("ip.{}.clock=sys", name));
+    if (name == "world" || name == "view" || name == "projection" || name == "screen")
+      set.push_back(fmt::format("ip.{}.divide_latency_cycles={}", name, t.divide_latency_cycles));
+    if (name == "rasterizer") set.push_back(fmt::format("ip.{}.cycles_per_pixel={}", name, t.cycles_per_pixel));
+  }
+  return set;
+}
+
+int reproduce(ReproduceOptions o) {
+  if (o.config.empty()) o.config = repo_file(kDefaultConfig);
+  if (o.scene.empty()) o.scene = repo_file(kDefaultScene);
   std::vector<Row> rows;
   std::string md_tail;
   const fs::path out(o.out_dir);
@@ -131,7 +166,9 @@ int reproduce(const ReproduceOptions& o) {
 
     fs::create_directories(out);
     if (!o.skip_pipeline) {
-      std::vector<std::string> set = o.overrides;
+      // --config's timing, then --set (which wins), at fidelity cycle.
+      std::vector<std::string> set = pipeline_timing(cfg);
+      set.insert(set.end(), o.overrides.begin(), o.overrides.end());
       set.push_back("platform.fidelity=cycle");
       const config::Config scfg = config::load_config(o.scene, set);
       const double polygons_per_frame = static_cast<double>(scene::load_scene_mesh(scfg).faces);
@@ -182,8 +219,12 @@ int reproduce(const ReproduceOptions& o) {
 Command register_reproduce_thesis(CLI::App& app) {
   auto o = std::make_shared<ReproduceOptions>();
   CLI::App* cmd = app.add_subcommand("reproduce-thesis", "The thesis's throughput figures measured at fidelity cycle");
-  cmd->add_option("--config", o->config, "Platform config with the units' clocks and timings")->capture_default_str();
-  cmd->add_option("--scene", o->scene, "Config of the integrated-pipeline run (its own clocks)")->capture_default_str();
+  cmd->add_option("--config", o->config,
+                  std::string("Platform config with the units' clocks and timings; the integrated pipeline takes "
+                              "its cycle counts, FIFOs and sys/zbt clocks (default ") +
+                      kDefaultConfig + ", found from any working directory)");
+  cmd->add_option("--scene", o->scene,
+                  std::string("Config whose scene the integrated pipeline draws (default ") + kDefaultScene + ")");
   cmd->add_option("--set", o->overrides, "Override a config key in every run: dotted.key=value (repeatable)");
   cmd->add_option("--out", o->out_dir, "Output directory")->capture_default_str();
   cmd->add_option("--items", o->items, "Items fed to each unit alone")->capture_default_str()->check(count_at_least(1));

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <optional>
@@ -205,6 +206,10 @@ int tradeoff(const TradeoffOptions& o) {
       (out / "tradeoff.png").string(), levels_present, std::max(0, blocks - 1), data);
   if (std::system(fmt::format("gnuplot '{}' 2>/dev/null", gp.string()).c_str()) != 0)
     std::fprintf(stderr, "vp tradeoff: gnuplot failed; tradeoff.png not written\n");
+  {
+    std::ifstream table(out / "tradeoff.md");
+    std::printf("%s\n", std::string(std::istreambuf_iterator<char>(table), {}).c_str());
+  }
   std::printf("vp tradeoff: wrote %s, %s and %s\n", (out / "tradeoff.csv").c_str(), (out / "tradeoff.md").c_str(),
               (out / "tradeoff.png").c_str());
   return 0;

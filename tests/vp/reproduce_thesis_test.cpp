@@ -142,5 +142,37 @@ TEST(VpReproduceThesisInput, ABadConfigKeyExitsTwo) {
   EXPECT_NE(r.err.find("ip.clipper.ii_cycles"), std::string::npos) << r.err;
 }
 
+// The integrated pipeline follows --config: a 20-cycle clipper in the file
+// (not by --set) speeds the clipper-bound sphere up, until the matrix units
+// (26 cycles) bound it: about 30 / 26.
+TEST_F(VpReproduceThesis, ThePipelineRowsFollowTheConfigFile) {
+  std::string text = slurp(repo_path("configs/thesis_virtex5.yaml"));
+  const std::string clipper = "clipper:    {clock: clipper, latency_cycles: 30, ii_cycles: 30}";
+  ASSERT_NE(text.find(clipper), std::string::npos);
+  text.replace(text.find(clipper), clipper.size(), "clipper:    {clock: clipper, latency_cycles: 20, ii_cycles: 20}");
+  std::ofstream(*dir_ / "clipper20.yaml") << text;
+  const VpResult r = run_vp(fmt::format("reproduce-thesis --config '{}' --scene '{}' --items 200 --out '{}'",
+                                        (*dir_ / "clipper20.yaml").string(), (*dir_ / "sphere2k.yaml").string(),
+                                        (*dir_ / "clipper20").string()),
+                            *dir_);
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const Table c = read_table(*dir_ / "clipper20" / "thesis_table.csv");
+  const double ratio = measured(c, "pipeline frames") / measured(*base_, "pipeline frames");
+  EXPECT_GT(ratio, 1.1) << "the file's clipper reaches the pipeline run";
+  EXPECT_LT(ratio, 1.25);
+  EXPECT_NEAR(measured(c, "clipper") / measured(*base_, "clipper"), 1.5, 0.01);
+}
+
+// Without --config and --scene, from a folder that is not the repository's
+// root, the defaults are found (beside the vp binary's build folder).
+TEST(VpReproduceThesisInput, DefaultsFoundFromAnyWorkingDirectory) {
+  const auto dir = scratch_dir("reproduce_thesis_elsewhere");
+  const VpResult r = run_vp(fmt::format("reproduce-thesis --skip-pipeline --items 100 --out '{}'", (dir / "o").string()),
+                            dir);
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const Table t = read_table(dir / "o" / "thesis_table.csv");
+  EXPECT_NEAR(measured(t, "clipper"), 176e6 / 30, 176e6 / 30 * 0.01) << "configs/thesis_virtex5.yaml's clipper";
+}
+
 }  // namespace
 }  // namespace gfx::test

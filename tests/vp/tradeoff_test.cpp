@@ -58,6 +58,10 @@ TEST(VpTradeoff, WritesTheTableForEveryLevelAndFormat) {
   }
   EXPECT_TRUE(saw_reference && saw_lt && saw_at);
   EXPECT_EQ(rows % 3, 0) << "three formats a level";
+  // The table is printed too, as tradeoff.md has it (a row a level and format).
+  EXPECT_NE(r.out.find(slurp(dir / "t" / "tradeoff.md")), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| reference | float18 |"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| at | double |"), std::string::npos) << r.out;
   EXPECT_GE(rows, 9);
   EXPECT_FALSE(slurp(dir / "t" / "tradeoff.md").empty());
   EXPECT_TRUE(std::filesystem::exists(dir / "t" / "tradeoff.png"));
