@@ -47,7 +47,13 @@ find_package(fmt REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(PNG REQUIRED)
 find_package(GTest REQUIRED)
-find_package(benchmark QUIET)
+# The Google Benchmarks of the IP blocks (ip/*/bench), when Google Benchmark
+# is found. They are not tests: CI and the sanitizer build leave them out
+# (-DGFX_BENCHMARKS=OFF).
+option(GFX_BENCHMARKS "Build the Google Benchmarks (ip/*/bench) if Google Benchmark is found" ON)
+if(GFX_BENCHMARKS)
+  find_package(benchmark QUIET)
+endif()
 pkg_check_modules(MPFR IMPORTED_TARGET mpfr)
 
 enable_testing()
