@@ -2,7 +2,10 @@
  *
  * The single source of offsets, bit fields, enums and reset values: the C
  * driver and the SystemC register bank (ip/register_bank) both include this
- * header, so the two cannot drift. Plain C99 macros, usable from C++.
+ * header, so the two cannot drift. Plain C99, usable from C++. The
+ * registers themselves are one list, GFX3D_REGISTERS below: the offsets
+ * GFX3D_REG_*, the bank's register members and its tests' reset table all
+ * come from it.
  *
  * All registers are 32 bits wide, 4-byte aligned, accessed only as whole
  * words (anything else is a bus error, see GFX3D_ERR_BUS). Offsets are from
@@ -28,7 +31,7 @@
  *  0x000  ID                RO   0x47463344  'GF3D'
  *  0x004  VERSION           RO   0x00010000  major [31:16], minor [15:0]
  *  0x008  CONTROL           RW   0x00000040  enable, soft reset, mode, primitive, normalisation [7:0]
- *  0x00C  STATUS            RO   -           busy, frame active, idle, FIFO level, error summary
+ *  0x00C  STATUS            RO   IDLE        busy, frame active, idle, FIFO level, error summary
  *  0x010  ERROR             W1C  0           sticky error bits (GFX3D_ERR_*)
  *  0x014  IRQ_ENABLE        RW   0           GFX3D_IRQ_* bits that drive the interrupt line
  *  0x018  IRQ_STATUS        W1C  0           raw GFX3D_IRQ_* bits (set whether enabled or not)
@@ -38,7 +41,7 @@
  *  0x044  BACKGROUND        RW   0           RGB 6:6:6 the frame is cleared to
  *  0x048  CLIP_VOLUME       RW   1           GFX3D_CLIP_* (perspective)
  *  0x04C  CLIP_ZMIN         RW   0x00000000  float32 z_min (see below)
- *  0x060  VERTEX_X..W       RW   0           float32 x, y, z, w (0x060, 0x064, 0x068, 0x06C)
+ *  0x060  VERTEX_X..W       RW   0, W 1.0f   float32 x, y, z, w (0x060, 0x064, 0x068, 0x06C)
  *  0x080  FRAME_START       WO   -           begin a frame (clear to BACKGROUND)
  *  0x084  FRAME_END         WO   -           no more vertices for this frame
  *  0x088  STRIP_RESTART     WO   -           line strip: the next vertex starts a new strip
@@ -180,53 +183,70 @@
 /* ---- the bank ----------------------------------------------------------- */
 #define GFX3D_REG_SPAN 0x1000U /* bytes decoded by the bank */
 
-/* ---- register offsets --------------------------------------------------- */
-#define GFX3D_REG_ID 0x000U
-#define GFX3D_REG_VERSION 0x004U
-#define GFX3D_REG_CONTROL 0x008U
-#define GFX3D_REG_STATUS 0x00CU
-#define GFX3D_REG_ERROR 0x010U
-#define GFX3D_REG_IRQ_ENABLE 0x014U
-#define GFX3D_REG_IRQ_STATUS 0x018U
+/* ---- the registers -------------------------------------------------------
+ * The one list of the register map. Each entry is
+ *   X(NAME, member, offset, access, reset, write_mask)
+ * NAME: GFX3D_REG_<NAME> is the offset (below) and the name in log lines;
+ * member: the SystemC register bank's member of that register; access: rw,
+ * ro, wo or w1c (see the top of this file); reset: the value a read returns
+ * after reset (STATUS: computed, IDLE outside a frame; counters read the
+ * pipeline's, 0 after reset); write_mask: the bits a write stores.
+ * Expand it with your own X to make a table, as the register bank and its
+ * tests do; keep the list in offset order. */
+#define GFX3D_REGISTERS(X)                                                                      \
+  X(ID, id, 0x000U, ro, GFX3D_ID_VALUE, 0xFFFFFFFFU)                                            \
+  X(VERSION, version, 0x004U, ro, GFX3D_VERSION_VALUE, 0xFFFFFFFFU)                             \
+  X(CONTROL, control, 0x008U, rw, GFX3D_CONTROL_RESET, GFX3D_CONTROL_WRITE_MASK)                \
+  X(STATUS, status, 0x00CU, ro, GFX3D_STATUS_IDLE, 0xFFFFFFFFU)                                 \
+  X(ERROR, error, 0x010U, w1c, 0U, GFX3D_ERR_MASK)                                              \
+  X(IRQ_ENABLE, irq_enable, 0x014U, rw, 0U, GFX3D_IRQ_MASK)                                     \
+  X(IRQ_STATUS, irq_status, 0x018U, w1c, 0U, GFX3D_IRQ_MASK)                                    \
+  X(MATRIX_SEL, matrix_sel, 0x020U, rw, 0U, GFX3D_MATRIX_SEL_WRITE_MASK)                        \
+  X(MATRIX_DATA0, matrix_data0, 0x024U, rw, 0U, 0xFFFFFFFFU)                                    \
+  X(MATRIX_DATA1, matrix_data1, 0x028U, rw, 0U, 0xFFFFFFFFU)                                    \
+  X(MATRIX_DATA2, matrix_data2, 0x02CU, rw, 0U, 0xFFFFFFFFU)                                    \
+  X(MATRIX_DATA3, matrix_data3, 0x030U, rw, 0U, 0xFFFFFFFFU) /* write commits the row */        \
+  X(COLOR, color, 0x040U, rw, GFX3D_COLOR_RESET, GFX3D_RGB666_MASK)                             \
+  X(BACKGROUND, background, 0x044U, rw, GFX3D_BACKGROUND_RESET, GFX3D_RGB666_MASK)              \
+  X(CLIP_VOLUME, clip_volume, 0x048U, rw, GFX3D_CLIP_VOLUME_RESET, 0xFFFFFFFFU)                 \
+  X(CLIP_ZMIN, clip_zmin, 0x04CU, rw, GFX3D_CLIP_ZMIN_RESET, 0xFFFFFFFFU)                       \
+  X(VERTEX_X, vertex_x, 0x060U, rw, 0U, 0xFFFFFFFFU)                                            \
+  X(VERTEX_Y, vertex_y, 0x064U, rw, 0U, 0xFFFFFFFFU)                                            \
+  X(VERTEX_Z, vertex_z, 0x068U, rw, 0U, 0xFFFFFFFFU)                                            \
+  X(VERTEX_W, vertex_w, 0x06CU, rw, 0x3F800000U, 0xFFFFFFFFU) /* 1.0f; write pushes the vertex */ \
+  X(FRAME_START, frame_start, 0x080U, wo, 0U, 0xFFFFFFFFU)                                      \
+  X(FRAME_END, frame_end, 0x084U, wo, 0U, 0xFFFFFFFFU)                                          \
+  X(STRIP_RESTART, strip_restart, 0x088U, wo, 0U, 0xFFFFFFFFU) /* the next vertex starts a strip */ \
+  X(CNT_VERTICES_IN, cnt_vertices_in, 0x100U, ro, 0U, 0xFFFFFFFFU)                              \
+  X(CNT_LINES_IN, cnt_lines_in, 0x104U, ro, 0U, 0xFFFFFFFFU)                                    \
+  X(CNT_LINES_DRAWN, cnt_lines_drawn, 0x108U, ro, 0U, 0xFFFFFFFFU)                              \
+  X(CNT_LINES_CLIPPED, cnt_lines_clipped, 0x10CU, ro, 0U, 0xFFFFFFFFU) /* drawn after clipping */ \
+  X(CNT_LINES_REJECTED, cnt_lines_rejected, 0x110U, ro, 0U, 0xFFFFFFFFU) /* not drawn at all */ \
+  X(CNT_PIXELS_WRITTEN, cnt_pixels_written, 0x114U, ro, 0U, 0xFFFFFFFFU)                        \
+  X(CNT_FLOAT_OVERFLOW, cnt_float_overflow, 0x118U, ro, 0U, 0xFFFFFFFFU)                        \
+  X(CNT_FLOAT_UNDERFLOW, cnt_float_underflow, 0x11CU, ro, 0U, 0xFFFFFFFFU)                      \
+  X(CNT_FLOAT_INVALID, cnt_float_invalid, 0x120U, ro, 0U, 0xFFFFFFFFU)                          \
+  X(CNT_FLOAT_DIV_BY_ZERO, cnt_float_div_by_zero, 0x124U, ro, 0U, 0xFFFFFFFFU)                  \
+  X(CNT_FRAMES_DONE, cnt_frames_done, 0x128U, ro, 0U, 0xFFFFFFFFU)                              \
+  X(ZBT_ADDR, zbt_addr, 0x200U, rw, 0U, 0xFFFFFFFFU) /* all 32 bits, range-checked at ZBT_DATA */ \
+  X(ZBT_DATA, zbt_data, 0x204U, rw, 0U, 0xFFFFFFFFU)                                            \
+  X(ZBT_WDATA_HI, zbt_wdata_hi, 0x208U, rw, 0U, GFX3D_ZBT_HI_MASK)                              \
+  X(ZBT_RDATA_HI, zbt_rdata_hi, 0x20CU, ro, 0U, 0xFFFFFFFFU)                                    \
+  X(ZBT_LANES, zbt_lanes, 0x210U, rw, GFX3D_ZBT_LANES_RESET, GFX3D_ZBT_LANES_MASK)
 
-#define GFX3D_REG_MATRIX_SEL 0x020U
-#define GFX3D_REG_MATRIX_DATA0 0x024U
-#define GFX3D_REG_MATRIX_DATA1 0x028U
-#define GFX3D_REG_MATRIX_DATA2 0x02CU
-#define GFX3D_REG_MATRIX_DATA3 0x030U /* write commits the row */
+/* ---- register offsets: GFX3D_REG_<NAME>, from the list ---------------------
+ * C: enumeration constants; C++: unsigned int constants (the type the
+ * offsets have always had there). */
+#ifdef __cplusplus
+#define GFX3D_REG_OFFSET_(NAME, member, offset, access, reset, write_mask) \
+  constexpr unsigned int GFX3D_REG_##NAME = (offset);
+GFX3D_REGISTERS(GFX3D_REG_OFFSET_)
+#else
+#define GFX3D_REG_OFFSET_(NAME, member, offset, access, reset, write_mask) GFX3D_REG_##NAME = (offset),
+enum gfx3d_reg_offset { GFX3D_REGISTERS(GFX3D_REG_OFFSET_) };
+#endif
+#undef GFX3D_REG_OFFSET_
 #define GFX3D_REG_MATRIX_DATA(c) (GFX3D_REG_MATRIX_DATA0 + 4U * (c))
-
-#define GFX3D_REG_COLOR 0x040U
-#define GFX3D_REG_BACKGROUND 0x044U
-#define GFX3D_REG_CLIP_VOLUME 0x048U
-#define GFX3D_REG_CLIP_ZMIN 0x04CU
-
-#define GFX3D_REG_VERTEX_X 0x060U
-#define GFX3D_REG_VERTEX_Y 0x064U
-#define GFX3D_REG_VERTEX_Z 0x068U
-#define GFX3D_REG_VERTEX_W 0x06CU /* write pushes the vertex */
-
-#define GFX3D_REG_FRAME_START 0x080U
-#define GFX3D_REG_FRAME_END 0x084U
-#define GFX3D_REG_STRIP_RESTART 0x088U /* line strip: the next vertex starts a new strip */
-
-#define GFX3D_REG_CNT_VERTICES_IN 0x100U
-#define GFX3D_REG_CNT_LINES_IN 0x104U
-#define GFX3D_REG_CNT_LINES_DRAWN 0x108U
-#define GFX3D_REG_CNT_LINES_CLIPPED 0x10CU  /* drawn after clipping */
-#define GFX3D_REG_CNT_LINES_REJECTED 0x110U /* not drawn at all */
-#define GFX3D_REG_CNT_PIXELS_WRITTEN 0x114U
-#define GFX3D_REG_CNT_FLOAT_OVERFLOW 0x118U
-#define GFX3D_REG_CNT_FLOAT_UNDERFLOW 0x11CU
-#define GFX3D_REG_CNT_FLOAT_INVALID 0x120U
-#define GFX3D_REG_CNT_FLOAT_DIV_BY_ZERO 0x124U
-#define GFX3D_REG_CNT_FRAMES_DONE 0x128U
-
-#define GFX3D_REG_ZBT_ADDR 0x200U
-#define GFX3D_REG_ZBT_DATA 0x204U
-#define GFX3D_REG_ZBT_WDATA_HI 0x208U
-#define GFX3D_REG_ZBT_RDATA_HI 0x20CU
-#define GFX3D_REG_ZBT_LANES 0x210U
 
 /* ---- CONTROL ------------------------------------------------------------ */
 #define GFX3D_CONTROL_ENABLE (1U << 0)     /* sys_en */

@@ -1,5 +1,8 @@
-// Register: plain storage semantics per access type, or the callbacks.
+// Register: plain storage semantics per access type, or the callbacks; a
+// register of a peripheral adds itself to it.
 #include "gfx/register_bank/register.h"
+
+#include "gfx/register_bank/peripheral.h"
 
 namespace gfx::register_bank {
 
@@ -11,6 +14,13 @@ const char* to_string(Access access) {
     case Access::w1c: return "write-one-to-clear";
   }
   return "?";
+}
+
+Register::Register(Peripheral& host, const char* name, std::uint32_t offset, Access access,
+                   std::uint32_t reset_value, std::uint32_t write_mask)
+    : Register(name, offset, access, reset_value, write_mask) {
+  host_ = &host;
+  host.add_register(*this);
 }
 
 std::uint32_t Register::read(sc_core::sc_time& delay) {

@@ -1,5 +1,7 @@
 // Test bench of the register bank: a fake accelerator behind the bank, a
-// scripted TLM initiator in front of it, the interrupt line, the bank's log.
+// scripted TLM initiator in front of it, the interrupt line, the bank's log;
+// and, on the same simulation, a second, minimal peripheral on the
+// Peripheral base with its own initiator (peripheral_test.cpp).
 // One elaboration per process (see sc_gtest_main.cpp); bench() builds it on
 // first use and each test calls bench().fresh() first.
 #pragma once
@@ -143,26 +145,55 @@ struct ScriptInitiator : sc_core::sc_module {
   }
 };
 
+// A peripheral other than the bank on the Peripheral base: three registers
+// that add themselves, member-function callbacks, the base's default
+// reports and access line (on module regs' logger) and a 5 ns access delay.
+struct ScratchPeripheral : Peripheral {
+  static constexpr std::uint64_t base_address = 0x40000000u;
+  Register value{*this, "VALUE", 0x0, Access::rw, 0x11, 0xFF};
+  Register doubled{*this, "DOUBLED", 0x4, Access::ro};
+  Register kick{*this, "KICK", 0x8, Access::wo};
+  PeripheralStats counts;
+  unsigned kicks = 0, debug_writes = 0;
+
+  explicit ScratchPeripheral(const sc_core::sc_module_name& n)
+      : Peripheral(n, base_address, 0x100, sc_core::sc_time(5, sc_core::SC_NS), gfx::log::get("regs")) {
+    doubled.on_read(&ScratchPeripheral::read_doubled);
+    kick.on_write(&ScratchPeripheral::write_kick);
+  }
+  PeripheralStats& bus_stats() override { return counts; }
+  void on_debug_write() override { ++debug_writes; }
+  std::uint32_t read_doubled(sc_core::sc_time&) { return value.value * 2; }
+  void write_kick(std::uint32_t v, sc_core::sc_time& delay) {
+    kicks += v;
+    delay += sc_core::sc_time(1, sc_core::SC_NS);
+  }
+};
+
 struct Bench {
   static constexpr std::uint64_t base = 0x80000000u;
   FakePort port;
   sc_core::sc_signal<bool> irq{"irq"};
   RegisterBank bank{"bank", port, BankOptions{base, sc_core::SC_ZERO_TIME}};
   ScriptInitiator cpu{"cpu"};
+  ScratchPeripheral scratch{"scratch"};
+  ScriptInitiator cpu2{"cpu2"};  // scratch's
   std::vector<std::string> log;
   gfx::log::Capture capture{[this](const std::string& line) { log.push_back(line); }};  // module regs and the rest
   std::vector<AccessRecord> accesses;
 
   Bench() {
     cpu.socket.bind(bank.bus);
+    cpu2.socket.bind(scratch.bus);
     bank.irq(irq);
     bank.set_access_observer([this](const AccessRecord& r) { accesses.push_back(r); });
   }
 
   // Runs script in the simulation until it returns.
-  void run(std::function<void()> script) {
-    cpu.job = std::move(script);
-    cpu.go.notify(sc_core::SC_ZERO_TIME);
+  void run(std::function<void()> script, ScriptInitiator* on = nullptr) {
+    ScriptInitiator& initiator = on ? *on : cpu;
+    initiator.job = std::move(script);
+    initiator.go.notify(sc_core::SC_ZERO_TIME);
     sc_core::sc_start();
   }
 

@@ -18,49 +18,13 @@ using tlm::TLM_BURST_ERROR_RESPONSE;
 using tlm::TLM_BYTE_ENABLE_ERROR_RESPONSE;
 using tlm::TLM_OK_RESPONSE;
 
-// Expected reset values, from the register map's documentation table.
-const std::map<std::uint32_t, std::uint32_t> kResetValues = {
-    {GFX3D_REG_ID, 0x47463344u},
-    {GFX3D_REG_VERSION, 0x00010000u},
-    {GFX3D_REG_CONTROL, 0x00000040u},
-    {GFX3D_REG_STATUS, GFX3D_STATUS_IDLE},  // outside a frame nothing is in flight
-    {GFX3D_REG_ERROR, 0},
-    {GFX3D_REG_IRQ_ENABLE, 0},
-    {GFX3D_REG_IRQ_STATUS, 0},
-    {GFX3D_REG_MATRIX_SEL, 0},
-    {GFX3D_REG_MATRIX_DATA0, 0},
-    {GFX3D_REG_MATRIX_DATA1, 0},
-    {GFX3D_REG_MATRIX_DATA2, 0},
-    {GFX3D_REG_MATRIX_DATA3, 0},
-    {GFX3D_REG_COLOR, 0x3FFFFu},
-    {GFX3D_REG_BACKGROUND, 0},
-    {GFX3D_REG_CLIP_VOLUME, 1},
-    {GFX3D_REG_CLIP_ZMIN, 0},
-    {GFX3D_REG_VERTEX_X, 0},
-    {GFX3D_REG_VERTEX_Y, 0},
-    {GFX3D_REG_VERTEX_Z, 0},
-    {GFX3D_REG_VERTEX_W, 0x3F800000u},
-    {GFX3D_REG_FRAME_START, 0},
-    {GFX3D_REG_FRAME_END, 0},
-    {GFX3D_REG_STRIP_RESTART, 0},
-    {GFX3D_REG_CNT_VERTICES_IN, 0},
-    {GFX3D_REG_CNT_LINES_IN, 0},
-    {GFX3D_REG_CNT_LINES_DRAWN, 0},
-    {GFX3D_REG_CNT_LINES_CLIPPED, 0},
-    {GFX3D_REG_CNT_LINES_REJECTED, 0},
-    {GFX3D_REG_CNT_PIXELS_WRITTEN, 0},
-    {GFX3D_REG_CNT_FLOAT_OVERFLOW, 0},
-    {GFX3D_REG_CNT_FLOAT_UNDERFLOW, 0},
-    {GFX3D_REG_CNT_FLOAT_INVALID, 0},
-    {GFX3D_REG_CNT_FLOAT_DIV_BY_ZERO, 0},
-    {GFX3D_REG_CNT_FRAMES_DONE, 0},
-    {GFX3D_REG_ZBT_ADDR, 0},
-    {GFX3D_REG_ZBT_DATA, 0},
-    {GFX3D_REG_ZBT_WDATA_HI, 0},
-    {GFX3D_REG_ZBT_RDATA_HI, 0},
-    {GFX3D_REG_ZBT_LANES, 0xFu},
-};
+// Expected reset values (what a read returns after reset), from the
+// register map's list.
+#define RESET_ENTRY_(NAME, member, offset, access, reset, write_mask) {GFX3D_REG_##NAME, reset},
+const std::map<std::uint32_t, std::uint32_t> kResetValues = {GFX3D_REGISTERS(RESET_ENTRY_)};
+#undef RESET_ENTRY_
 
+// Spelled out by hand, to check the list against (the access types).
 const std::set<std::uint32_t> kReadOnly = {
     GFX3D_REG_ID,
     GFX3D_REG_VERSION,
@@ -78,6 +42,22 @@ const std::set<std::uint32_t> kReadOnly = {
     GFX3D_REG_CNT_FRAMES_DONE,
     GFX3D_REG_ZBT_RDATA_HI,
 };
+
+// The list's reset values that are not 0, as documented at the top of
+// gfx3d_regs.h (what the firmware and docs promise).
+TEST(RegisterMap, TheListHoldsTheDocumentedResetValues) {
+  const std::map<std::uint32_t, std::uint32_t> documented = {
+      {GFX3D_REG_ID, 0x47463344u},         {GFX3D_REG_VERSION, 0x00010000u}, {GFX3D_REG_CONTROL, 0x00000040u},
+      {GFX3D_REG_STATUS, GFX3D_STATUS_IDLE}, {GFX3D_REG_COLOR, 0x3FFFFu},      {GFX3D_REG_CLIP_VOLUME, 1u},
+      {GFX3D_REG_VERTEX_W, 0x3F800000u},   {GFX3D_REG_ZBT_LANES, 0xFu}};
+  EXPECT_EQ(kResetValues.size(), 39u);
+  for (const auto& [offset, value] : kResetValues) {
+    const auto it = documented.find(offset);
+    EXPECT_EQ(value, it == documented.end() ? 0u : it->second) << "offset 0x" << std::hex << offset;
+  }
+  EXPECT_EQ(GFX3D_REG_MATRIX_DATA(3), GFX3D_REG_MATRIX_DATA3);
+  EXPECT_EQ(GFX3D_REG_ZBT_LANES, 0x210u);
+}
 
 TEST(Register, PlainStorageFollowsTheAccessType) {
   sc_core::sc_time delay = sc_core::SC_ZERO_TIME;

@@ -1,7 +1,9 @@
-// One 32-bit register of the register bank (in the style of VCML's reg<u32>):
+// One 32-bit register of a peripheral (in the style of VCML's reg<u32>):
 // name, offset, access type, reset value and write mask, its stored value,
 // and optional read/write callbacks that give it behaviour. Counts its
-// accesses. The bank decodes the bus access and enforces the access type.
+// accesses. A register constructed with its peripheral adds itself to it
+// (in declaration order); the peripheral decodes the bus access and
+// enforces the access type.
 #pragma once
 
 #include <cstdint>
@@ -14,12 +16,14 @@ namespace gfx::register_bank {
 
 enum class Access {
   rw,   // read/write storage
-  ro,   // read-only (a write is refused by the bank)
+  ro,   // read-only (a write is refused by the peripheral)
   wo,   // write-only command; reads return 0
   w1c,  // write one to clear
 };
 
 const char* to_string(Access access);
+
+class Peripheral;
 
 class Register {
  public:
@@ -29,6 +33,10 @@ class Register {
   using ReadHook = std::function<std::uint32_t(sc_core::sc_time& delay)>;
   using WriteHook = std::function<void(std::uint32_t value, sc_core::sc_time& delay)>;
 
+  // A register of `host`: it adds itself to the host's register map.
+  Register(Peripheral& host, const char* name, std::uint32_t offset, Access access, std::uint32_t reset_value = 0,
+           std::uint32_t write_mask = 0xFFFFFFFFu);
+  // A free-standing register (no bus, no host).
   Register(const char* name, std::uint32_t offset, Access access, std::uint32_t reset_value = 0,
            std::uint32_t write_mask = 0xFFFFFFFFu)
       : name_(name), offset_(offset), access_(access), reset_value_(reset_value),
@@ -53,6 +61,19 @@ class Register {
   // The write callback replaces the plain store into `value`.
   void on_write(WriteHook hook) { write_hook_ = std::move(hook); }
 
+  // Callbacks that are member functions of the register's peripheral
+  // (VCML's reg::on_read/on_write): control.on_write(&RegisterBank::write_control).
+  template <class Host>
+  void on_read(std::uint32_t (Host::*fn)(sc_core::sc_time&), bool side_effects = false) {
+    Host* host = host_as<Host>();
+    on_read([host, fn](sc_core::sc_time& delay) { return (host->*fn)(delay); }, side_effects);
+  }
+  template <class Host>
+  void on_write(void (Host::*fn)(std::uint32_t, sc_core::sc_time&)) {
+    Host* host = host_as<Host>();
+    on_write([host, fn](std::uint32_t v, sc_core::sc_time& delay) { (host->*fn)(v, delay); });
+  }
+
   // A bus read / write (counted).
   std::uint32_t read(sc_core::sc_time& delay);
   void write(std::uint32_t data, sc_core::sc_time& delay);
@@ -68,6 +89,14 @@ class Register {
   std::uint64_t writes() const { return writes_; }
 
  private:
+  template <class Host>
+  Host* host_as() const {
+    Host* host = dynamic_cast<Host*>(host_);
+    sc_assert(host != nullptr);  // a member-function callback needs the register's peripheral
+    return host;
+  }
+
+  Peripheral* host_ = nullptr;
   const char* name_;
   std::uint32_t offset_;
   Access access_;
