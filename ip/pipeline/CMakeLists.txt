@@ -12,9 +12,12 @@ add_library(gfx_pipeline_cycle src/cycle_scheduler.cpp src/trace_recorder.cpp)
 target_include_directories(gfx_pipeline_cycle PUBLIC include)
 target_link_libraries(gfx_pipeline_cycle PRIVATE fmt::fmt)
 
-add_library(gfx_pipeline_stage src/stage_timing.cpp src/cycle_engine.cpp)
+# The SystemC side: the stage timing of each level and the fabric that links
+# the stages (both made in src/make_stage_timing.cpp), the cycle engine.
+add_library(gfx_pipeline_stage src/make_stage_timing.cpp src/cycle_engine.cpp)
 target_include_directories(gfx_pipeline_stage PUBLIC include)
-target_link_libraries(gfx_pipeline_stage PUBLIC PkgConfig::SYSTEMC gfx_pipeline_cycle)
+target_link_libraries(gfx_pipeline_stage PUBLIC PkgConfig::SYSTEMC gfx_pipeline gfx_pipeline_cycle gfx_log)
+target_compile_definitions(gfx_pipeline_stage PRIVATE SC_INCLUDE_DYNAMIC_PROCESSES)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
   add_subdirectory(tests)

@@ -137,6 +137,21 @@ void Peripheral::b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& del
   if (logger_.should_log(spdlog::level::debug)) logger_.debug(access_line(record));
 }
 
+bool Peripheral::post_write(std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay) {
+  if (observer_ || logger_.should_log(spdlog::level::debug) || addr < base_ || addr - base_ >= span_) return false;
+  Register* reg = find(static_cast<std::uint32_t>(addr - base_));
+  if (reg == nullptr || reg->access() == Access::ro) return false;
+  // As b_transport does for a valid write.
+  const sc_core::sc_time issued = sc_core::sc_time_stamp() + delay;
+  delay += access_delay_;
+  in_access_ = true;
+  access_issued_ = issued;
+  ++bus_stats().writes;
+  reg->write(value, delay);
+  in_access_ = false;
+  return true;
+}
+
 unsigned int Peripheral::transport_dbg(tlm::tlm_generic_payload& tx) {
   ++bus_stats().debug_accesses;
   const tlm::tlm_command cmd = tx.get_command();

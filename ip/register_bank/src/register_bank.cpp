@@ -412,4 +412,15 @@ void RegisterBank::on_write_only_read(Register& reg) {
   misuse(reg, false, 0, GFX3D_ERR_WO_READ, "write-only register: reads 0, nothing is started or ended");
 }
 
+bool RegisterBank::post_vertex_write(std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay) {
+  if (addr < base()) return false;
+  switch (addr - base()) {
+    case GFX3D_REG_VERTEX_X:
+    case GFX3D_REG_VERTEX_Y:
+    case GFX3D_REG_VERTEX_Z:
+    case GFX3D_REG_VERTEX_W: return post_write(addr, value, delay);
+    default: return false;
+  }
+}
+
 }  // namespace gfx::register_bank

@@ -186,7 +186,25 @@ std::uint32_t Cpu::read(std::uint64_t addr, unsigned length) {
 
 void Cpu::write(std::uint64_t addr, std::uint32_t value, unsigned length) {
   ++stats_.writes;
+  if (posted_write_ && length == 4 && !stopped() && post(addr, value)) return;
   access(tlm::TLM_WRITE_COMMAND, addr, value, length);
+}
+
+bool Cpu::post(std::uint64_t addr, std::uint32_t value) {
+  const bool lt = options_.timing == Timing::loosely_timed;
+  const sc_core::sc_time issued = local_time();
+  sc_core::sc_time delay = (lt ? qk_.get_local_time() : pending_compute_) + access_time_;
+  if (!posted_write_(addr, value, delay)) return false;
+  last_ = LastAccess{true, true, addr, value, issued};
+  if (lt) {
+    qk_.set(delay);
+  } else {
+    pending_compute_ = delay;
+  }
+  const sc_core::sc_time nominal_end = issued + access_time_;
+  if (local_time() > nominal_end) stats_.bus_wait_time += local_time() - nominal_end;
+  rebind();
+  return true;
 }
 
 unsigned Cpu::debug_access(bool write, std::uint64_t addr, unsigned char* data, unsigned length) {

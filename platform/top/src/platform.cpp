@@ -46,8 +46,6 @@ output::RunStats run_format(const config::Config& cfg, const program::SceneProgr
   std::unique_ptr<pipeline::TraceRecorder> trace;
   std::unique_ptr<CpuTrack> cpu_track;
   if (!options.trace_path.empty()) {
-    if (level == pipeline::TimingLevel::lt)
-      throw cfg.error_at("platform.fidelity", "--trace needs fidelity at or cycle (lt moves batches, not a timeline)");
     pipeline::TraceOptions to = options.trace;
     for (const std::string& s : config::stage_names()) to.item_nouns.emplace(s, s == "rasterizer" ? "line" : "vertex");
     trace = std::make_unique<pipeline::TraceRecorder>(to);
@@ -64,9 +62,12 @@ output::RunStats run_format(const config::Config& cfg, const program::SceneProgr
   register_bank::RegisterBank bank("register_bank", accel, bank_opts);
   // The CPU and its firmware (platform/cpu), bound to the bank's bus and irq.
   cpu::CpuSystemOptions cpu_opts;
-  cpu_opts.timing = level == pipeline::TimingLevel::lt ? cpu::Timing::loosely_timed : cpu::Timing::strict;
+  cpu_opts.timing = accel.fabric().temporally_decoupled() ? cpu::Timing::loosely_timed : cpu::Timing::strict;
   cpu_opts.gdb_port = options.gdb_port;
   cpu::CpuSystem cpu(cfg, firmware, program, bank, cpu_opts);
+  cpu.cpu().set_posted_write([&bank](std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay) {
+    return bank.post_vertex_write(addr, value, delay);
+  });
 
   int frame = 0;
   std::vector<std::uint64_t> frame_end_ps;
@@ -95,7 +96,7 @@ output::RunStats run_format(const config::Config& cfg, const program::SceneProgr
   sc_core::sc_trace_file* vcd = nullptr;
   std::vector<std::unique_ptr<sc_core::sc_clock>> vcd_clocks;
   if (!options.vcd_path.empty()) {
-    if (level != pipeline::TimingLevel::cycle)
+    if (!accel.fabric().clocked())
       throw cfg.error_at("platform.fidelity", "--vcd needs fidelity cycle (the signals exist only at the cycle level)");
     std::string base = options.vcd_path;  // SystemC appends .vcd
     if (base.size() > 4 && base.compare(base.size() - 4, 4, ".vcd") == 0) base.resize(base.size() - 4);

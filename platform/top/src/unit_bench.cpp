@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "gfx/log/log.h"
+#include "gfx/pipeline/cycle_engine.h"
 #include "gfx/top/accelerator_impl.h"
 
 namespace gfx::top {

@@ -28,7 +28,9 @@ namespace gfx::pipeline {
 template <class In, class Out>
 class StageModule : public sc_core::sc_module {
  public:
-  sc_core::sc_port<tlm::tlm_fifo_get_if<Batch<In>>> in;
+  // Bound by a fabric that runs the stage's thread (gfx/pipeline/fabric.h);
+  // at `cycle` the clocked driver holds the FIFOs and the ports stay unbound.
+  sc_core::sc_port<tlm::tlm_fifo_get_if<Batch<In>>, 1, sc_core::SC_ZERO_OR_MORE_BOUND> in;
   // The last stage (the rasterizer) writes the ZBT and has no output FIFO.
   sc_core::sc_port<tlm::tlm_fifo_put_if<Batch<Out>>, 1, sc_core::SC_ZERO_OR_MORE_BOUND> out;
 

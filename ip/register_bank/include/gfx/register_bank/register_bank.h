@@ -96,6 +96,11 @@ class RegisterBank : public Peripheral {
   void notify_frame_done();
   void notify_accelerator_error(const std::string& reason);
 
+  // The vertex registers' posted-write fast path (gfx::cpu::Cpu::PostedWrite):
+  // a write of VERTEX_X, _Y, _Z or _W at `addr` (Peripheral::post_write).
+  // False for any other address: that goes through b_transport.
+  bool post_vertex_write(std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay);
+
   // Observation: set_access_observer, registers(), find() are the
   // Peripheral's; the log is module regs.
   const BankStats& stats() const { return stats_; }

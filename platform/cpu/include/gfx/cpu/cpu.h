@@ -107,6 +107,20 @@ class Cpu : public sc_core::sc_module {
   // The CPU's time, local offset included (>= sc_time_stamp()).
   sc_core::sc_time local_time() const;
 
+  // A posted-write fast path: a target on the bus that can take a plain
+  // 32-bit write without a generic payload (the accelerator's vertex
+  // registers). It returns false for an address it does not take (the write
+  // then goes through b_transport); when it takes one it has the same
+  // effects as b_transport with `delay`, which it may lengthen. Such a write
+  // interacts with nothing but that target until the CPU's next ordinary
+  // access, so it does not end a quantum (loosely timed), and its cost is
+  // waited with the compute time before the next ordinary access, interrupt
+  // wait or the firmware's end (strict; a posted write after it is issued at
+  // the time it would have been): the same accesses at the same times,
+  // without a payload, a sync or a wait each.
+  using PostedWrite = std::function<bool(std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay)>;
+  void set_posted_write(PostedWrite fast_path) { posted_write_ = std::move(fast_path); }
+
   // The HAL operations (what Xil_In32 / Xil_Out32 / wait_for_interrupt do).
   std::uint32_t read32(std::uint64_t addr) { return read(addr, 4); }
   void write32(std::uint64_t addr, std::uint32_t value) { write(addr, value, 4); }
@@ -159,7 +173,8 @@ class Cpu : public sc_core::sc_module {
   void run();  // SC_THREAD
   void access(tlm::tlm_command cmd, std::uint64_t addr, std::uint32_t& data, unsigned length);
   void rebind() { bind_(&ops_); }
-  void wait_compute();  // strict: the compute time so far, in SystemC time
+  void wait_compute();  // strict: the compute time and posted writes so far, in SystemC time
+  bool post(std::uint64_t addr, std::uint32_t value);  // the posted-write fast path; true if taken
   // After a stop: true if the caller is to return at once; parks otherwise.
   bool halt_if_stopped();
 
@@ -176,6 +191,7 @@ class Cpu : public sc_core::sc_module {
   sc_core::sc_event load_event_;
   sc_core::sc_event done_event_;
   CpuStats stats_;
+  PostedWrite posted_write_;
   sc_core::sc_time pending_compute_ = sc_core::SC_ZERO_TIME;  // strict
   std::function<std::string()> why_no_irq_;
   bool returns_after_stop_ = false;

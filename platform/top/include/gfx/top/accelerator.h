@@ -4,11 +4,10 @@
 // start and end travel in band as marker tokens; the rasterizer writes the
 // ZBT; a finished frame is captured from the ZBT and reported to the bank.
 //
-// Fidelity lt and at: each stage module runs its own thread on TLM FIFOs.
-// Fidelity cycle: the same modules without threads, each behind a clocked
-// CycleStage (ip/pipeline/cycle_stage.h) with its input FIFO, driven by a
-// CycleEngine at the stages' clocks; the CPU's vertex writes wait for
-// pix_ready at the input's clock edges; a ZBT monitor follows the ZBT clock.
+// The modules are the same at every fidelity level; what links them (FIFOs,
+// threads or clocked drivers, the CPU's writes into the input FIFO) is the
+// level's fabric (gfx/pipeline/fabric.h), made once. A clocked fabric
+// (cycle) also evaluates the ZBT monitor at the ZBT clock.
 #pragma once
 
 #include <functional>
@@ -17,7 +16,6 @@
 #include <vector>
 
 #include <systemc>
-#include <tlm>
 
 #include "gfx/clipper/clipper_module.h"
 #include "gfx/config/config.h"
@@ -26,11 +24,13 @@
 #include "gfx/input_converter/input_converter_module.h"
 #include "gfx/matrix_transform/matrix_unit_module.h"
 #include "gfx/output/stats.h"
+#include "gfx/pipeline/fabric.h"
 #include "gfx/pipeline/stage_timing.h"
 #include "gfx/pipeline/trace_recorder.h"
 #include "gfx/program/elaboration_plan.h"
 #include "gfx/rasterizer/rasterizer_module.h"
 #include "gfx/register_bank/accelerator_port.h"
+#include "gfx/top/zbt_monitor.h"
 #include "gfx/zbt/zbt.h"
 
 namespace gfx::top {
@@ -90,62 +90,43 @@ class Accelerator : public sc_core::sc_module, public register_bank::Accelerator
   void fill_stats(output::RunStats& stats) const;
   std::vector<std::string> modules() const;
   zbt::Zbt& zbt() { return zbt_; }  // its arbiter's grants for vp run --trace
+  // What links the stages at this level (its capabilities: temporally
+  // decoupled CPU, clocked signals).
+  const pipeline::Fabric<T>& fabric() const { return *fabric_; }
   // Fidelity cycle: handshakes (valid/ready), FIFO levels, busy/stall per
   // stage, the CPU's pending write, ZBT grants and port accesses, the DVI's
   // syncs; before sc_start. Runs every clock edge (no idle skip) from then on.
   void trace_vcd(sc_core::sc_trace_file* tf);
 
  private:
-  struct CycleModel;  // fidelity cycle only (accelerator_impl.h)
-
-  template <class Item>
-  using Fifo = tlm::tlm_fifo<pipeline::Batch<Item>>;
-  using VertexStage = pipeline::StageModule<Vtx, Vtx>;
-  // An elaborated unit between the input converter and float to integer.
-  struct Link {
-    std::string name;
-    VertexStage* module;
-    Fifo<Vtx>* fifo;  // its input FIFO (lt, at)
-  };
-
   pipeline::StageParams params(const std::string& stage) const;
-  // Returns the time the token entered the input FIFO (lt: no earlier than
-  // the FIFO had room; at and cycle: its stamp).
-  sc_core::sc_time put_input(pipeline::Token<pipeline::HostVertex> token, bool flush);
-  // A marker written by the CPU (a bus access that may wait for pix_ready).
-  void put_marker(pipeline::TokenKind kind, bool flush, sc_core::sc_time& delay);
+  // A token written by the CPU (a bus access that may wait for the FIFO).
+  void cpu_write(pipeline::Token<pipeline::HostVertex> token, bool end_transfer, sc_core::sc_time& delay);
+  void put_marker(pipeline::TokenKind kind, bool end_transfer, sc_core::sc_time& delay);
   void frame_finished();
-  void build_cycle_model();
   void setup_trace();
-  void sample_fifos();  // at: FIFO levels for the trace
 
   const config::Config& cfg_;
-  pipeline::TimingLevel level_;
   numeric::FloatFlags matrix_conversion_flags_;
 
   zbt::Zbt zbt_;
-  Fifo<pipeline::HostVertex> f_input_;
-  Fifo<Vtx> f_world_, f_view_, f_clipper_, f_projection_, f_screen_, f_float_to_int_;
-  Fifo<pipeline::ScreenLine> f_rasterizer_;
   input_converter::InputConverterModule<T> input_;
   // Null when the plan leaves the unit out.
   std::unique_ptr<matrix_transform::MatrixUnitModule<T>> world_, view_;
   std::unique_ptr<clipper::ClipperModule<T>> clipper_;
   std::unique_ptr<matrix_transform::MatrixUnitModule<T>> projection_, screen_;
-  std::vector<Link> links_;  // the elaborated ones, in pipeline order
   float_to_int::FloatToIntModule<T> float_to_int_;
   rasterizer::RasterizerModule rasterizer_;
+  pipeline::StageChain<T> chain_;  // the elaborated modules, in pipeline order
+  // What links them at the level (gfx/pipeline/fabric.h).
+  std::unique_ptr<pipeline::Fabric<T>> fabric_;
+  std::unique_ptr<ZbtMonitor> zbt_monitor_;  // clocked fabrics only
   std::unique_ptr<dvi::DviSink> dvi_sink_;   // display.mode: timed, with on_scan_out
   std::unique_ptr<dvi::DviController> dvi_;  // display.mode: timed only
   AcceleratorOptions options_;
-  std::unique_ptr<CycleModel> cycle_;
   std::vector<matrix_transform::MatrixUnitModule<T>*> matrix_units() const;
   clipper::ClipperCounters line_counts() const;  // from the clipper, or counted after it
-  std::vector<int> fifo_tids_;
-  std::vector<int> fifo_levels_;
 
-  pipeline::Batch<pipeline::HostVertex> input_batch_;
-  std::shared_ptr<pipeline::LtLink> lt_cpu_link_;  // lt: the input FIFO's bound on the CPU's writes
   bool frame_open_ = false;
   bool drawing_ = false;
   std::uint64_t vertices_in_ = 0;

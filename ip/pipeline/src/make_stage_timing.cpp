@@ -1,7 +1,13 @@
-// The timing levels of the stage modules, and the one factory.
+// The two factories that choose a fidelity level: a stage's timing
+// (make_stage_timing) and the fabric that links the stages (make_fabric).
+// Nothing else in the platform looks at the level.
 #include <algorithm>
 #include <cmath>
 
+#include "gfx/numeric/float18.h"
+#include "gfx/pipeline/at_fabric.h"
+#include "gfx/pipeline/cycle_fabric.h"
+#include "gfx/pipeline/fabric.h"
 #include "gfx/pipeline/stage_timing.h"
 
 namespace gfx::pipeline {
@@ -104,5 +110,20 @@ std::unique_ptr<StageTiming> make_stage_timing(TimingLevel level, const StagePar
   }
   return std::make_unique<ApproximatelyTimed>(params);
 }
+
+template <class T>
+std::unique_ptr<Fabric<T>> make_fabric(TimingLevel level, const StageChain<T>& chain, const FabricOptions& options) {
+  switch (level) {
+    case TimingLevel::cycle: return std::make_unique<CycleFabric<T>>(chain, options);
+    case TimingLevel::lt: return std::make_unique<ThreadedFabric<T>>("lt_fabric", level, chain);
+    case TimingLevel::at: break;
+  }
+  return std::make_unique<ThreadedFabric<T>>("at_fabric", level, chain);
+}
+
+template std::unique_ptr<Fabric<numeric::Float18>> make_fabric(TimingLevel, const StageChain<numeric::Float18>&,
+                                                               const FabricOptions&);
+template std::unique_ptr<Fabric<float>> make_fabric(TimingLevel, const StageChain<float>&, const FabricOptions&);
+template std::unique_ptr<Fabric<double>> make_fabric(TimingLevel, const StageChain<double>&, const FabricOptions&);
 
 }  // namespace gfx::pipeline
