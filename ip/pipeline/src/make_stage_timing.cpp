@@ -8,6 +8,7 @@
 #include "gfx/pipeline/at_fabric.h"
 #include "gfx/pipeline/cycle_fabric.h"
 #include "gfx/pipeline/fabric.h"
+#include "gfx/pipeline/lt_fabric.h"
 #include "gfx/pipeline/stage_timing.h"
 
 namespace gfx::pipeline {
@@ -115,10 +116,10 @@ template <class T>
 std::unique_ptr<Fabric<T>> make_fabric(TimingLevel level, const StageChain<T>& chain, const FabricOptions& options) {
   switch (level) {
     case TimingLevel::cycle: return std::make_unique<CycleFabric<T>>(chain, options);
-    case TimingLevel::lt: return std::make_unique<ThreadedFabric<T>>("lt_fabric", level, chain);
+    case TimingLevel::lt: return std::make_unique<LtFabric<T>>("lt_fabric", chain);
     case TimingLevel::at: break;
   }
-  return std::make_unique<ThreadedFabric<T>>("at_fabric", level, chain);
+  return std::make_unique<AtFabric<T>>("at_fabric", chain);
 }
 
 template std::unique_ptr<Fabric<numeric::Float18>> make_fabric(TimingLevel, const StageChain<numeric::Float18>&,

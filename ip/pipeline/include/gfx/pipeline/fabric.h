@@ -79,6 +79,12 @@ class Fabric {
   // fence, the frame's end), not with a later batch.
   virtual void cpu_write(Token<HostVertex> token, bool end_transfer, sc_core::sc_time& delay) = 0;
   virtual InputFifoState input_fifo() const = 0;
+  // The CPU is about to do something other than a vertex write (a register
+  // read, a matrix row, a frame start, a ZBT access): a fabric that gathers
+  // writes carries them now, so what the access sees is up to date, and
+  // gives the access (its b_transport delay, if it has one) the time the
+  // CPU's writes were held.
+  virtual void settle(sc_core::sc_time* delay) { (void)delay; }
 
   // Observation. trace_to: per-stage busy/stall intervals and FIFO levels on
   // the recorder's tracks (stage_tids, fifo_tids in chain order); a level

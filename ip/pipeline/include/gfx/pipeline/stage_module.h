@@ -37,7 +37,7 @@ class StageModule : public sc_core::sc_module {
   SC_HAS_PROCESS(StageModule);
   StageModule(sc_core::sc_module_name name, std::unique_ptr<StageTiming> timing)
       : sc_core::sc_module(name), in("in"), out("out"), timing_(std::move(timing)) {
-    if (timing_->level() != TimingLevel::cycle) SC_THREAD(run);
+    SC_THREAD(run);  // the shell, when a fabric (or a test bench) binds `in`
   }
 
   StageTiming& timing() { return *timing_; }
@@ -131,7 +131,7 @@ class StageModule : public sc_core::sc_module {
 
   // Puts the first n pending tokens into the output FIFO.
   void flush_first(std::size_t n) {
-    if (timing_->level() == TimingLevel::cycle) return;  // process() hands the results over
+    if (!shell_) return;  // process() hands the results over
     if (n == 0 || out.size() == 0) {
       pending_.erase(pending_.begin(), pending_.begin() + static_cast<std::ptrdiff_t>(n));
       return;
@@ -190,6 +190,8 @@ class StageModule : public sc_core::sc_module {
   }
 
   void run() {
+    if (in.size() == 0) return;  // no FIFO: the fabric calls process()
+    shell_ = true;
     for (;;) {
       const std::uint64_t queued = static_cast<std::uint64_t>(in->used());
       const sc_core::sc_time before = sc_core::sc_time_stamp();
@@ -219,6 +221,7 @@ class StageModule : public sc_core::sc_module {
   Batch<Out> pending_;
   std::shared_ptr<LtLink> lt_in_, lt_out_;  // bounded lt only
   bool flush_after_item_ = false;           // bounded lt: a marker is pending
+  bool shell_ = false;                      // run() moves the tokens (else process())
   sc_core::sc_time last_ready_ = sc_core::SC_ZERO_TIME;  // the latest stamp emit() gave
   TraceRecorder* trace_ = nullptr;
   int trace_tid_ = 0;

@@ -22,6 +22,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -75,12 +76,29 @@ class StageTiming {
   virtual void hold_output_until(const sc_core::sc_time&) {}
   // Charge time spent blocked putting into a full FIFO (at).
   void add_stall_out(const sc_core::sc_time& t) { counters.stall_out_cycles += to_cycles(t); }
+
+  // Runs `fn` at simulated time t (>= now; a frame done, a fence done): a
+  // stage's thread waits until then, a clocked or gated stage is there
+  // already; a fabric that runs the stage ahead of simulated time (lt)
+  // schedules it instead (set_scheduler).
+  using Scheduler = std::function<void(const sc_core::sc_time&, std::function<void()>)>;
+  void set_scheduler(Scheduler s) { scheduler_ = std::move(s); }
+  void call_at(const sc_core::sc_time& t, std::function<void()> fn) {
+    if (scheduler_) {
+      scheduler_(t, std::move(fn));
+      return;
+    }
+    const sc_core::sc_time now = sc_core::sc_time_stamp();
+    if (t > now) sc_core::wait(t - now);
+    fn();
+  }
   void add_stall_in(const sc_core::sc_time& t) { counters.stall_in_cycles += to_cycles(t); }
 
   StageCounters counters;
 
  protected:
   StageParams params_;
+  Scheduler scheduler_;
 };
 
 std::unique_ptr<StageTiming> make_stage_timing(TimingLevel level, const StageParams& params);

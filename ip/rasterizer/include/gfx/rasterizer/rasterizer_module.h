@@ -66,15 +66,11 @@ class RasterizerModule : public pipeline::StageModule<pipeline::ScreenLine, int>
     return zbt_.clear(token.background_word, words_per_frame(), start, frame_base_word);
   }
   sc_core::sc_time on_frame_end(const pipeline::Token<pipeline::ScreenLine>&, const sc_core::sc_time& start) override {
-    const sc_core::sc_time now = sc_core::sc_time_stamp();
-    if (start > now) sc_core::wait(start - now);  // lt: bring simulated time up to the frame's end
-    if (on_frame_done) on_frame_done();
+    if (on_frame_done) this->timing().call_at(start, on_frame_done);  // at the frame's end in simulated time
     return start;
   }
   sc_core::sc_time on_fence(const pipeline::Token<pipeline::ScreenLine>&, const sc_core::sc_time& start) override {
-    const sc_core::sc_time now = sc_core::sc_time_stamp();
-    if (start > now) sc_core::wait(start - now);  // lt: bring simulated time up to the drain
-    if (on_fence_done) on_fence_done();
+    if (on_fence_done) this->timing().call_at(start, on_fence_done);  // at the drain in simulated time
     return start;
   }
 

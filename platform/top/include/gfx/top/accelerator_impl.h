@@ -161,6 +161,7 @@ std::vector<matrix_transform::MatrixUnitModule<T>*> Accelerator<T>::matrix_units
 
 template <class T>
 void Accelerator<T>::soft_reset() {
+  fabric_->settle(nullptr);
   for (auto* unit : matrix_units()) {
     unit->matrix = {};
     for (int r = 0; r < 4; ++r) unit->matrix[r][r] = numeric::NumberFormat<T>::one();
@@ -170,6 +171,7 @@ void Accelerator<T>::soft_reset() {
 
 template <class T>
 void Accelerator<T>::load_matrix_row(register_bank::MatrixSel matrix, unsigned row, const std::array<float, 4>& values) {
+  fabric_->settle(nullptr);  // the vertices written before it use the old matrix
   // A unit that is not elaborated takes no rows (its converters are not
   // there either); the scene does not use it.
   matrix_transform::MatrixUnitModule<T>* unit = nullptr;
@@ -202,6 +204,7 @@ void Accelerator<T>::set_matrix_unit_modes(const register_bank::FrameConfig& c) 
 template <class T>
 void Accelerator<T>::frame_start(const register_bank::FrameConfig& c) {
   using N = numeric::NumberFormat<T>;
+  fabric_->settle(nullptr);
   set_matrix_unit_modes(c);
   if (clipper_) {
     clipper_->line_strip = c.line_strip;
@@ -261,6 +264,7 @@ void Accelerator<T>::put_marker(pipeline::TokenKind kind, bool end_transfer, sc_
 
 template <class T>
 void Accelerator<T>::check_idle(sc_core::sc_time& delay) {
+  fabric_->settle(&delay);
   if (!frame_open_ || fence_pending_ || drained_at_ == vertices_in_) return;
   fence_pending_ = true;
   fence_at_ = vertices_in_;
@@ -270,6 +274,7 @@ void Accelerator<T>::check_idle(sc_core::sc_time& delay) {
 
 template <class T>
 void Accelerator<T>::set_frame_mode(const register_bank::FrameConfig& c) {
+  fabric_->settle(nullptr);
   set_matrix_unit_modes(c);
   if (clipper_) {
     clipper_->set_line_strip_now(c.line_strip);
@@ -309,6 +314,7 @@ void Accelerator<T>::frame_finished() {
 
 template <class T>
 register_bank::Status Accelerator<T>::status() const {
+  fabric_->settle(nullptr);
   register_bank::Status s;
   s.busy = drawing_;
   s.idle = frame_open_ && drained_at_ == vertices_in_;
@@ -320,6 +326,7 @@ register_bank::Status Accelerator<T>::status() const {
 
 template <class T>
 register_bank::Counters Accelerator<T>::counters() const {
+  fabric_->settle(nullptr);
   register_bank::Counters c;
   c.vertices_in = vertices_in_;
   const clipper::ClipperCounters l = line_counts();
@@ -347,6 +354,7 @@ std::uint32_t Accelerator<T>::zbt_words() const {
 
 template <class T>
 std::uint64_t Accelerator<T>::zbt_read(std::uint32_t addr, sc_core::sc_time& delay) {
+  fabric_->settle(&delay);
   const sc_core::sc_time at = sc_core::sc_time_stamp() + delay;
   std::uint64_t data = 0;
   const sc_core::sc_time done = zbt_.cpu_read(addr, data, at);
@@ -356,6 +364,7 @@ std::uint64_t Accelerator<T>::zbt_read(std::uint32_t addr, sc_core::sc_time& del
 
 template <class T>
 void Accelerator<T>::zbt_write(std::uint32_t addr, std::uint64_t data, unsigned lanes, sc_core::sc_time& delay) {
+  fabric_->settle(&delay);
   const sc_core::sc_time at = sc_core::sc_time_stamp() + delay;
   const sc_core::sc_time done = zbt_.cpu_write(addr, data, lanes, at);
   if (done > at) delay += done - at;

@@ -1,0 +1,119 @@
+// Fidelity lt: the stages have no thread and the FIFOs carry nothing. The
+// CPU's writes are gathered into a batch (StageParams::lt_batch_tokens), and
+// the batch is carried through the chain token by token in the timestamp
+// algebra (stamp_chain.h), every stage ungated: a token goes as far as it
+// can before the next one enters, so the take that makes room for a token
+// is always known when it is put, and batches stay whole (they are cut only
+// by a marker that must go now, by the batch size, and by any CPU access
+// that is not a vertex write: settle()).
+//
+// The CPU is the first producer: its write n enters the input FIFO at
+// max(its time, the room for n). Its time runs ahead in the quantum keeper;
+// the wait for room is a lag that the fabric gives back to the CPU's next
+// access that carries a batch or settles. Callbacks that must happen at a
+// simulated time (frame done, fence done) are scheduled for it.
+#pragma once
+
+#include <algorithm>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include <systemc>
+
+#include "gfx/pipeline/fabric.h"
+#include "gfx/pipeline/stamp_chain.h"
+
+namespace gfx::pipeline {
+
+template <class T>
+class LtFabric final : public sc_core::sc_module, public Fabric<T> {
+  using Vtx = Vertex<T>;
+  using sc_time = sc_core::sc_time;
+
+ public:
+  SC_HAS_PROCESS(LtFabric);
+  LtFabric(sc_core::sc_module_name name, const StageChain<T>& chain)
+      : sc_core::sc_module(name),
+        batch_tokens_(std::max<std::size_t>(1, chain.input->timing().params().lt_batch_tokens)),
+        chain_(chain) {
+    batch_.reserve(batch_tokens_);
+    // The rasterizer's frame done and fence done, at their simulated time.
+    chain.rasterizer->timing().set_scheduler([this](const sc_time& t, std::function<void()> fn) {
+      if (calls_.empty()) due_.notify(t > sc_core::sc_time_stamp() ? t - sc_core::sc_time_stamp() : sc_core::SC_ZERO_TIME);
+      calls_.emplace_back(t, std::move(fn));
+    });
+    SC_METHOD(run_due_calls);
+    sensitive << due_;
+    dont_initialize();
+  }
+
+  TimingLevel level() const override { return TimingLevel::lt; }
+  bool temporally_decoupled() const override { return true; }
+  const char* no_timeline() const override {
+    return "--trace needs fidelity at or cycle (lt moves batches in the stamps, not a timeline)";
+  }
+
+  void cpu_write(Token<HostVertex> token, bool end_transfer, sc_time& delay) override {
+    token.t = sc_core::sc_time_stamp() + delay;
+    batch_.push_back(std::move(token));
+    if (end_transfer || batch_.size() >= batch_tokens_) settle(&delay);
+  }
+
+  void settle(sc_time* delay) override {
+    if (!batch_.empty()) carry_batch();
+    if (delay) {
+      *delay += lag_;
+      lag_ = sc_core::SC_ZERO_TIME;
+    }
+  }
+
+  // The FIFO holds nothing between batches (every token carried is through);
+  // it shows the batch not yet carried.
+  InputFifoState input_fifo() const override {
+    const unsigned cap = chain_.input.in.capacity();
+    const unsigned level = static_cast<unsigned>(std::min<std::size_t>(batch_.size(), cap));
+    return InputFifoState{level, level >= cap};
+  }
+
+  void trace_to(TraceRecorder&, const std::vector<int>&, const std::vector<int>&) override {}
+
+  void end_of_run() override { chain_.publish(); }
+
+ private:
+  void carry_batch() {
+    const auto always = [](const sc_time&) { return true; };
+    for (Token<HostVertex>& tok : batch_) {
+      // The CPU's write enters once the input stage took the token
+      // almost_full before it; until then the bus access is held.
+      const sc_time nominal = tok.t;
+      tok.t = std::max(nominal + lag_, chain_.input.in.room());
+      lag_ = tok.t - nominal;
+      chain_.input.in.put(tok.t);
+      chain_.enter(std::move(tok));
+      chain_.advance(always);
+    }
+    batch_.clear();
+  }
+
+  void run_due_calls() {
+    const sc_time now = sc_core::sc_time_stamp();
+    while (!calls_.empty() && calls_.front().first <= now) {
+      std::function<void()> fn = std::move(calls_.front().second);
+      calls_.pop_front();
+      fn();
+    }
+    if (!calls_.empty()) due_.notify(calls_.front().first - now);
+  }
+
+  std::size_t batch_tokens_;
+  Batch<HostVertex> batch_;
+  sc_time lag_ = sc_core::SC_ZERO_TIME;  // how far back-pressure held the CPU beyond its own time
+  StampChain<T> chain_;
+  std::deque<std::pair<sc_time, std::function<void()>>> calls_;
+  sc_core::sc_event due_;
+};
+
+}  // namespace gfx::pipeline

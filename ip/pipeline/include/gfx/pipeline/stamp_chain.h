@@ -1,0 +1,221 @@
+// The pipeline in the timestamp algebra, in plain C++ (no process, no wait):
+// what the lt and at fabrics compute. Each stage, for each token in order:
+//
+//   take  = max(free, put)        the stage takes the token off its FIFO
+//   start = max(stamp, free)      its work starts (stall_in before)
+//   free  = busy_until            the module's work says (StageModule::process)
+//   put   = max(free, room)       each result enters the next FIFO once the
+//                                 consumer took the token almost_full before it
+//                                 (the stage is held meanwhile: stall_out)
+//   stamp = max(ready, put)
+//
+// which is what a thread per stage on bounded FIFOs computes (a full FIFO
+// blocks the producer; pix_ready = not almost_full). A stage moves when it
+// can: its pending results go out while the next FIFO's room is known, and
+// it takes its next token once they are out. advance() runs every stage,
+// upstream first, until none can move; the last stage may be gated (at:
+// it starts a token only when simulated time has reached the start, so its
+// ZBT requests are made at their time).
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+#include <systemc>
+
+#include "gfx/pipeline/fabric.h"
+
+namespace gfx::pipeline {
+
+// The FIFO into a stage: put and take times of the tokens still in it or
+// taken lately (token n + capacity cannot be put before n is taken, so a
+// ring of `capacity` is enough).
+class StampLink {
+ public:
+  explicit StampLink(unsigned capacity)
+      : cap_(std::max(1u, capacity)), put_(cap_, sc_core::SC_ZERO_TIME), taken_(cap_, sc_core::SC_ZERO_TIME) {}
+
+  unsigned capacity() const { return static_cast<unsigned>(cap_); }
+  std::uint64_t produced() const { return produced_; }
+  std::uint64_t consumed() const { return consumed_; }
+  // Producer: the consumer has taken the token that makes room for the next.
+  bool room_known() const { return produced_ < cap_ || consumed_ > produced_ - cap_; }
+  // Producer: the earliest time the next token may enter (room_known()).
+  sc_core::sc_time room() const {
+    return produced_ < cap_ ? sc_core::SC_ZERO_TIME : taken_[(produced_ - cap_) % cap_];
+  }
+  void put(const sc_core::sc_time& t) { put_[produced_++ % cap_] = t; }
+  // Consumer: takes its next token when free from `free`; returns the take time.
+  sc_core::sc_time take(const sc_core::sc_time& free) {
+    const std::uint64_t k = consumed_++ % cap_;
+    taken_[k] = std::max(free, put_[k]);
+    return taken_[k];
+  }
+  // Tokens in the FIFO at time t: put by t and not taken by t.
+  unsigned level_at(const sc_core::sc_time& t) const {
+    unsigned n = 0;
+    for (std::uint64_t k = produced_ > cap_ ? produced_ - cap_ : 0; k < produced_; ++k)
+      if (put_[k % cap_] <= t && (k >= consumed_ || taken_[k % cap_] > t)) ++n;
+    return n;
+  }
+
+ private:
+  std::uint64_t cap_;
+  std::vector<sc_core::sc_time> put_, taken_;
+  std::uint64_t produced_ = 0, consumed_ = 0;
+};
+
+// Where a stage reports what it did in time (the fabric's trace, if any).
+struct StampObserver {
+  virtual ~StampObserver() = default;
+  virtual void busy(std::size_t stage, const char* what, const sc_core::sc_time& start, const sc_core::sc_time& until) = 0;
+  virtual void stall_out(std::size_t stage, const sc_core::sc_time& from, const sc_core::sc_time& to) = 0;
+  virtual void put(std::size_t fifo, const sc_core::sc_time& t) = 0;
+  virtual void taken(std::size_t fifo, const sc_core::sc_time& t) = 0;
+};
+
+// One stage in the algebra. Counters are kept in time and become the
+// stage's cycles in publish().
+template <class In, class Out>
+class StampStage {
+ public:
+  StampStage(StageModule<In, Out>* m, std::size_t index)
+      : module(m), in(m->timing().params().almost_full), index_(index),
+        starts_(std::max(1u, m->timing().params().fifo_depth) + 1, sc_core::SC_ZERO_TIME) {}
+
+  StageModule<In, Out>* module;
+  StampLink in;               // the FIFO into this stage
+  std::deque<Token<In>> queue;  // put into it, not taken yet
+
+  bool idle() const { return queue.empty() && next_out_ == out_.size(); }
+  // The start the next queued token would have.
+  sc_core::sc_time next_start() const { return std::max(queue.front().t, free_); }
+
+  // Moves what it can (see the file comment); `gate(start)`: may the stage
+  // start its next token at `start` now? Returns whether anything moved.
+  template <class Down, class Gate>
+  bool step(StampLink* next_link, std::deque<Token<Down>>* next_queue, StampObserver* obs, Gate&& gate) {
+    bool moved = false;
+    for (;;) {
+      while (next_out_ < out_.size()) {
+        Token<Out>& e = out_[next_out_];
+        if (next_link) {
+          if (!next_link->room_known()) return moved;
+          const sc_core::sc_time room = next_link->room();
+          if (room > free_) {
+            if (obs) obs->stall_out(index_, free_, room);
+            stall_out_ += room - free_;
+            free_ = room;
+          }
+          e.t = std::max(e.t, free_);
+          next_link->put(free_);
+          if (obs) obs->put(index_ + 1, free_);
+          next_queue->push_back(std::move(e));
+        }
+        ++next_out_;
+        moved = true;
+      }
+      if (queue.empty()) return moved;
+      const sc_core::sc_time start = next_start();
+      if (!gate(start)) return moved;
+      carry(queue.front(), start, obs);
+      queue.pop_front();
+      moved = true;
+    }
+  }
+
+  void publish() {
+    StageTiming& t = module->timing();
+    t.counters.busy_cycles = t.to_cycles(busy_);
+    t.counters.stall_in_cycles = t.to_cycles(stall_in_);
+    t.counters.stall_out_cycles = t.to_cycles(stall_out_);
+    t.counters.max_fifo_occupancy = max_occupancy_;
+  }
+
+ private:
+  void carry(const Token<In>& tok, const sc_core::sc_time& start, StampObserver* obs) {
+    const sc_core::sc_time taken = in.take(free_);
+    if (obs) obs->taken(index_, taken);
+    if (start > free_) stall_in_ += start - free_;
+    // Tokens that arrived before this one and had not started by its arrival.
+    std::uint64_t waiting = 1;
+    const std::uint64_t ring = starts_.size();
+    for (std::uint64_t k = started_; k > 0 && started_ - k < ring - 1 && starts_[(k - 1) % ring] > tok.t; --k)
+      ++waiting;
+    max_occupancy_ = std::max(max_occupancy_, waiting);
+    starts_[started_++ % ring] = start;
+    out_.clear();
+    next_out_ = 0;
+    const sc_core::sc_time until = module->process(tok, start, out_);
+    if (obs && until > start) obs->busy(index_, token_kind_name(tok.kind), start, until);
+    busy_ += until - start;
+    free_ = until;
+  }
+
+  std::size_t index_;  // in the chain (its FIFO's index too)
+  sc_core::sc_time free_ = sc_core::SC_ZERO_TIME;
+  sc_core::sc_time busy_ = sc_core::SC_ZERO_TIME, stall_in_ = sc_core::SC_ZERO_TIME,
+                   stall_out_ = sc_core::SC_ZERO_TIME;
+  std::vector<sc_core::sc_time> starts_;  // ring of the latest starts (FIFO occupancy)
+  std::uint64_t started_ = 0, max_occupancy_ = 0;
+  Batch<Out> out_;  // the results of the token taken last
+  std::size_t next_out_ = 0;
+};
+
+// The whole chain: input, the units, float to integer, the rasterizer.
+template <class T>
+class StampChain {
+  using Vtx = Vertex<T>;
+
+ public:
+  explicit StampChain(const StageChain<T>& chain)
+      : input(chain.input, 0), float_to_int(chain.float_to_int, chain.units.size() + 1),
+        rasterizer(chain.rasterizer, chain.units.size() + 2) {
+    for (std::size_t k = 0; k < chain.units.size(); ++k) units.emplace_back(chain.units[k], k + 1);
+  }
+
+  StampStage<HostVertex, Vtx> input;
+  std::vector<StampStage<Vtx, Vtx>> units;
+  StampStage<Vtx, ScreenLine> float_to_int;
+  StampStage<ScreenLine, int> rasterizer;
+  StampObserver* observer = nullptr;
+
+  // The CPU's write (stamped with the time it entered, put into the input's
+  // link already).
+  void enter(Token<HostVertex> tok) { input.queue.push_back(std::move(tok)); }
+
+  // Every stage moves as far as it can, the rasterizer only where `gate`
+  // lets it start; upstream first, so a token goes down the whole chain in
+  // one pass, and again while a pass moved anything (a consumer that moved
+  // may have made room upstream). Returns whether anything moved.
+  template <class Gate>
+  bool advance(Gate&& gate) {
+    const auto always = [](const sc_core::sc_time&) { return true; };
+    bool any = false;
+    for (bool moved = true; moved;) {
+      if (units.empty()) {
+        moved = input.step(&float_to_int.in, &float_to_int.queue, observer, always);
+      } else {
+        moved = input.step(&units.front().in, &units.front().queue, observer, always);
+        for (std::size_t k = 0; k + 1 < units.size(); ++k)
+          moved |= units[k].step(&units[k + 1].in, &units[k + 1].queue, observer, always);
+        moved |= units.back().step(&float_to_int.in, &float_to_int.queue, observer, always);
+      }
+      moved |= float_to_int.step(&rasterizer.in, &rasterizer.queue, observer, always);
+      moved |= rasterizer.template step<int>(nullptr, nullptr, observer, gate);
+      any |= moved;
+    }
+    return any;
+  }
+
+  void publish() {
+    input.publish();
+    for (auto& u : units) u.publish();
+    float_to_int.publish();
+    rasterizer.publish();
+  }
+};
+
+}  // namespace gfx::pipeline
