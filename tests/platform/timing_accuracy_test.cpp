@@ -3,8 +3,9 @@
 // within 2 % at `at` and within 10 % at `lt` (accuracy bounds, not speed).
 // The 70,000-triangle sphere is run with 10,000 triangles
 // (scene.model_params.sphere.triangles) to keep the test to a few seconds at
-// `at` and `cycle`; it is bound by the same stage (the clipper). One more
-// case pipelines every unit, so that the rasterizer and the CPU bound.
+// `at` and `cycle`; it is bound by the same stage (the clipper). Two more
+// cases pipeline every unit, so that the rasterizer and the CPU bound (the
+// teapot) or the CPU's bus accesses alone (the sphere).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -62,6 +63,14 @@ INSTANTIATE_TEST_SUITE_P(
                       // Every unit pipelined: the rasterizer bounds and the CPU's writes,
                       // held during the frame clear, starve it afterwards.
                       Scene{"teapot_pipelined", "configs/scenes/teapot.yaml",
+                            "--set ip.world.ii_cycles=1 --set ip.view.ii_cycles=1 --set ip.clipper.ii_cycles=1 "
+                            "--set ip.projection.ii_cycles=1 --set ip.screen.ii_cycles=1"},
+                      // Every unit pipelined on a mesh: the CPU's bus accesses (2 bus cycles
+                      // each) bound the frame, so every vertex write's crossing into the
+                      // input's clock counts (it was 2.8 % at `lt` and `at` while only
+                      // `cycle` charged it).
+                      Scene{"sphere10k_cpu_bound", "configs/scenes/sphere70k.yaml",
+                            "--set scene.model_params.sphere.triangles=10000 --set platform.cpu.bus_cycles_per_access=2 "
                             "--set ip.world.ii_cycles=1 --set ip.view.ii_cycles=1 --set ip.clipper.ii_cycles=1 "
                             "--set ip.projection.ii_cycles=1 --set ip.screen.ii_cycles=1"}),
     [](const ::testing::TestParamInfo<Scene>& i) { return i.param.name; });

@@ -3,7 +3,8 @@
 // is decided. The stages run in the timestamp algebra (stamp_chain.h): a
 // CPU write is carried as far down the chain as the FIFOs' rooms are known
 // the moment it is made, and the CPU's access waits until the token has
-// entered the input FIFO (a full FIFO holds the access, as pix_ready does).
+// entered the input FIFO: at the first input-clock edge after the access,
+// once the FIFO has room (a full FIFO holds the access, as pix_ready does).
 // The rasterizer, the one stage that meets other masters (the ZBT's CPU
 // window and the DVI), starts each token only when simulated time has
 // reached its start: one SC_METHOD activation a token, at its time, so its
@@ -42,7 +43,7 @@ class AtFabric final : public sc_core::sc_module, public Fabric<T>, private Stam
 
   void cpu_write(Token<HostVertex> token, bool, sc_time& delay) override {
     const sc_time before = sc_core::sc_time_stamp();
-    const sc_time end = before + delay;
+    const sc_time end = edge_after(before + delay, chain_.input.module->timing().params().period);
     while (!chain_.input.in.room_known()) {  // the input FIFO is full until a take not simulated yet
       cpu_waiting_ = true;
       sc_core::wait(progress_);

@@ -8,7 +8,7 @@
 // that is not a vertex write: settle()).
 //
 // The CPU is the first producer: its write n enters the input FIFO at
-// max(its time, the room for n). Its time runs ahead in the quantum keeper;
+// max(the first input-clock edge after the access, the room for n). Its time runs ahead in the quantum keeper;
 // the wait for room is a lag that the fabric gives back to the CPU's next
 // access that carries a batch or settles. Callbacks that must happen at a
 // simulated time (frame done, fence done) are scheduled for it.
@@ -38,6 +38,7 @@ class LtFabric final : public sc_core::sc_module, public Fabric<T> {
   LtFabric(sc_core::sc_module_name name, const StageChain<T>& chain)
       : sc_core::sc_module(name),
         batch_tokens_(std::max<std::size_t>(1, chain.input->timing().params().lt_batch_tokens)),
+        input_period_(chain.input->timing().params().period),
         chain_(chain) {
     batch_.reserve(batch_tokens_);
     // The rasterizer's frame done and fence done, at their simulated time.
@@ -89,7 +90,7 @@ class LtFabric final : public sc_core::sc_module, public Fabric<T> {
       // The CPU's write enters once the input stage took the token
       // almost_full before it; until then the bus access is held.
       const sc_time nominal = tok.t;
-      tok.t = std::max(nominal + lag_, chain_.input.in.room());
+      tok.t = std::max(edge_after(nominal + lag_, input_period_), chain_.input.in.room());
       lag_ = tok.t - nominal;
       chain_.input.in.put(tok.t);
       chain_.enter(std::move(tok));
@@ -110,7 +111,8 @@ class LtFabric final : public sc_core::sc_module, public Fabric<T> {
 
   std::size_t batch_tokens_;
   Batch<HostVertex> batch_;
-  sc_time lag_ = sc_core::SC_ZERO_TIME;  // how far back-pressure held the CPU beyond its own time
+  sc_time lag_ = sc_core::SC_ZERO_TIME;  // how far the input held the CPU beyond its own time
+  sc_time input_period_;
   StampChain<T> chain_;
   std::deque<std::pair<sc_time, std::function<void()>>> calls_;
   sc_core::sc_event due_;

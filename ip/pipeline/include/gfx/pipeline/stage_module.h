@@ -1,13 +1,15 @@
-// The shell every pipeline stage module shares: an SC_THREAD that takes
-// batches from its input TLM FIFO, hands each token to the stage's work
-// (on_item / on_frame_start / on_frame_end), and puts what the stage emitted
-// into its output TLM FIFO. Time comes only from the StageTiming the stage
-// was given, so one module serves every timed fidelity level.
+// What every pipeline stage module shares: the stage's work on one token
+// (on_item / on_frame_start / on_frame_end / on_fence, written once for
+// every level), called through process() by the fabric that links the
+// stages (fabric.h): the lt and at fabrics in the timestamp algebra
+// (stamp_chain.h), the cycle fabric's clocked driver on the cycle the stage
+// accepts a token (cycle_stage.h). The work emits results stamped with
+// ready times and returns the time the stage is busy until.
 //
-// At fidelity `cycle` there is no thread: a clocked driver (cycle_stage.h)
-// keeps the FIFOs and the per-cycle state and calls process() on the cycle
-// the stage accepts a token; the stage's work (on_item, on_frame_*) is the
-// same code at every level.
+// A module alone (its unit tests) can also run as a shell: an SC_THREAD
+// that takes batches from a TLM FIFO bound to `in`, times them with its
+// StageTiming (begin/end; at lt the stamp bounds of lt_link.h) and puts
+// what it emitted into `out`. The thread does nothing when `in` is unbound.
 #pragma once
 
 #include <algorithm>

@@ -1,9 +1,10 @@
-// How a pipeline stage spends simulated time: the one interface behind which
-// the fidelity levels differ. make_stage_timing() (src/make_stage_timing.cpp)
-// is the only place that chooses a level; the stage modules are written once
-// against this interface.
+// A stage's timing parameters (clock, latency, ii, FIFO), its counters, and
+// how its thread spends simulated time when the module runs alone as a
+// shell (stage_module.h; the platform's fabrics time the stages themselves:
+// fabric.h). make_stage_timing() (src/make_stage_timing.cpp, beside
+// make_fabric) is the only place that chooses a level.
 //
-// A stage calls begin() when it takes a token (stamped with the time it is
+// A shell calls begin() when it takes a token (stamped with the time it is
 // available), does its work, and calls end() with the time it stops being
 // busy with that token (start + ii cycles for most stages; the rasterizer's
 // set-up plus one cycle a pixel). The token's result is stamped start +

@@ -29,6 +29,14 @@
 
 namespace gfx::pipeline {
 
+// The first edge of a clock of `period` strictly after t: a CPU write whose
+// bus access ends at t is taken by the input FIFO there at the earliest
+// (the bus crosses into the input's clock; cycle_stage.h's CycleSource).
+inline sc_core::sc_time edge_after(const sc_core::sc_time& t, const sc_core::sc_time& period) {
+  const auto p = period.value();
+  return sc_core::sc_time::from_value((t.value() / p + 1) * p);
+}
+
 // The FIFO into a stage: put and take times of the tokens still in it or
 // taken lately (token n + capacity cannot be put before n is taken, so a
 // ring of `capacity` is enough).
