@@ -235,6 +235,9 @@ int bench(const BenchOptions& o) {
     Goal g3 = make_goal("at speed ratio", "sim s / wall s", ">=", 0.1, f);
     Goal g4 = make_goal("cycle simulated sys-clock cycles per wall second", "cycles/s", ">=", 2e6, f);
     Goal g5 = make_goal("lt wall time on the RV32 ISS / with the host firmware on sphere70k", "x", "<=", 2.0, f);
+    // The fast end of the ladder, on the sphere: at a third of cycle's cost or less.
+    Goal g6 = make_goal("at speed ratio on sphere70k", "sim s / wall s", ">=", 0.15, f);
+    Goal g7 = make_goal("at wall time / cycle wall time on sphere70k", "x", "<=", 1.0 / 3.0, f);
     for (const auto& s : o.scenes) {
       const Point* ref = find(s, "reference", f);
       const Point* lt = find(s, "lt", f);
@@ -261,11 +264,20 @@ int bench(const BenchOptions& o) {
         g5.by_scene[s] = iss->wall() / lt->wall();
         g5.by_scene_cpu[s] = iss->cpu() / lt->cpu();
       }
+      if (at && fs::path(s).stem() == "sphere70k") {
+        g6.by_scene[s] = at->speed_ratio();
+        g6.by_scene_cpu[s] = at->sim_time_ns * 1e-9 / at->cpu();
+        if (cy) {
+          g7.by_scene[s] = at->wall() / cy->wall();
+          g7.by_scene_cpu[s] = at->cpu() / cy->cpu();
+        }
+      }
     }
-    for (Goal* g : {&g1, &g2, &g3, &g4, &g5}) {
+    for (Goal* g : {&g1, &g2, &g3, &g4, &g5, &g6, &g7}) {
       for (const auto& [level, why] : absent)
         if ((g == &g1 && (level == "lt" || level == "reference")) || (g == &g2 && level == "lt") ||
-            (g == &g3 && level == "at") || (g == &g4 && level == "cycle") || (g == &g5 && level == "lt"))
+            (g == &g3 && level == "at") || (g == &g4 && level == "cycle") || (g == &g5 && level == "lt") ||
+            ((g == &g6 || g == &g7) && level == "at") || (g == &g7 && level == "cycle"))
           g->note = fmt::format("`{}` not built", level);
       if (g->by_scene.empty() && g->note.empty()) g->note = "not measured in this run";
       goals.push_back(*g);

@@ -20,7 +20,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <deque>
 #include <vector>
 
 #include <systemc>
@@ -75,6 +74,36 @@ class StampLink {
   std::uint64_t produced_ = 0, consumed_ = 0;
 };
 
+// A stage's input queue: the tokens put into its FIFO and not taken yet (at
+// most the FIFO's capacity, so a fixed ring).
+template <class Tok>
+class TokenRing {
+ public:
+  explicit TokenRing(std::size_t capacity) : buf_(std::max<std::size_t>(1, capacity)) {}
+  bool empty() const { return size_ == 0; }
+  std::size_t size() const { return size_; }
+  Tok& front() { return buf_[head_]; }
+  const Tok& front() const { return buf_[head_]; }
+  void push_back(Tok&& t) {
+    if (size_ == buf_.size()) grow();
+    buf_[(head_ + size_++) % buf_.size()] = std::move(t);
+  }
+  void pop_front() {
+    head_ = (head_ + 1) % buf_.size();
+    --size_;
+  }
+
+ private:
+  void grow() {
+    std::vector<Tok> b(buf_.size() * 2);
+    for (std::size_t k = 0; k < size_; ++k) b[k] = std::move(buf_[(head_ + k) % buf_.size()]);
+    buf_.swap(b);
+    head_ = 0;
+  }
+  std::vector<Tok> buf_;
+  std::size_t head_ = 0, size_ = 0;
+};
+
 // Where a stage reports what it did in time (the fabric's trace, if any).
 struct StampObserver {
   virtual ~StampObserver() = default;
@@ -90,12 +119,12 @@ template <class In, class Out>
 class StampStage {
  public:
   StampStage(StageModule<In, Out>* m, std::size_t index)
-      : module(m), in(m->timing().params().almost_full), index_(index),
-        starts_(std::max(1u, m->timing().params().fifo_depth) + 1, sc_core::SC_ZERO_TIME) {}
+      : module(m), in(m->timing().params().almost_full), queue(in.capacity() + 1), index_(index),
+        starts_(in.capacity() + 2, sc_core::SC_ZERO_TIME) {}
 
   StageModule<In, Out>* module;
   StampLink in;               // the FIFO into this stage
-  std::deque<Token<In>> queue;  // put into it, not taken yet
+  TokenRing<Token<In>> queue;  // put into it, not taken yet
 
   bool idle() const { return queue.empty() && next_out_ == out_.size(); }
   // The start the next queued token would have.
@@ -104,7 +133,7 @@ class StampStage {
   // Moves what it can (see the file comment); `gate(start)`: may the stage
   // start its next token at `start` now? Returns whether anything moved.
   template <class Down, class Gate>
-  bool step(StampLink* next_link, std::deque<Token<Down>>* next_queue, StampObserver* obs, Gate&& gate) {
+  bool step(StampLink* next_link, TokenRing<Token<Down>>* next_queue, StampObserver* obs, Gate&& gate) {
     bool moved = false;
     for (;;) {
       while (next_out_ < out_.size()) {
@@ -147,12 +176,12 @@ class StampStage {
     const sc_core::sc_time taken = in.take(free_);
     if (obs) obs->taken(index_, taken);
     if (start > free_) stall_in_ += start - free_;
-    // Tokens that arrived before this one and had not started by its arrival.
-    std::uint64_t waiting = 1;
+    // Tokens that arrived before this one and had not started by its
+    // arrival (starts and arrivals both grow: a sliding window).
     const std::uint64_t ring = starts_.size();
-    for (std::uint64_t k = started_; k > 0 && started_ - k < ring - 1 && starts_[(k - 1) % ring] > tok.t; --k)
-      ++waiting;
-    max_occupancy_ = std::max(max_occupancy_, waiting);
+    while (oldest_ < started_ && starts_[oldest_ % ring] <= tok.t) ++oldest_;
+    if (started_ - oldest_ > ring - 2) oldest_ = started_ - (ring - 2);
+    max_occupancy_ = std::max<std::uint64_t>(max_occupancy_, started_ - oldest_ + 1);
     starts_[started_++ % ring] = start;
     out_.clear();
     next_out_ = 0;
@@ -167,7 +196,7 @@ class StampStage {
   sc_core::sc_time busy_ = sc_core::SC_ZERO_TIME, stall_in_ = sc_core::SC_ZERO_TIME,
                    stall_out_ = sc_core::SC_ZERO_TIME;
   std::vector<sc_core::sc_time> starts_;  // ring of the latest starts (FIFO occupancy)
-  std::uint64_t started_ = 0, max_occupancy_ = 0;
+  std::uint64_t started_ = 0, oldest_ = 0, max_occupancy_ = 0;
   Batch<Out> out_;  // the results of the token taken last
   std::size_t next_out_ = 0;
 };
