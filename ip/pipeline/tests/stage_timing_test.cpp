@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "gfx/pipeline/lt_link.h"
+#include "gfx/pipeline/stamp_chain.h"
 #include "gfx/pipeline/stage_timing.h"
 #include "gfx/pipeline/testing/stage_bench.h"
 
@@ -155,6 +156,41 @@ TEST(LtLink, AHeldOutputDelaysTheStageAndCountsAsStallOut) {
   EXPECT_EQ(lt->local_time(), ns(50));
   EXPECT_EQ(lt->counters.stall_out_cycles, 3u);
   EXPECT_EQ(lt->begin(ns(30), 1), ns(50)) << "the next item starts once the output left";
+}
+
+// The fabrics' FIFO in the stamps (stamp_chain.h): token n enters once the
+// consumer took token n - capacity; a take is when the consumer is free and
+// the token is there; the level at a time counts what is put and not taken.
+TEST(StampLink, RoomTakeAndLevel) {
+  StampLink link(2);
+  EXPECT_TRUE(link.room_known());
+  EXPECT_EQ(link.room(), ns(0));
+  link.put(ns(10));
+  link.put(ns(20));
+  EXPECT_FALSE(link.room_known()) << "two in a FIFO of two, none taken";
+  EXPECT_EQ(link.level_at(ns(15)), 1u);
+  EXPECT_EQ(link.level_at(ns(20)), 2u);
+  EXPECT_EQ(link.take(ns(5)), ns(10)) << "not before it was put";
+  ASSERT_TRUE(link.room_known());
+  EXPECT_EQ(link.room(), ns(10)) << "the third enters when the first was taken";
+  EXPECT_EQ(link.level_at(ns(12)), 0u) << "the first taken, the second not put yet";
+  EXPECT_EQ(link.level_at(ns(25)), 1u);
+  link.put(ns(40));
+  EXPECT_EQ(link.take(ns(100)), ns(100)) << "when the consumer is free";
+  EXPECT_EQ(link.room(), ns(100));
+  EXPECT_EQ(link.level_at(ns(50)), 2u);
+  EXPECT_EQ(link.level_at(ns(100)), 1u);
+}
+
+// A CPU write whose bus access ends at t crosses into the input's clock at
+// the first edge strictly after t (as cycle's CycleSource offers it).
+TEST(StampLink, TheBusCrossesIntoTheClockAtTheNextEdge) {
+  using sc_core::sc_time;
+  const sc_time period(5897, sc_core::SC_PS);
+  EXPECT_EQ(edge_after(sc_time(0, sc_core::SC_PS), period), period);
+  EXPECT_EQ(edge_after(sc_time(20, sc_core::SC_NS), period), sc_time(4 * 5897, sc_core::SC_PS));
+  EXPECT_EQ(edge_after(sc_time(4 * 5897, sc_core::SC_PS), period), sc_time(5 * 5897, sc_core::SC_PS))
+      << "on an edge: the next one";
 }
 
 }  // namespace
