@@ -27,4 +27,6 @@ gfx_add_test(firmware_misuse_test SYSTEMC
 
 # The RV32 simulator's parts without a simulation: decoding, the ELF reader,
 # the scene image in the target's layout.
-gfx_add_test(rv32_parts_test SOURCES rv32_parts_test.cpp LIBS gfx_cpu)
+# SYSTEMC: gfx_cpu pulls in libsystemc.so, which needs an sc_main where the
+# linker keeps every library (the sanitizer build).
+gfx_add_test(rv32_parts_test SYSTEMC SOURCES rv32_parts_test.cpp LIBS gfx_cpu)
