@@ -25,23 +25,40 @@ double RunStats::frames_per_s() const {
 }
 
 const nlohmann::json& extra_defaults() {
-  static const nlohmann::json d = {
-      {"display_mode", ""},
-      {"elaborate", ""},
-      {"units_left_out", nlohmann::json::array()},
-      {"elaborate_why", ""},
-      {"stopped", ""},
-      {"stop_message", ""},
-      {"cpu",
-       {{"isa", ""}, {"firmware", ""}, {"instructions", 0}, {"cycles", 0}, {"bus_wait_ns", 0}, {"irq_wait_ns", 0},
-        {"exit_code", 0}, {"reads", 0}, {"writes", 0}, {"bus_errors", 0}, {"irq_waits", 0}, {"syncs", 0}}},
-      {"vertices_unpaired", 0},
-      {"drain_checks", 0},
-      {"strip_restarts", 0},
-      {"zbt_storage",
-       {{"words", 0}, {"page_words", 0}, {"pages_allocated", 0}, {"bytes_allocated", 0}, {"bytes_if_allocated_whole", 0}}},
-      {"cycle", {{"zbt_granted_cycles", 0}, {"cpu_write_stall_cycles", 0}}},
-  };
+  // Built key by key: one nested initializer list of this size tripped
+  // AddressSanitizer (stack-buffer-overflow in json_ref under GCC 12 -O1).
+  static const nlohmann::json d = [] {
+    nlohmann::json j = nlohmann::json::object();
+    j["display_mode"] = "";
+    j["elaborate"] = "";
+    j["units_left_out"] = nlohmann::json::array();
+    j["elaborate_why"] = "";
+    j["stopped"] = "";
+    j["stop_message"] = "";
+    j["cpu"]["isa"] = "";
+    j["cpu"]["firmware"] = "";
+    j["cpu"]["instructions"] = 0;
+    j["cpu"]["cycles"] = 0;
+    j["cpu"]["bus_wait_ns"] = 0;
+    j["cpu"]["irq_wait_ns"] = 0;
+    j["cpu"]["exit_code"] = 0;
+    j["cpu"]["reads"] = 0;
+    j["cpu"]["writes"] = 0;
+    j["cpu"]["bus_errors"] = 0;
+    j["cpu"]["irq_waits"] = 0;
+    j["cpu"]["syncs"] = 0;
+    j["vertices_unpaired"] = 0;
+    j["drain_checks"] = 0;
+    j["strip_restarts"] = 0;
+    j["zbt_storage"]["words"] = 0;
+    j["zbt_storage"]["page_words"] = 0;
+    j["zbt_storage"]["pages_allocated"] = 0;
+    j["zbt_storage"]["bytes_allocated"] = 0;
+    j["zbt_storage"]["bytes_if_allocated_whole"] = 0;
+    j["cycle"]["zbt_granted_cycles"] = 0;
+    j["cycle"]["cpu_write_stall_cycles"] = 0;
+    return j;
+  }();
   return d;
 }
 
