@@ -230,11 +230,17 @@ void Cpu::wait_for_interrupt() {
     wait(sc_core::SC_ZERO_TIME);
   }
   if (!irq.read() && why_no_irq_) {
-    const std::string why = why_no_irq_();
-    if (!why.empty()) {
-      stop(StopReason::deadlock,
-           fmt::format("deadlock at {}: the CPU waits for an interrupt that nothing in the simulation can raise ({}); {}",
-                       sc_core::sc_time_stamp().to_string(), why, describe_state()));
+    bool deadlock = false;
+    {  // the reason is freed before the halt: a halted host firmware's stack is never unwound
+      const std::string why = why_no_irq_();
+      if (!why.empty()) {
+        stop(StopReason::deadlock,
+             fmt::format("deadlock at {}: the CPU waits for an interrupt that nothing in the simulation can raise ({}); {}",
+                         sc_core::sc_time_stamp().to_string(), why, describe_state()));
+        deadlock = true;
+      }
+    }
+    if (deadlock) {
       halt_if_stopped();
       return;
     }
