@@ -124,7 +124,8 @@ TEST(RunOutput, TheClockOfEachStageIsItsDomains) {
                                     repo_path("configs/thesis_virtex5.yaml"), (dir / "o").string()),
                         dir);
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const json& st : stats_in(dir / "o").at("stages")) {
+  const json s = stats_in(dir / "o");  // kept: a range-for over a temporary's member dangles
+  for (const json& st : s.at("stages")) {
     const std::string n = st.at("name");
     const double want = n == "clipper" ? 176.0 : n == "rasterizer" ? 170.0 : (n == "input" || n == "float_to_int") ? 169.578 : 309.0;
     EXPECT_DOUBLE_EQ(st.at("clock_mhz").get<double>(), want) << n;

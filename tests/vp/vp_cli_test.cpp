@@ -28,6 +28,18 @@ std::string slurp(const fs::path& p) { return gfx::test::slurp(p); }
 VpResult vp(const std::string& args, const fs::path& dir) { return gfx::test::run_vp(args, dir); }
 int lines(const std::string& s) { return count_lines(s); }
 
+TEST(VpRunner, TakesOutOnlyTheSanitizersStackNote) {
+  const std::string note =
+      "==42==WARNING: ASan is ignoring requested __asan_handle_no_return: stack type: default top: 0x0; bottom 0x7f; "
+      "size: 0x1 (1)\nFalse positive error reports may follow\nFor details see "
+      "https://github.com/google/sanitizers/issues/189\n";
+  EXPECT_EQ(gfx::test::without_sanitizer_note(note + "vp: stopped\n"), "vp: stopped\n");
+  EXPECT_EQ(gfx::test::without_sanitizer_note("vp: a\n" + note + "vp: b\n"), "vp: a\nvp: b\n");
+  EXPECT_EQ(gfx::test::without_sanitizer_note("vp: stopped\n"), "vp: stopped\n");
+  EXPECT_EQ(gfx::test::without_sanitizer_note("==1==ERROR: AddressSanitizer: heap-use-after-free\n"),
+            "==1==ERROR: AddressSanitizer: heap-use-after-free\n");
+}
+
 TEST(VpCli, RunWritesOnePngPerFrameAndStats) {
   const fs::path dir = scratch("run");
   const VpResult r = vp(fmt::format("run '{}' --set scene.frames=2 --out '{}'", source("configs/scenes/cube.yaml"),

@@ -27,6 +27,25 @@ std::string slurp(const fs::path& p) {
   return std::string(std::istreambuf_iterator<char>(f), {});
 }
 
+// AddressSanitizer's note about SystemC's coroutines, which switch stacks
+// without telling it: "==PID==WARNING: ASan is ignoring requested
+// __asan_handle_no_return: ..." and two lines more. The sanitizer build prints
+// it once when an exception is thrown after a SystemC process ran; it is not a
+// report (every report aborts the process) and not vp's output, so it is taken
+// out of what the tests read. Nothing else is touched.
+std::string without_sanitizer_note(std::string err) {
+  const std::string head = "WARNING: ASan is ignoring requested __asan_handle_no_return";
+  const std::string tail = "For details see https://github.com/google/sanitizers/issues/189\n";
+  const auto h = err.find(head);
+  if (h == std::string::npos) return err;
+  const auto line_start = err.rfind('\n', h);
+  const auto begin = line_start == std::string::npos ? 0 : line_start + 1;
+  const auto t = err.find(tail, h);
+  if (t == std::string::npos) return err;
+  err.erase(begin, t + tail.size() - begin);
+  return err;
+}
+
 VpResult run_vp(const std::string& args, const fs::path& dir) {
   const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
   const std::string cmd = fmt::format("'{}' {} >'{}' 2>'{}' </dev/null", VP_BINARY, args, out.string(), err.string());
@@ -34,7 +53,7 @@ VpResult run_vp(const std::string& args, const fs::path& dir) {
   VpResult r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
   r.out = slurp(out);
-  r.err = slurp(err);
+  r.err = without_sanitizer_note(slurp(err));
   return r;
 }
 

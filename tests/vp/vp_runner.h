@@ -16,5 +16,6 @@ std::filesystem::path scratch_dir(const std::string& name);  // fresh, per proce
 std::string slurp(const std::filesystem::path& p);
 VpResult run_vp(const std::string& args, const std::filesystem::path& dir);
 int count_lines(const std::string& s);
+std::string without_sanitizer_note(std::string err);  // ASan's SystemC stack note taken out
 
 }  // namespace gfx::test
