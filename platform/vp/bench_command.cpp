@@ -34,6 +34,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench_util.h"
+#include "child_run.h"
 #include "commands.h"
 #include "gfx/config/config.h"
 #include "gfx/output/png.h"
@@ -176,7 +177,7 @@ int bench(const BenchOptions& o) {
                      rep + 1, o.repeat, p.scene.c_str(), p.level.c_str(), p.format.c_str(), el);
         std::fflush(stderr);
       }
-      const ChildRun c = run_timed(args);
+      const ChildResult c = run_vp_child(args);
       if (c.exit_status == 2 && c.output.find("not built") != std::string::npos) {
         absent[p.level] = first_line(c.output);
         continue;

@@ -1,14 +1,7 @@
 // `vp bench`'s helpers (bench_util.h).
 #include "bench_util.h"
 
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <fcntl.h>
-#include <spawn.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -20,59 +13,9 @@
 
 #include "commands.h"
 
-extern char** environ;
-
 namespace gfx::vp::bench_util {
 
 namespace fs = std::filesystem;
-
-ChildRun run_timed(const std::vector<std::string>& args) {
-  char tmpl[] = "/tmp/gfx_vp_bench_XXXXXX";
-  const int fd = mkstemp(tmpl);
-  if (fd < 0) throw std::runtime_error("cannot create a temporary file for a child's output");
-  const std::string exe = self_path();
-  std::vector<char*> argv{const_cast<char*>(exe.c_str())};
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_adddup2(&fa, fd, STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&fa, fd, STDERR_FILENO);
-  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  ChildRun r;
-  pid_t pid = 0;
-  const auto t0 = std::chrono::steady_clock::now();
-  const int rc = posix_spawn(&pid, exe.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc == 0) {
-    int status = 0;
-    rusage ru{};
-    while (wait4(pid, &status, 0, &ru) < 0) {
-    }
-    r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    r.cpu_s = ru.ru_utime.tv_sec + ru.ru_utime.tv_usec * 1e-6 + ru.ru_stime.tv_sec + ru.ru_stime.tv_usec * 1e-6;
-    r.max_rss_kb = ru.ru_maxrss;
-    if (WIFEXITED(status)) r.exit_status = WEXITSTATUS(status);
-    if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
-  }
-  if (std::FILE* f = std::fopen(tmpl, "r")) {
-    char buf[4096];
-    std::size_t n;
-    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) r.output.append(buf, n);
-    std::fclose(f);
-  }
-  close(fd);
-  std::remove(tmpl);
-  if (rc != 0) throw std::runtime_error("cannot start " + exe);
-  return r;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 std::string first_line(const std::string& s) {
   const auto nl = s.find('\n');

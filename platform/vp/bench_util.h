@@ -1,4 +1,4 @@
-// Helpers of `vp bench`: a timed child `vp` process, medians, the scene
+// Helpers of `vp bench`: medians, the scene
 // lookup, the machine's description, file comparison, number formatting.
 #pragma once
 
@@ -8,21 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "gfx/sweep/results.h"
+
 namespace gfx::vp::bench_util {
 
-// One child process: exit status, output, and what it cost.
-struct ChildRun {
-  int exit_status = -1;  // -1 if it died of a signal
-  int signal = 0;
-  std::string output;
-  double wall_s = 0;  // spawn to exit
-  double cpu_s = 0;   // user + system
-  long max_rss_kb = 0;
-};
-
-// This vp with args; stdout and stderr together in `output`.
-ChildRun run_timed(const std::vector<std::string>& args);
-double median(std::vector<double> v);
+using sweep::median;  // one median for bench, sweep and tradeoff
 std::string first_line(const std::string& s);
 // A scene name (configs/scenes/NAME.yaml, looked up from the working
 // directory, then beside the vp executable's source tree) or a config path.

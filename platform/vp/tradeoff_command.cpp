@@ -22,12 +22,14 @@
 #include "gfx/program/scene_program.h"
 #include "gfx/reference/endpoint_error.h"
 #include "gfx/scene/mesh.h"
+#include "gfx/sweep/results.h"
 
 namespace gfx::vp {
 
 namespace {
 
 namespace fs = std::filesystem;
+using sweep::median;
 
 struct TradeoffOptions {
   std::string config;
@@ -48,12 +50,6 @@ struct Row {
   double max_endpoint_error_px = 0;
   fs::path dir;
 };
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 std::uint64_t pixels_differing(const fs::path& a, const fs::path& b, int frames) {
   std::uint64_t n = 0;

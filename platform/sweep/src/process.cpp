@@ -3,12 +3,15 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <thread>
 
@@ -29,7 +32,10 @@ ProcessOutcome run_process(const std::vector<std::string>& argv, const std::stri
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (stderr_path == stdout_path)
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  else
+    posix_spawn_file_actions_addopen(&actions, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
 
   const auto t0 = std::chrono::steady_clock::now();
   pid_t pid = -1;
@@ -41,20 +47,23 @@ ProcessOutcome run_process(const std::vector<std::string>& argv, const std::stri
   }
   o.started = true;
 
-  // Poll for the end, sleeping a little longer each time (1 ms up to 20 ms).
+  // Without a limit, wait; with one, poll for the end, sleeping a little
+  // longer each time (1 ms up to 20 ms).
   const auto deadline = t0 + std::chrono::duration<double>(time_limit_s);
   int status = 0;
+  rusage ru{};
   auto nap = std::chrono::milliseconds(1);
   for (;;) {
-    const pid_t r = waitpid(pid, &status, WNOHANG);
+    const pid_t r = wait4(pid, &status, time_limit_s > 0 ? WNOHANG : 0, &ru);
     if (r == pid) break;
-    if (r < 0 && errno != EINTR) {
+    if (r < 0 && errno == EINTR) continue;
+    if (r < 0) {
       o.error = std::string("waitpid: ") + std::strerror(errno);
       return o;
     }
-    if (time_limit_s > 0 && std::chrono::steady_clock::now() >= deadline) {
+    if (std::chrono::steady_clock::now() >= deadline) {
       kill(pid, SIGKILL);
-      while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+      while (wait4(pid, &status, 0, &ru) < 0 && errno == EINTR) {
       }
       o.timed_out = true;
       break;
@@ -63,12 +72,34 @@ ProcessOutcome run_process(const std::vector<std::string>& argv, const std::stri
     nap = std::min(nap * 2, std::chrono::milliseconds(20));
   }
   o.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  o.cpu_s = ru.ru_utime.tv_sec + ru.ru_utime.tv_usec * 1e-6 + ru.ru_stime.tv_sec + ru.ru_stime.tv_usec * 1e-6;
+  o.max_rss_kb = ru.ru_maxrss;
   if (WIFEXITED(status)) {
     o.exited = true;
     o.exit_status = WEXITSTATUS(status);
   } else if (WIFSIGNALED(status)) {
     o.signal = WTERMSIG(status);
   }
+  return o;
+}
+
+ProcessOutcome run_captured(const std::vector<std::string>& argv, double time_limit_s) {
+  char path[] = "/tmp/gfx_child_XXXXXX";
+  const int fd = mkstemp(path);
+  if (fd < 0) {
+    ProcessOutcome o;
+    o.error = std::string("cannot create a temporary file for its output: ") + std::strerror(errno);
+    return o;
+  }
+  close(fd);
+  ProcessOutcome o = run_process(argv, path, path, time_limit_s);
+  if (std::FILE* f = std::fopen(path, "r")) {
+    char buf[4096];
+    std::size_t n;
+    while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) o.output.append(buf, n);
+    std::fclose(f);
+  }
+  std::remove(path);
   return o;
 }
 

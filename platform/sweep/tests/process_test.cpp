@@ -75,6 +75,41 @@ TEST(Process, MissingProgram) {
   EXPECT_THAT(failure_reason(o, "", 1.0), HasSubstr("cannot start: /no/such/program"));
 }
 
+TEST(Process, CapturedOutputKeepsStdoutAndStderrInOrder) {
+  const ProcessOutcome o = run_captured({"/bin/sh", "-c", "echo one; echo two >&2; echo three; exit 3"});
+  EXPECT_TRUE(o.started);
+  EXPECT_TRUE(o.exited);
+  EXPECT_EQ(o.exit_status, 3);
+  EXPECT_EQ(o.output, "one\ntwo\nthree\n");
+  EXPECT_FALSE(o.ok());
+}
+
+TEST(Process, CapturedRunMeasuresWhatItCost) {
+  // No time limit: the runner waits, so the wall time is at least the child's sleep.
+  const ProcessOutcome o = run_captured({"/bin/sh", "-c", "sleep 0.2"});
+  EXPECT_TRUE(o.ok());
+  EXPECT_GE(o.wall_s, 0.2);
+  EXPECT_GT(o.max_rss_kb, 0);
+  EXPECT_GE(o.cpu_s, 0.0);
+  EXPECT_EQ(o.output, "");
+}
+
+TEST(Process, CapturedCrashAndTimeLimit) {
+  const ProcessOutcome crash = run_captured({"/bin/sh", "-c", "echo before; kill -SEGV $$"});
+  EXPECT_FALSE(crash.exited);
+  EXPECT_EQ(crash.exit_status, -1);
+  EXPECT_EQ(crash.signal, 11);
+  EXPECT_EQ(crash.output, "before\n");
+
+  const ProcessOutcome slow = run_captured({"/bin/sh", "-c", "exec sleep 30"}, 0.2);
+  EXPECT_TRUE(slow.timed_out);
+  EXPECT_FALSE(slow.ok());
+
+  const ProcessOutcome missing = run_captured({"/no/such/program"});
+  EXPECT_FALSE(missing.started);
+  EXPECT_THAT(missing.error, HasSubstr("/no/such/program"));
+}
+
 TEST(Process, ShellCommandQuotesWhereNeeded) {
   EXPECT_EQ(shell_command({"/usr/bin/vp", "sweep", "a b.yaml", "--point", "p001", "it's"}),
             "/usr/bin/vp sweep 'a b.yaml' --point p001 'it'\\''s'");
