@@ -110,7 +110,7 @@ std::vector<std::string> pipeline_timing(const config::Config& cfg) {
   std::vector<std::string> set = {fmt::format("platform.clocks.sys_mhz={}", cfg.platform.clocks.sys_mhz),
                                   fmt::format("platform.clocks.zbt_mhz={}", cfg.platform.clocks.zbt_mhz)};
   for (const std::string& name : config::stage_names()) {
-    const config::StageTiming& t = cfg.ip.stage(name);
+    const config::StageConfig& t = cfg.ip.stage(name);
     for (const auto& [key, value] : {std::pair{"latency_cycles", t.latency_cycles}, {"ii_cycles", t.ii_cycles},
                                      {"fifo_depth", t.fifo_depth}, {"almost_full", t.almost_full}})
       set.push_back(fmt::format("ip.{}.{}={}", name, key, value));
@@ -135,7 +135,7 @@ int reproduce(ReproduceOptions o) {
     // The thesis's transformation unit (26 cycles) is its multiplier (23)
     // behind a 3-cycle input FIFO: the multiplier alone is the world unit
     // with the FIFO's 3 cycles taken off.
-    const config::StageTiming& world = cfg.ip.stage("world");
+    const config::StageConfig& world = cfg.ip.stage("world");
     const int mult_latency = std::max(1, world.latency_cycles - 3), mult_ii = std::max(1, world.ii_cycles - 3);
     const json mult = unit_bench(o, "world", {fmt::format("ip.world.latency_cycles={}", mult_latency),
                                               fmt::format("ip.world.ii_cycles={}", mult_ii)});
@@ -150,7 +150,7 @@ int reproduce(ReproduceOptions o) {
     rows.push_back({"clipper", 5.87e6, clip.at("items_per_second").get<double>(), "vertices/s",
                     fmt::format("{}, ii {} cycles; accepted lines, two vertices each",
                                 mhz_text(clip.at("clock_mhz").get<double>()), cfg.ip.stage("clipper").ii_cycles)});
-    const config::StageTiming& ras = cfg.ip.stage("rasterizer");
+    const config::StageConfig& ras = cfg.ip.stage("rasterizer");
     // The rasterizer alone (as synthesized alone in the thesis): its memory
     // at its own clock, so no clock crossing is charged to a line.
     const double raster_mhz = clocks.mhz(ras.clock);

@@ -56,7 +56,7 @@ output::RgbImage to_image(const frame_buffer::FrameBuffer& fb) {
   return output::RgbImage{fb.width(), fb.height(), fb.to_rgb888()};
 }
 
-output::RgbImage to_image(const top::CapturedFrame& f) {
+output::RgbImage to_image(const top::DrawnFrame& f) {
   output::RgbImage img{f.width, f.height, {}};
   img.rgb.reserve(f.rgb666.size() * 3);
   for (std::uint32_t c : f.rgb666) {
@@ -263,7 +263,7 @@ int run_command(const RunOptions& o) {
             (std::filesystem::path(o.out_dir) / fmt::format("scanout_{:04d}.png", f.index)).string(), img);
       };
     try {
-      stats = top::run_platform(cfg, prog, po, [&](int k, const top::CapturedFrame& f) {
+      stats = top::run_platform(cfg, prog, po, [&](int k, const top::DrawnFrame& f) {
         output::write_png((std::filesystem::path(o.out_dir) / output::frame_file_name(k)).string(), to_image(f));
         progress.frame_done(k + 1);
       });

@@ -22,35 +22,35 @@ const std::vector<std::string>& stage_names() {
   return names;
 }
 
-std::map<std::string, StageTiming> default_stages() {
+std::map<std::string, StageConfig> default_stages() {
   // A matrix transformation unit: multiplier 23 cycles + input FIFO 3 = 26,
   // plus 16 for the optional divide by w; not pipelined (ii = latency).
-  StageTiming matrix;
+  StageConfig matrix;
   matrix.latency_cycles = 26;
   matrix.ii_cycles = 26;
   matrix.divide_latency_cycles = 16;
 
-  StageTiming clipper;
+  StageConfig clipper;
   clipper.latency_cycles = 30;
   clipper.ii_cycles = 30;
 
-  StageTiming rasterizer;  // 10 cycles of line set-up, then one pixel a cycle
+  StageConfig rasterizer;  // 10 cycles of line set-up, then one pixel a cycle
   rasterizer.latency_cycles = 10;
   rasterizer.ii_cycles = 10;
   rasterizer.cycles_per_pixel = 1;
 
-  return {{"input", StageTiming{}},     {"world", matrix},  {"view", matrix},
+  return {{"input", StageConfig{}},     {"world", matrix},  {"view", matrix},
           {"clipper", clipper},         {"projection", matrix}, {"screen", matrix},
-          {"float_to_int", StageTiming{}}, {"rasterizer", rasterizer}};
+          {"float_to_int", StageConfig{}}, {"rasterizer", rasterizer}};
 }
 
-StageTiming& Ip::stage(const std::string& name) {
+StageConfig& Ip::stage(const std::string& name) {
   auto it = stages.find(name);
   if (it == stages.end()) throw std::out_of_range("no pipeline stage named \"" + name + "\"");
   return it->second;
 }
 
-const StageTiming& Ip::stage(const std::string& name) const {
+const StageConfig& Ip::stage(const std::string& name) const {
   auto it = stages.find(name);
   if (it == stages.end()) throw std::out_of_range("no pipeline stage named \"" + name + "\"");
   return it->second;

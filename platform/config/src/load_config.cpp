@@ -413,7 +413,7 @@ std::vector<Rule> rules() {
   for (const std::string& s : stage_names()) {
     const std::string af = "ip." + s + ".almost_full", depth = "ip." + s + ".fifo_depth";
     r.push_back({{af, depth}, [s, af, depth](const Config& c) -> std::optional<std::string> {
-                   const StageTiming& t = c.ip.stage(s);
+                   const StageConfig& t = c.ip.stage(s);
                    if (t.almost_full <= t.fifo_depth) return std::nullopt;
                    std::string m = fmt::format("{} ({}) must not exceed {} ({})", af, t.almost_full, depth, t.fifo_depth);
                    if (!c.origins.count(af))  // the depth was lowered below the default threshold

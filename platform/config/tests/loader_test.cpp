@@ -27,7 +27,7 @@ TEST(Defaults, AreTheThesisMicroarchitecture) {
 
   ASSERT_EQ(c.ip.stages.size(), 8u);
   for (const std::string& s : stage_names()) {
-    const StageTiming& t = c.ip.stage(s);
+    const StageConfig& t = c.ip.stage(s);
     EXPECT_EQ(t.clock, "sys") << s;
     EXPECT_EQ(t.fifo_depth, 16) << s;
     EXPECT_EQ(t.almost_full, 14) << s;

@@ -32,7 +32,7 @@ std::uint64_t picoseconds(const sc_core::sc_time& t) {
 
 template <class T>
 output::RunStats run_format(const config::Config& cfg, const program::SceneProgram& program,
-                            const PlatformOptions& options, const CapturedFrameSink& sink) {
+                            const PlatformOptions& options, const DrawnFrameSink& sink) {
   const pipeline::TimingLevel level = timing_level(cfg.platform.fidelity);
   const cpu::FirmwareSpec firmware = options.firmware ? *options.firmware : cpu::resolve_firmware(cfg, "");
 
@@ -71,7 +71,7 @@ output::RunStats run_format(const config::Config& cfg, const program::SceneProgr
 
   int frame = 0;
   std::vector<std::uint64_t> frame_end_ps;
-  accel.on_frame_captured = [&](const CapturedFrame& f) {
+  accel.on_frame_drawn = [&](const DrawnFrame& f) {
     frame_end_ps.push_back(picoseconds(sc_core::sc_time_stamp()));
     if (sink) sink(frame, f);
     ++frame;
@@ -152,7 +152,7 @@ output::RunStats run_format(const config::Config& cfg, const program::SceneProgr
 }  // namespace
 
 output::RunStats run_platform(const config::Config& cfg, const program::SceneProgram& program,
-                              const PlatformOptions& options, const CapturedFrameSink& sink) {
+                              const PlatformOptions& options, const DrawnFrameSink& sink) {
   return numeric::dispatch_format(cfg.platform.number_format, [&](auto tag) {
     using T = typename decltype(tag)::type;
     return run_format<T>(cfg, program, options, sink);

@@ -31,6 +31,8 @@
 
 namespace gfx::pipeline {
 
+// How the platform's stages are timed (the config's platform.fidelity
+// other than reference, which runs no pipeline).
 enum class TimingLevel { lt, at, cycle };
 
 struct StageParams {

@@ -24,6 +24,9 @@
 
 namespace gfx::config {
 
+// platform.fidelity: which model draws. reference is the untimed C++ model
+// (no SystemC); lt, at and cycle run the SystemC platform with its stages
+// timed at that pipeline::TimingLevel (gfx/top/platform.h: timing_level()).
 enum class Fidelity { reference, lt, at, cycle };
 enum class DisplayMode { frame, timed, off };
 // scene.camera.projection: Foley's perspective or parallel (orthographic) view.
@@ -100,11 +103,14 @@ struct Platform {
   Cpu cpu;
 };
 
-// Timing of one pipeline stage (docs/design.md, stage parameters). Keys that a stage does
+// One pipeline stage's keys, ip.<stage>.* (docs/design.md, stage
+// parameters): plain numbers from the config, which the top turns into the
+// stage's pipeline::StageParams (its clock period and cycles) for the
+// pipeline::StageTiming that times it at a level. Keys that a stage does
 // not have in the schema keep these values: divide_latency_cycles exists for
 // the four matrix transformation units (world, view, projection, screen),
 // cycles_per_pixel for the rasterizer only.
-struct StageTiming {
+struct StageConfig {
   std::string clock = "sys";       // clock domain, see Clocks
   int latency_cycles = 1;          // cycles from input to output
   int ii_cycles = 1;               // initiation interval (1 = fully pipelined)
@@ -120,19 +126,19 @@ const std::vector<std::string>& stage_names();
 // The thesis's timings: input 1/1; world, view, screen 26/26 (multiplier 23
 // + FIFO 3) with divide 16; projection the same; clipper 30/30; float_to_int
 // 1/1; rasterizer 10/10 set-up + 1 cycle per pixel.
-std::map<std::string, StageTiming> default_stages();
+std::map<std::string, StageConfig> default_stages();
 
 struct Zbt {
   std::uint32_t words = 262144;  // 256 K words of 36 bits (zbt_addr is 18 bits)
 };
 
 struct Ip {
-  std::map<std::string, StageTiming> stages = default_stages();
+  std::map<std::string, StageConfig> stages = default_stages();
   Zbt zbt;
 
   // The stage of that name; throws std::out_of_range for another name.
-  StageTiming& stage(const std::string& name);
-  const StageTiming& stage(const std::string& name) const;
+  StageConfig& stage(const std::string& name);
+  const StageConfig& stage(const std::string& name) const;
 };
 
 struct Display {

@@ -35,8 +35,10 @@
 
 namespace gfx::top {
 
-// A finished frame as captured from the ZBT: RGB 6:6:6, row-major.
-struct CapturedFrame {
+// A frame the pipeline drew, read from its ZBT frame buffer when the
+// rasterizer finished it: RGB 6:6:6, row-major (what frame_NNNN.png shows).
+// What the display scanned out is a dvi::CapturedFrame (scanout_NNNN.png).
+struct DrawnFrame {
   int width = 0, height = 0;
   std::vector<std::uint32_t> rgb666;
 };
@@ -65,7 +67,7 @@ class Accelerator : public sc_core::sc_module, public register_bank::Accelerator
 
   // Frame done (after capture): the platform passes it to the register bank.
   std::function<void()> on_frame_done;
-  std::function<void(const CapturedFrame&)> on_frame_captured;
+  std::function<void(const DrawnFrame&)> on_frame_drawn;
 
   // AcceleratorPort
   void soft_reset() override;

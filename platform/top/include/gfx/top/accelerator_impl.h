@@ -17,7 +17,7 @@ inline sc_core::sc_time period_of(double mhz) { return sc_core::sc_time(1000.0 /
 
 // A stage's timing parameters from the config (its clock, latency, ii, FIFO).
 inline pipeline::StageParams stage_params(const config::Config& cfg, const std::string& stage) {
-  const config::StageTiming& s = cfg.ip.stage(stage);
+  const config::StageConfig& s = cfg.ip.stage(stage);
   pipeline::StageParams p;
   p.name = stage;
   p.period = period_of(cfg.platform.clocks.mhz(s.clock));
@@ -296,7 +296,7 @@ void Accelerator<T>::frame_end(sc_core::sc_time& delay) {
 
 template <class T>
 void Accelerator<T>::frame_finished() {
-  CapturedFrame f;
+  DrawnFrame f;
   f.width = rasterizer_.width;
   f.height = rasterizer_.height;
   f.rgb666.resize(static_cast<std::size_t>(f.width) * f.height);
@@ -308,7 +308,7 @@ void Accelerator<T>::frame_finished() {
   ++frames_done_;
   drawing_ = false;
   if (dvi_) dvi_->set_scan_base(base);  // shown from the next frame of scan-out
-  if (on_frame_captured) on_frame_captured(f);
+  if (on_frame_drawn) on_frame_drawn(f);
   if (on_frame_done) on_frame_done();
 }
 

@@ -46,13 +46,13 @@ struct RunStopped : std::runtime_error {
   int exit_status;
 };
 
-using CapturedFrameSink = std::function<void(int frame, const CapturedFrame& f)>;
+using DrawnFrameSink = std::function<void(int frame, const DrawnFrame& f)>;
 
 // One simulation per process (SystemC elaborates once). Throws
 // config::InputError for a config the platform cannot be built from, and
 // RunStopped for a run that did not complete.
 output::RunStats run_platform(const config::Config& cfg, const program::SceneProgram& program,
-                              const PlatformOptions& options, const CapturedFrameSink& sink);
+                              const PlatformOptions& options, const DrawnFrameSink& sink);
 
 // The level that `platform.fidelity` picks for the stage modules and the CPU:
 // the one place a fidelity name becomes timing.
