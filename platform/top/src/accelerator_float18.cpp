@@ -1,5 +1,6 @@
 // Accelerator<numeric::Float18>: one translation unit per number format, so the three
 // instances compile in parallel.
-#include "gfx/top/accelerator_impl.h"
+#include "accelerator_impl.h"
+#include "accelerator_observation.h"
 
 template class gfx::top::Accelerator<gfx::numeric::Float18>;

@@ -9,7 +9,8 @@
 
 #include "gfx/log/log.h"
 #include "gfx/pipeline/cycle_engine.h"
-#include "gfx/top/accelerator_impl.h"
+#include "gfx/top/accelerator.h"
+#include "gfx/top/stage_params.h"
 
 namespace gfx::top {
 

@@ -10,6 +10,7 @@
 // (cycle) also evaluates the ZBT monitor at the ZBT clock.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -101,7 +102,26 @@ class Accelerator : public sc_core::sc_module, public register_bank::Accelerator
   void trace_vcd(sc_core::sc_trace_file* tf);
 
  private:
-  pipeline::StageParams params(const std::string& stage) const;
+  // One elaborated stage as stats, the trace and the STATUS counters read
+  // it: its name, its counters, the float flags it raises (the input's
+  // include the matrix rows' 32-to-18-bit converters; none for the
+  // rasterizer). stages_ holds them in pipeline order.
+  struct StageRow {
+    std::string name;
+    const pipeline::StageCounters* counters = nullptr;
+    std::vector<const numeric::FloatFlags*> flags;
+    numeric::FloatFlags float_exceptions() const {
+      numeric::FloatFlags f;
+      for (const numeric::FloatFlags* x : flags) f += *x;
+      return f;
+    }
+  };
+  template <class In, class Out>
+  void add_stage(const pipeline::StageModule<In, Out>& m, std::vector<const numeric::FloatFlags*> flags) {
+    stages_.push_back(StageRow{m.basename(), &m.counters(), std::move(flags)});
+  }
+
+  std::unique_ptr<pipeline::StageTiming> timing(pipeline::TimingLevel level, const std::string& stage) const;
   // A token written by the CPU (a bus access that may wait for the FIFO).
   void cpu_write(pipeline::Token<pipeline::HostVertex> token, bool end_transfer, sc_core::sc_time& delay);
   void put_marker(pipeline::TokenKind kind, bool end_transfer, sc_core::sc_time& delay);
@@ -113,13 +133,14 @@ class Accelerator : public sc_core::sc_module, public register_bank::Accelerator
 
   zbt::Zbt zbt_;
   input_converter::InputConverterModule<T> input_;
-  // Null when the plan leaves the unit out.
-  std::unique_ptr<matrix_transform::MatrixUnitModule<T>> world_, view_;
+  // world, view, projection, screen (by register_bank::MatrixSel) and the
+  // clipper; null when the plan leaves the unit out.
+  std::array<std::unique_ptr<matrix_transform::MatrixUnitModule<T>>, 4> matrix_;
   std::unique_ptr<clipper::ClipperModule<T>> clipper_;
-  std::unique_ptr<matrix_transform::MatrixUnitModule<T>> projection_, screen_;
   float_to_int::FloatToIntModule<T> float_to_int_;
   rasterizer::RasterizerModule rasterizer_;
   pipeline::StageChain<T> chain_;  // the elaborated modules, in pipeline order
+  std::vector<StageRow> stages_;   // the same, as they are observed
   // What links them at the level (gfx/pipeline/fabric.h).
   std::unique_ptr<pipeline::Fabric<T>> fabric_;
   std::unique_ptr<ZbtMonitor> zbt_monitor_;  // clocked fabrics only

@@ -1,38 +1,21 @@
-// Accelerator<T> member definitions; included by the one .cpp per number
-// format that instantiates it (src/accelerator_<format>.cpp).
+// Accelerator<T>'s elaboration and its AcceleratorPort (what the register
+// bank drives); what it shows of a run (trace, VCD, stats) is in
+// accelerator_observation.h. Included by the one .cpp per number format that
+// instantiates it (accelerator_<format>.cpp).
 #pragma once
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 
 #include "gfx/top/accelerator.h"
+#include "gfx/top/stage_params.h"
 
 namespace gfx::top {
 
-namespace detail {
-
-inline sc_core::sc_time period_of(double mhz) { return sc_core::sc_time(1000.0 / mhz, sc_core::SC_NS); }
-
-// A stage's timing parameters from the config (its clock, latency, ii, FIFO).
-inline pipeline::StageParams stage_params(const config::Config& cfg, const std::string& stage) {
-  const config::StageConfig& s = cfg.ip.stage(stage);
-  pipeline::StageParams p;
-  p.name = stage;
-  p.period = period_of(cfg.platform.clocks.mhz(s.clock));
-  p.latency_cycles = static_cast<unsigned>(s.latency_cycles);
-  p.ii_cycles = static_cast<unsigned>(s.ii_cycles);
-  p.fifo_depth = static_cast<unsigned>(s.fifo_depth);
-  p.almost_full = static_cast<unsigned>(s.almost_full);
-  return p;
-}
-
-}  // namespace detail
-
 template <class T>
-pipeline::StageParams Accelerator<T>::params(const std::string& stage) const {
-  return detail::stage_params(cfg_, stage);
+std::unique_ptr<pipeline::StageTiming> Accelerator<T>::timing(pipeline::TimingLevel level,
+                                                              const std::string& stage) const {
+  return pipeline::make_stage_timing(level, detail::stage_params(cfg_, stage));
 }
 
 template <class T>
@@ -47,26 +30,42 @@ Accelerator<T>::Accelerator(sc_core::sc_module_name name, const config::Config& 
              z.clock_period = detail::period_of(cfg.platform.clocks.zbt_mhz);
              return z;
            }()),
-      input_("input", pipeline::make_stage_timing(level, params("input"))),
-      float_to_int_("float_to_int", pipeline::make_stage_timing(level, params("float_to_int"))),
-      rasterizer_("rasterizer", pipeline::make_stage_timing(level, params("rasterizer")), zbt_) {
+      input_("input", timing(level, "input")),
+      float_to_int_("float_to_int", timing(level, "float_to_int")),
+      rasterizer_("rasterizer", timing(level, "rasterizer"), zbt_) {
+  // The units between the input converter and float_to_int, in pipeline
+  // order (thesis Fig. 4.1); matrix < 0 is the clipper.
+  struct Unit {
+    const char* name;
+    bool program::ElaborationPlan::*on;
+    int matrix;
+  };
+  using register_bank::MatrixSel;
+  using Plan = program::ElaborationPlan;
+  static constexpr Unit kUnits[] = {{"world", &Plan::world, static_cast<int>(MatrixSel::world)},
+                                    {"view", &Plan::view, static_cast<int>(MatrixSel::view)},
+                                    {"clipper", &Plan::clipper, -1},
+                                    {"projection", &Plan::projection, static_cast<int>(MatrixSel::projection)},
+                                    {"screen", &Plan::screen, static_cast<int>(MatrixSel::screen)}};
   // Elaborate the units of the plan; the fabric chains them (each one's
   // output is the input FIFO of the next unit elaborated).
-  const program::ElaborationPlan& plan = options.plan;
-  auto matrix_unit = [&](bool on, const char* n, std::unique_ptr<matrix_transform::MatrixUnitModule<T>>& u) {
-    if (!on) return;
-    u = std::make_unique<matrix_transform::MatrixUnitModule<T>>(n, pipeline::make_stage_timing(level, params(n)));
-    u->divide_latency_cycles = static_cast<unsigned>(cfg.ip.stage(n).divide_latency_cycles);
-    chain_.units.push_back(u.get());
-  };
-  matrix_unit(plan.world, "world", world_);
-  matrix_unit(plan.view, "view", view_);
-  if (plan.clipper) {
-    clipper_ = std::make_unique<clipper::ClipperModule<T>>("clipper", pipeline::make_stage_timing(level, params("clipper")));
-    chain_.units.push_back(clipper_.get());
+  add_stage(input_, {&input_.flags, &matrix_conversion_flags_});
+  for (const Unit& u : kUnits) {
+    if (!(options.plan.*u.on)) continue;
+    if (u.matrix < 0) {
+      clipper_ = std::make_unique<clipper::ClipperModule<T>>(u.name, timing(level, u.name));
+      add_stage(*clipper_, {&clipper_->flags});
+      chain_.units.push_back(clipper_.get());
+      continue;
+    }
+    auto& m = matrix_[static_cast<std::size_t>(u.matrix)];
+    m = std::make_unique<matrix_transform::MatrixUnitModule<T>>(u.name, timing(level, u.name));
+    m->divide_latency_cycles = static_cast<unsigned>(cfg.ip.stage(u.name).divide_latency_cycles);
+    add_stage(*m, {&m->flags});
+    chain_.units.push_back(m.get());
   }
-  matrix_unit(plan.projection, "projection", projection_);
-  matrix_unit(plan.screen, "screen", screen_);
+  add_stage(float_to_int_, {&float_to_int_.flags});
+  add_stage(rasterizer_, {});
   chain_.input = &input_;
   chain_.float_to_int = &float_to_int_;
   chain_.rasterizer = &rasterizer_;
@@ -116,46 +115,10 @@ template <class T>
 Accelerator<T>::~Accelerator() = default;
 
 template <class T>
-void Accelerator<T>::setup_trace() {
-  if (const char* why = fabric_->no_timeline()) throw cfg_.error_at("platform.fidelity", why);
-  pipeline::TraceRecorder& r = *options_.trace;
-  const std::vector<std::string> stages = chain_.names();
-  std::vector<int> stage_tids, fifo_tids;
-  for (const std::string& s : stages) stage_tids.push_back(r.add_stage_track(s));
-  for (const std::string& s : stages) fifo_tids.push_back(r.add_fifo_track(s));
-  r.note("fidelity", std::string(config::fidelity_name(cfg_.platform.fidelity)));
-  for (const std::string& s : stages) {
-    const auto& p = cfg_.ip.stage(s);
-    r.note(s + "_clock_mhz", std::to_string(cfg_.platform.clocks.mhz(p.clock)));
-  }
-  fabric_->trace_to(r, stage_tids, fifo_tids);
-}
-
-template <class T>
-void Accelerator<T>::end_of_run() {
-  fabric_->end_of_run();
-}
-
-template <class T>
-void Accelerator<T>::trace_vcd(sc_core::sc_trace_file* tf) {
-  if (!fabric_->clocked()) throw std::logic_error("VCD tracing needs fidelity cycle");
-  fabric_->trace_vcd(tf);
-  sc_core::sc_trace(tf, zbt_monitor_->granted(), "zbt.granted");
-  for (zbt::Port p : zbt::kAllPorts)
-    sc_core::sc_trace(tf, zbt_monitor_->accesses()[static_cast<std::size_t>(p)],
-                      std::string("zbt.") + zbt::to_string(p) + "_accesses");
-  if (dvi_) {
-    sc_core::sc_trace(tf, dvi_->hsync_n, "dvi.hsync_n");
-    sc_core::sc_trace(tf, dvi_->vsync_n, "dvi.vsync_n");
-    sc_core::sc_trace(tf, dvi_->data_en, "dvi.data_en");
-  }
-}
-
-template <class T>
 std::vector<matrix_transform::MatrixUnitModule<T>*> Accelerator<T>::matrix_units() const {
   std::vector<matrix_transform::MatrixUnitModule<T>*> u;
-  for (auto* p : {world_.get(), view_.get(), projection_.get(), screen_.get()})
-    if (p) u.push_back(p);
+  for (const auto& p : matrix_)
+    if (p) u.push_back(p.get());
   return u;
 }
 
@@ -174,30 +137,18 @@ void Accelerator<T>::load_matrix_row(register_bank::MatrixSel matrix, unsigned r
   fabric_->settle(nullptr);  // the vertices written before it use the old matrix
   // A unit that is not elaborated takes no rows (its converters are not
   // there either); the scene does not use it.
-  matrix_transform::MatrixUnitModule<T>* unit = nullptr;
-  switch (matrix) {
-    case register_bank::MatrixSel::world: unit = world_.get(); break;
-    case register_bank::MatrixSel::view: unit = view_.get(); break;
-    case register_bank::MatrixSel::projection: unit = projection_.get(); break;
-    case register_bank::MatrixSel::screen: unit = screen_.get(); break;
-  }
-  if (unit) unit->load_row(row, values, matrix_conversion_flags_);
+  const auto i = static_cast<std::size_t>(matrix);
+  if (i < matrix_.size() && matrix_[i]) matrix_[i]->load_row(row, values, matrix_conversion_flags_);
 }
 
 // The matrix units' divide-by-w and 2D bypass, from CONTROL (at a frame
 // start and at a mode change inside a drained frame alike).
 template <class T>
 void Accelerator<T>::set_matrix_unit_modes(const register_bank::FrameConfig& c) {
-  using register_bank::MatrixSel;
-  const std::pair<matrix_transform::MatrixUnitModule<T>*, MatrixSel> units[] = {
-      {world_.get(), MatrixSel::world},
-      {view_.get(), MatrixSel::view},
-      {projection_.get(), MatrixSel::projection},
-      {screen_.get(), MatrixSel::screen}};
-  for (const auto& [unit, sel] : units) {
-    if (!unit) continue;
-    unit->normalize = c.normalize[static_cast<unsigned>(sel)];
-    unit->bypass = c.mode_2d;  // 2D mode bypasses the 3D units
+  for (std::size_t i = 0; i < matrix_.size(); ++i) {
+    if (!matrix_[i]) continue;
+    matrix_[i]->normalize = c.normalize[i];  // by MatrixSel
+    matrix_[i]->bypass = c.mode_2d;          // 2D mode bypasses the 3D units
   }
 }
 
@@ -335,11 +286,8 @@ register_bank::Counters Accelerator<T>::counters() const {
   c.lines_clipped = l.lines_clipped;
   for (const auto& [reason, n] : l.rejected_by_reason) c.lines_rejected += n;
   c.pixels_written = rasterizer_.pixels_written;
-  numeric::FloatFlags all = matrix_conversion_flags_;
-  all += input_.flags;
-  for (auto* u : matrix_units()) all += u->flags;
-  if (clipper_) all += clipper_->flags;
-  all += float_to_int_.flags;
+  numeric::FloatFlags all;
+  for (const StageRow& st : stages_) all += st.float_exceptions();
   c.float_overflow = all.overflow;
   c.float_underflow = all.underflow;
   c.float_invalid = all.invalid;
@@ -378,70 +326,6 @@ clipper::ClipperCounters Accelerator<T>::line_counts() const {
   clipper::ClipperCounters l;
   l.lines_in = l.lines_drawn = float_to_int_.counters().items_out;
   return l;
-}
-
-template <class T>
-std::vector<std::string> Accelerator<T>::modules() const {
-  std::vector<std::string> m = chain_.names();
-  m.push_back("zbt");
-  if (dvi_) m.push_back("dvi");
-  return m;
-}
-
-template <class T>
-void Accelerator<T>::fill_stats(output::RunStats& s) const {
-  auto stage = [&](const std::string& name, const pipeline::StageCounters& c, const numeric::FloatFlags& flags) {
-    output::StageStats& st = s.stage(name);
-    st.items_in = c.items_in;
-    st.items_out = c.items_out;
-    st.busy_cycles = c.busy_cycles;
-    st.stall_in_cycles = c.stall_in_cycles;
-    st.stall_out_cycles = c.stall_out_cycles;
-    st.max_fifo_occupancy = c.max_fifo_occupancy;
-    st.float_exceptions = flags;
-  };
-  numeric::FloatFlags input_flags = input_.flags;
-  input_flags += matrix_conversion_flags_;  // the 32-to-18-bit converters of the matrix rows too
-  stage("input", input_.counters(), input_flags);
-  for (auto* u : {world_.get(), view_.get()})
-    if (u) stage(u->basename(), u->counters(), u->flags);
-  if (clipper_) stage("clipper", clipper_->counters(), clipper_->flags);
-  for (auto* u : {projection_.get(), screen_.get()})
-    if (u) stage(u->basename(), u->counters(), u->flags);
-  stage("float_to_int", float_to_int_.counters(), float_to_int_.flags);
-  stage("rasterizer", rasterizer_.counters(), numeric::FloatFlags{});
-  s.vertices_in = vertices_in_;
-  const clipper::ClipperCounters l = line_counts();
-  s.lines_in = l.lines_in;
-  s.lines_drawn = l.lines_drawn;
-  s.lines_clipped = l.lines_clipped;
-  for (const auto& [reason, n] : l.rejected_by_reason) s.count_rejection(reason, n);
-  s.pixels_written = rasterizer_.pixels_written;
-  s.coordinates_saturated = float_to_int_.saturation.total();
-  if (l.vertices_unpaired) s.extra["vertices_unpaired"] = l.vertices_unpaired;
-  if (fences_) s.extra["drain_checks"] = fences_;
-  if (strip_restarts_) s.extra["strip_restarts"] = strip_restarts_;
-  s.float_exceptions = {};
-  for (const auto& st : s.stages) s.float_exceptions += st.float_exceptions;
-  const zbt::ZbtStats z = zbt_.stats();
-  s.zbt = output::ZbtStats{z.reads, z.writes, z.conflict_cycles};
-  // Storage is allocated on first touch (ip/zbt): what the run used of the
-  // modelled SRAM.
-  const zbt::ZbtStorage& st = zbt_.storage();
-  s.extra["zbt_storage"] = {{"words", st.words()},
-                            {"page_words", st.page_words()},
-                            {"pages_allocated", st.pages_allocated()},
-                            {"bytes_allocated", st.bytes_allocated()},
-                            {"bytes_if_allocated_whole", st.words() * sizeof(std::uint64_t)}};
-  s.modules_elaborated = modules();
-  if (dvi_) {
-    const dvi::DviStats d = dvi_->stats();
-    s.dvi = output::DviStats{d.frames, d.underruns};
-  }
-  if (zbt_monitor_) {
-    s.extra["cycle"] = {{"zbt_granted_cycles", zbt_monitor_->busy_cycles()},
-                        {"cpu_write_stall_cycles", fabric_->cpu_write_stall_cycles()}};
-  }
 }
 
 }  // namespace gfx::top
