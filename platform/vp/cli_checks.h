@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -29,6 +30,21 @@ inline CLI::Validator count_at_least(long long min) {
         return std::string();
       },
       "COUNT>=" + std::to_string(min), "count");
+}
+
+// The options the sub-commands share, spelt once: the config file, its --set
+// overrides, the output folder, and a count with its default shown.
+inline void add_config_options(CLI::App* cmd, std::string& config, std::vector<std::string>& overrides,
+                               const std::string& set_doc = "Override a config key: dotted.key=value (repeatable)") {
+  cmd->add_option("config", config, "Platform config (YAML)")->required();
+  cmd->add_option("--set", overrides, set_doc);
+}
+inline void add_out_option(CLI::App* cmd, std::string& out_dir) {
+  cmd->add_option("--out", out_dir, "Output directory")->capture_default_str();
+}
+template <class T>
+void add_count_option(CLI::App* cmd, const std::string& name, T& value, const std::string& doc) {
+  cmd->add_option(name, value, doc)->capture_default_str()->check(count_at_least(1));
 }
 
 }  // namespace gfx::vp

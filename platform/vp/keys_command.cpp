@@ -25,18 +25,10 @@ struct Row {
   std::string key, value, doc;
 };
 
-std::vector<std::string> parts_of(const std::string& p) {
-  std::vector<std::string> v;
-  std::size_t start = 0, dot;
-  while ((dot = p.find('.', start)) != std::string::npos) v.push_back(p.substr(start, dot - start)), start = dot + 1;
-  v.push_back(p.substr(start));
-  return v;
-}
-
 bool matches(const std::string& pattern, const std::string& key) {
   if (pattern.empty() || key == pattern || key.compare(0, pattern.size() + 1, pattern + ".") == 0) return true;
   if (pattern.find('*') == std::string::npos) return key.find(pattern) != std::string::npos;
-  const std::vector<std::string> want = parts_of(pattern), have = parts_of(key);
+  const std::vector<std::string> want = config::split_path(pattern), have = config::split_path(key);
   if (want.size() > have.size()) return false;
   for (std::size_t i = 0; i < want.size(); ++i)
     if (want[i] != "*" && want[i] != have[i]) return false;

@@ -226,11 +226,9 @@ Command register_reproduce_thesis(CLI::App& app) {
   cmd->add_option("--scene", o->scene,
                   std::string("Config whose scene the integrated pipeline draws (default ") + kDefaultScene + ")");
   cmd->add_option("--set", o->overrides, "Override a config key in every run: dotted.key=value (repeatable)");
-  cmd->add_option("--out", o->out_dir, "Output directory")->capture_default_str();
-  cmd->add_option("--items", o->items, "Items fed to each unit alone")->capture_default_str()->check(count_at_least(1));
-  cmd->add_option("--fill-line-pixels", o->fill_line_pixels, "Line length of the fill-rate run")
-      ->capture_default_str()
-      ->check(count_at_least(1));
+  add_out_option(cmd, o->out_dir);
+  add_count_option(cmd, "--items", o->items, "Items fed to each unit alone");
+  add_count_option(cmd, "--fill-line-pixels", o->fill_line_pixels, "Line length of the fill-rate run");
   cmd->add_flag("--skip-pipeline", o->skip_pipeline, "Only the units alone");
   cmd->footer(
       "Example: vp reproduce-thesis --out out/thesis\n"

@@ -141,13 +141,7 @@ int run_command(const RunOptions& o) {
   }
   config::Config cfg;
   program::SceneProgram prog;
-  try {
-    cfg = config::load_config(o.config, o.overrides);
-    prog = program::build_scene_program(cfg);
-  } catch (const config::InputError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  }
+  if (!load_config_and_scene(o.config, o.overrides, cfg, prog)) return 2;
   const config::Fidelity level = cfg.platform.fidelity;
   if (!o.vcd.empty() && level != config::Fidelity::cycle) {
     std::fprintf(stderr, "vp run: --vcd needs platform.fidelity=cycle (the handshake signals exist only there); it is %s\n",
@@ -296,9 +290,8 @@ int run_command(const RunOptions& o) {
 Command register_run(CLI::App& app) {
   auto opts = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Run the firmware on the platform; write frame PNGs and stats.json");
-  cmd->add_option("config", opts->config, "Platform config (YAML)")->required();
-  cmd->add_option("--set", opts->overrides, "Override a config key: dotted.key=value (repeatable)");
-  cmd->add_option("--out", opts->out_dir, "Output directory")->capture_default_str();
+  add_config_options(cmd, opts->config, opts->overrides);
+  add_out_option(cmd, opts->out_dir);
   cmd->add_flag("--log-regs", opts->log_registers,
                 "Log every register access: time in ns, W/R, register, value (floats decoded); = --log regs=debug");
   cmd->add_option("--log", opts->log,
@@ -318,10 +311,8 @@ Command register_run(CLI::App& app) {
   cmd->add_option("--trace", opts->trace,
                   "fidelity at or cycle: write per-stage busy/stall intervals, FIFO levels, the CPU's bus accesses "
                   "and the ZBT's grants as Chrome trace-event JSON (open in Perfetto)");
-  cmd->add_option("--trace-max-events", opts->trace_max_events,
-                  "--trace: stop recording after this many events (the file and stderr say it was cut)")
-      ->capture_default_str()
-      ->check(count_at_least(1));
+  add_count_option(cmd, "--trace-max-events", opts->trace_max_events,
+                   "--trace: stop recording after this many events (the file and stderr say it was cut)");
   cmd->add_option("--trace-window", opts->trace_window,
                   "--trace: only what overlaps START_US:END_US of simulated time (100:250, 100:, :250)");
   cmd->add_option("--trace-stages", opts->trace_stages,

@@ -12,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "gfx/config/input_error.h"
 #include "gfx/config/schema.h"
 #include "gfx/scene/mesh.h"
 #include "gfx/sweep/metrics.h"
@@ -21,6 +22,18 @@
 #endif
 
 namespace gfx::vp {
+
+bool load_config_and_scene(const std::string& config, const std::vector<std::string>& overrides, config::Config& cfg,
+                           program::SceneProgram& prog) {
+  try {
+    cfg = config::load_config(config, overrides);
+    prog = program::build_scene_program(cfg);
+  } catch (const config::InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return false;
+  }
+  return true;
+}
 
 namespace fs = std::filesystem;
 

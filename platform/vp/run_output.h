@@ -10,8 +10,14 @@
 
 #include "gfx/config/config.h"
 #include "gfx/output/stats.h"
+#include "gfx/program/scene_program.h"
 
 namespace gfx::vp {
+
+// The config with its --set overrides, and the scene program it draws; on
+// bad input prints its one line and returns false (exit status 2).
+bool load_config_and_scene(const std::string& config, const std::vector<std::string>& overrides, config::Config& cfg,
+                           program::SceneProgram& prog);
 
 // vp's version (the project's, from CMake).
 const char* version();

@@ -23,6 +23,7 @@
 #include "gfx/reference/endpoint_error.h"
 #include "gfx/scene/mesh.h"
 #include "gfx/sweep/results.h"
+#include "run_output.h"
 
 namespace gfx::vp {
 
@@ -69,13 +70,7 @@ std::string opt(const std::optional<double>& v, const char* f = "{:.3f}") {
 int tradeoff(const TradeoffOptions& o) {
   config::Config cfg;
   program::SceneProgram prog;
-  try {
-    cfg = config::load_config(o.config, o.overrides);
-    prog = program::build_scene_program(cfg);
-  } catch (const config::InputError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  }
+  if (!load_config_and_scene(o.config, o.overrides, cfg, prog)) return 2;
   const fs::path out(o.out_dir);
   fs::create_directories(out / "runs");
 
@@ -216,12 +211,9 @@ int tradeoff(const TradeoffOptions& o) {
 Command register_tradeoff(CLI::App& app) {
   auto o = std::make_shared<TradeoffOptions>();
   CLI::App* cmd = app.add_subcommand("tradeoff", "Run the scene at every fidelity and number format: cost and error");
-  cmd->add_option("config", o->config, "Platform config (YAML)")->required();
-  cmd->add_option("--set", o->overrides, "Override a config key for every run (repeatable)");
-  cmd->add_option("--out", o->out_dir, "Output directory")->capture_default_str();
-  cmd->add_option("--repeat", o->repeat, "Runs per point; the wall time is their median")
-      ->capture_default_str()
-      ->check(count_at_least(1));
+  add_config_options(cmd, o->config, o->overrides, "Override a config key for every run (repeatable)");
+  add_out_option(cmd, o->out_dir);
+  add_count_option(cmd, "--repeat", o->repeat, "Runs per point; the wall time is their median");
   cmd->footer(
       "Example: vp tradeoff configs/scenes/bunny.yaml --repeat 3 --out out/tradeoff\n"
       "Runs every fidelity level x number format; prints the table and writes tradeoff.csv, .md and .png.\n"

@@ -54,16 +54,11 @@ int unit_bench_command(const UnitBenchOptions& o) {
 Command register_unit_bench(CLI::App& app) {
   auto opts = std::make_shared<UnitBenchOptions>();
   CLI::App* cmd = app.add_subcommand("unit-bench", "One unit alone at fidelity cycle, back to back; JSON on stdout");
-  cmd->add_option("config", opts->config, "Platform config (YAML)")->required();
-  cmd->add_option("--set", opts->overrides, "Override a config key: dotted.key=value (repeatable)");
+  add_config_options(cmd, opts->config, opts->overrides);
   cmd->add_option("--stage", opts->stage, "input, world, view, clipper, projection, screen, float_to_int, rasterizer")
       ->required();
-  cmd->add_option("--items", opts->items, "Tokens to feed (vertices; lines for the rasterizer)")
-      ->capture_default_str()
-      ->check(count_at_least(1));
-  cmd->add_option("--line-pixels", opts->line_pixels, "rasterizer: pixels per line (1 = one-pixel lines)")
-      ->capture_default_str()
-      ->check(count_at_least(1));
+  add_count_option(cmd, "--items", opts->items, "Tokens to feed (vertices; lines for the rasterizer)");
+  add_count_option(cmd, "--line-pixels", opts->line_pixels, "rasterizer: pixels per line (1 = one-pixel lines)");
   cmd->footer(
       "Example: vp unit-bench configs/thesis_virtex5.yaml --stage clipper --items 20000\n"
       "Prints the unit's throughput at its clock (items/s, pixels/s) as JSON; vp reproduce-thesis runs it a unit.\n"

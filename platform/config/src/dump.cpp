@@ -1,5 +1,6 @@
 // The effective config written back out, walking the schema in order.
 #include <algorithm>
+#include <functional>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -11,17 +12,6 @@
 namespace gfx::config {
 
 namespace {
-
-std::vector<std::string> split_path(const std::string& path) {
-  std::vector<std::string> parts;
-  std::size_t start = 0;
-  for (;;) {
-    std::size_t dot = path.find('.', start);
-    parts.push_back(path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
-    if (dot == std::string::npos) return parts;
-    start = dot + 1;
-  }
-}
 
 // Numbers as their shortest round-trip text (169.578, not 169.57800000000001).
 std::string number(double v) { return fmt::format("{}", v); }
@@ -60,6 +50,28 @@ std::string join_parts(const std::vector<std::string>& parts, std::size_t n) {
   return out;
 }
 
+// Closes the open YAML maps that `path` is not inside (calling
+// `before_close` with each one's dotted path first) and opens its parent
+// sections; returns its leaf, the key to write next.
+std::string enter_sections(YAML::Emitter& out, std::vector<std::string>& open, const std::string& path,
+                           const std::function<void(const std::string&)>& before_close) {
+  std::vector<std::string> parts = split_path(path);
+  const std::string leaf = parts.back();
+  parts.pop_back();
+  std::size_t common = 0;
+  while (common < open.size() && common < parts.size() && open[common] == parts[common]) ++common;
+  while (open.size() > common) {
+    if (before_close) before_close(join_parts(open, open.size()));
+    out << YAML::EndMap;
+    open.pop_back();
+  }
+  while (open.size() < parts.size()) {
+    out << YAML::Key << parts[open.size()] << YAML::Value << YAML::BeginMap;
+    open.push_back(parts[open.size()]);
+  }
+  return leaf;
+}
+
 // The lists (scene.objects, ...) whose parent section is `section`, as YAML
 // sequences of mappings; empty lists are left out (they are the default).
 void emit_lists(YAML::Emitter& out, const Config& c, const std::string& section) {
@@ -71,20 +83,7 @@ void emit_lists(YAML::Emitter& out, const Config& c, const std::string& section)
       out << YAML::Flow << YAML::BeginMap;
       std::vector<std::string> open;
       for (const KeySpec& k : l.items) {
-        std::vector<std::string> parts = split_path(k.path);
-        const std::string leaf = parts.back();
-        parts.pop_back();
-        std::size_t common = 0;
-        while (common < open.size() && common < parts.size() && open[common] == parts[common]) ++common;
-        while (open.size() > common) {
-          out << YAML::EndMap;
-          open.pop_back();
-        }
-        while (open.size() < parts.size()) {
-          out << YAML::Key << parts[open.size()] << YAML::Value << YAML::BeginMap;
-          open.push_back(parts[open.size()]);
-        }
-        out << YAML::Key << leaf << YAML::Value;
+        out << YAML::Key << enter_sections(out, open, k.path, {}) << YAML::Value;
         emit_value(out, k, k.get_at(c, i));
       }
       while (!open.empty()) {
@@ -104,6 +103,11 @@ nlohmann::json json_value(const Value& v) {
   if (auto s = std::get_if<std::string>(&v)) return *s;
   if (auto v3 = std::get_if<glm::dvec3>(&v)) return {v3->x, v3->y, v3->z};
   if (auto rgb = std::get_if<Rgb>(&v)) return {rgb->r, rgb->g, rgb->b};
+  if (auto l = std::get_if<Lines2d>(&v)) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& line : *l) a.push_back({line[0], line[1], line[2], line[3]});
+    return a;
+  }
   return nullptr;
 }
 
@@ -125,20 +129,8 @@ std::string dump_yaml(const Config& c, bool with_docs) {
     // not load back next to the list).
     if (!c.scene.object_list.empty() && std::find(short_form.begin(), short_form.end(), k.path) != short_form.end())
       continue;
-    std::vector<std::string> parts = split_path(k.path);
-    const std::string leaf = parts.back();
-    parts.pop_back();
-    std::size_t common = 0;
-    while (common < open.size() && common < parts.size() && open[common] == parts[common]) ++common;
-    while (open.size() > common) {
-      emit_lists(out, c, join_parts(open, open.size()));
-      out << YAML::EndMap;
-      open.pop_back();
-    }
-    while (open.size() < parts.size()) {
-      out << YAML::Key << parts[open.size()] << YAML::Value << YAML::BeginMap;
-      open.push_back(parts[open.size()]);
-    }
+    const std::string leaf =
+        enter_sections(out, open, k.path, [&](const std::string& section) { emit_lists(out, c, section); });
     out << YAML::Key << leaf << YAML::Value;
     emit_value(out, k, k.get(c));
     if (with_docs) out << YAML::Comment(k.doc);
@@ -157,17 +149,7 @@ nlohmann::json to_json(const Config& c) {
   for (const KeySpec& k : schema()) {
     nlohmann::json* node = &j;
     for (const std::string& part : split_path(k.path)) node = &(*node)[part];
-    const Value v = k.get(c);
-    if (auto b = std::get_if<bool>(&v)) *node = *b;
-    else if (auto i = std::get_if<long long>(&v)) *node = *i;
-    else if (auto d = std::get_if<double>(&v)) *node = *d;
-    else if (auto s = std::get_if<std::string>(&v)) *node = *s;
-    else if (auto v3 = std::get_if<glm::dvec3>(&v)) *node = {v3->x, v3->y, v3->z};
-    else if (auto rgb = std::get_if<Rgb>(&v)) *node = {rgb->r, rgb->g, rgb->b};
-    else if (auto l = std::get_if<Lines2d>(&v)) {
-      *node = nlohmann::json::array();
-      for (const auto& line : *l) node->push_back({line[0], line[1], line[2], line[3]});
-    }
+    *node = json_value(k.get(c));
   }
   for (const ListSpec& l : list_schema()) {
     if (l.size(c) == 0) continue;

@@ -64,21 +64,6 @@ std::string join(const std::vector<std::string>& v, const char* sep = ", ") {
   return s;
 }
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
-}
-
 std::string unknown_key_message(const std::string& path) {
   std::string best;
   std::size_t best_d = std::string::npos;
@@ -202,17 +187,10 @@ class Loader {
            prefix.empty() ? "expected a mapping of keys (" + join(sections().at("")) + ") at the top level, got " +
                                 describe(map)
                           : "expected a mapping (keys " + join(sections().at(prefix)) + "), got " + describe(map));
-    std::map<std::string, int> seen;
-    for (const auto& kv : map) {
-      const int key_line = line_of(kv.first, line);
-      if (!kv.first.IsScalar() || kv.first.Scalar().empty())
-        fail(key_line, prefix, "a key must be a plain name, got " + describe(kv.first));
-      const std::string name = kv.first.Scalar();
-      const std::string path = prefix.empty() ? name : prefix + "." + name;
-      auto [it, fresh] = seen.emplace(name, key_line);
-      if (!fresh) fail(key_line, path, fmt::format("duplicate key (first set at line {})", it->second));
-      apply(path, kv.second, key_line);
-    }
+    auto path_of = [&](const std::string& name) { return prefix.empty() ? name : prefix + "." + name; };
+    for_each_key(map, line, prefix, path_of, [&](const std::string& name, const YAML::Node& value, int key_line) {
+      apply(path_of(name), value, key_line);
+    });
   }
 
   // Applies `value` to the key or section at `path`.
@@ -262,29 +240,23 @@ class Loader {
     const std::string here = rel.empty() ? prefix : prefix + "." + rel;
     if (map.IsNull()) return;
     if (!map.IsMap()) fail(line_of(map, line), here, "expected a mapping (keys " + join(l.children(rel)) + "), got " + describe(map));
-    std::map<std::string, int> seen;
-    for (const auto& kv : map) {
-      const int key_line = line_of(kv.first, line);
-      if (!kv.first.IsScalar() || kv.first.Scalar().empty())
-        fail(key_line, here, "a key must be a plain name, got " + describe(kv.first));
-      const std::string name = kv.first.Scalar();
-      const std::string sub = rel.empty() ? name : rel + "." + name;
-      const std::string full = prefix + "." + sub;
-      auto [it, fresh] = seen.emplace(name, key_line);
-      if (!fresh) fail(key_line, full, fmt::format("duplicate key (first set at line {})", it->second));
+    auto sub_of = [&](const std::string& name) { return rel.empty() ? name : rel + "." + name; };
+    auto full_of = [&](const std::string& name) { return prefix + "." + sub_of(name); };
+    for_each_key(map, line, here, full_of, [&](const std::string& name, const YAML::Node& value, int key_line) {
+      const std::string sub = sub_of(name), full = full_of(name);
       if (const KeySpec* k = l.find_item(sub)) {
         KeySpec named = *k;
         named.path = full;
-        const int vline = kv.second.IsNull() ? key_line : line_of(kv.second, key_line);
-        k->set_at(c_, index, parse_value(named, kv.second, vline));
+        const int vline = value.IsNull() ? key_line : line_of(value, key_line);
+        k->set_at(c_, index, parse_value(named, value, vline));
         c_.origins[full] = Origin{src_.file, vline};
         set_keys.insert(sub);
       } else if (l.is_item_section(sub)) {
-        apply_item_section(l, index, kv.second, sub, prefix, key_line, set_keys);
+        apply_item_section(l, index, value, sub, prefix, key_line, set_keys);
       } else {
         fail(key_line, full, "unknown key (expected one of " + join(l.children(rel)) + " under " + here + ")");
       }
-    }
+    });
   }
 
   [[noreturn]] void fail(int line, const std::string& key, const std::string& message) const {
@@ -292,6 +264,23 @@ class Loader {
   }
 
  private:
+  // fn(name, value, key_line) for each key of `map`, after the checks every
+  // mapping's keys get: a plain name (else an error at `where`), not set
+  // twice in it (an error at path_of(name)).
+  template <class PathOf, class Fn>
+  void for_each_key(const YAML::Node& map, int line, const std::string& where, PathOf path_of, Fn fn) const {
+    std::map<std::string, int> seen;
+    for (const auto& kv : map) {
+      const int key_line = line_of(kv.first, line);
+      if (!kv.first.IsScalar() || kv.first.Scalar().empty())
+        fail(key_line, where, "a key must be a plain name, got " + describe(kv.first));
+      const std::string name = kv.first.Scalar();
+      auto [it, fresh] = seen.emplace(name, key_line);
+      if (!fresh) fail(key_line, path_of(name), fmt::format("duplicate key (first set at line {})", it->second));
+      fn(name, kv.second, key_line);
+    }
+  }
+
   int line_of(const YAML::Node& n, int fallback) const {
     if (!src_.has_lines) return 0;
     return n.Mark().line >= 0 ? n.Mark().line + 1 : fallback;
@@ -637,16 +626,11 @@ Config parse_config(const std::string& text, const std::string& path, const std:
 }
 
 Config load_config(const std::string& path, const std::vector<std::string>& overrides) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "", "cannot read config: is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", std::string("cannot open config: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  Config c = parse_config(text.str(), path, overrides);
+  const std::string text = read_input_file(path, "config");
+  Config c = parse_config(text, path, overrides);
   // A file with no keys (empty, or comments only) would run the defaults:
   // more likely the wrong file than a wish for the built-in cube.
-  if (YAML::Load(text.str()).IsNull())
+  if (YAML::Load(text).IsNull())
     throw InputError(path, 0, "",
                      "empty config: no keys, only comments or nothing (configs/default.yaml sets every key; "
                      "vp keys lists them)");

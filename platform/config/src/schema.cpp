@@ -68,34 +68,31 @@ void from_value(const Value& v, numeric::Format& out) {
 struct Table {
   std::vector<KeySpec> keys;
 
-  // `ref` is a generic lambda returning the member for a (const) Config&.
+  // A key of the config: `ref` is a generic lambda returning the member for
+  // a (const) Config&.
   template <class Ref>
   KeySpec& add(std::string path, KeyType type, std::string doc, Ref ref) {
-    KeySpec k;
-    k.path = std::move(path);
-    k.type = type;
-    k.doc = std::move(doc);
+    KeySpec& k = add_key(std::move(path), type, std::move(doc));
     k.get = [ref](const Config& c) { return to_value(ref(c)); };
     k.set = [ref](Config& c, const Value& v) { from_value(v, ref(c)); };
-    keys.push_back(std::move(k));
-    return keys.back();
+    return k;
   }
-};
-
-// The keys of a list's items: `ref` returns the member for (Config&, index).
-struct ItemTable {
-  std::vector<KeySpec> keys;
-
+  // A key of a list's items: `ref` returns the member for (Config&, index).
   template <class Ref>
-  KeySpec& add(std::string path, KeyType type, std::string doc, Ref ref) {
-    KeySpec k;
+  KeySpec& add_item(std::string path, KeyType type, std::string doc, Ref ref) {
+    KeySpec& k = add_key(std::move(path), type, std::move(doc));
+    k.get_at = [ref](const Config& c, std::size_t i) { return to_value(ref(c, i)); };
+    k.set_at = [ref](Config& c, std::size_t i, const Value& v) { from_value(v, ref(c, i)); };
+    return k;
+  }
+
+ private:
+  KeySpec& add_key(std::string path, KeyType type, std::string doc) {
+    KeySpec& k = keys.emplace_back();
     k.path = std::move(path);
     k.type = type;
     k.doc = std::move(doc);
-    k.get_at = [ref](const Config& c, std::size_t i) { return to_value(ref(c, i)); };
-    k.set_at = [ref](Config& c, std::size_t i, const Value& v) { from_value(v, ref(c, i)); };
-    keys.push_back(std::move(k));
-    return keys.back();
+    return k;
   }
 };
 
@@ -321,21 +318,21 @@ std::vector<ListSpec> build_lists() {
     l.doc = "several objects, each {model, transform, color, animation}; replaces scene.model and its keys";
     l.size = [](const Config& c) { return c.scene.object_list.size(); };
     l.resize = [](Config& c, std::size_t n) { c.scene.object_list.resize(n); };
-    ItemTable t;
-    t.add("model", KeyType::string, "cube, grid, sphere, or an OBJ file relative to this config",
+    Table t;
+    t.add_item("model", KeyType::string, "cube, grid, sphere, or an OBJ file relative to this config",
           [](auto& c, std::size_t i) -> auto& { return c.scene.object_list.at(i).model; })
         .file_path = true;
-    t.add("transform.translate", KeyType::vec3, "[x, y, z], applied last",
+    t.add_item("transform.translate", KeyType::vec3, "[x, y, z], applied last",
           [](auto& c, std::size_t i) -> auto& { return c.scene.object_list.at(i).transform.translate; });
-    t.add("transform.rotate_deg", KeyType::vec3, "[x, y, z] degrees: Rz * Ry * Rx, right-handed",
+    t.add_item("transform.rotate_deg", KeyType::vec3, "[x, y, z] degrees: Rz * Ry * Rx, right-handed",
           [](auto& c, std::size_t i) -> auto& { return c.scene.object_list.at(i).transform.rotate_deg; });
-    t.add("transform.scale", KeyType::scale, "a number, or [x, y, z]; applied first",
+    t.add_item("transform.scale", KeyType::scale, "a number, or [x, y, z]; applied first",
           [](auto& c, std::size_t i) -> auto& { return c.scene.object_list.at(i).transform.scale; });
-    t.add("color", KeyType::rgb, "line colour [r, g, b], 0-255",
+    t.add_item("color", KeyType::rgb, "line colour [r, g, b], 0-255",
           [](auto& c, std::size_t i) -> auto& { return c.scene.object_list.at(i).color; });
-    t.add("animation.rotate_deg_per_frame", KeyType::vec3, "frame k adds k * this to rotate_deg",
+    t.add_item("animation.rotate_deg_per_frame", KeyType::vec3, "frame k adds k * this to rotate_deg",
           [](auto& c, std::size_t i) -> auto& { return c.scene.object_list.at(i).animation.rotate_deg_per_frame; });
-    t.add("animation.translate_per_frame", KeyType::vec3, "frame k adds k * this to translate",
+    t.add_item("animation.translate_per_frame", KeyType::vec3, "frame k adds k * this to translate",
           [](auto& c, std::size_t i) -> auto& { return c.scene.object_list.at(i).animation.translate_per_frame; });
     l.items = std::move(t.keys);
     l.required = {"model"};
@@ -347,13 +344,13 @@ std::vector<ListSpec> build_lists() {
     l.doc = "key positions {frame, eye, target}; eye and target are linear between keys";
     l.size = [](const Config& c) { return c.scene.camera.path.size(); };
     l.resize = [](Config& c, std::size_t n) { c.scene.camera.path.resize(n); };
-    ItemTable t;
-    between(t.add("frame", KeyType::integer, "the frame this key holds at",
+    Table t;
+    between(t.add_item("frame", KeyType::integer, "the frame this key holds at",
                   [](auto& c, std::size_t i) -> auto& { return c.scene.camera.path.at(i).frame; }),
             0, 1000000);
-    t.add("eye", KeyType::vec3, "camera position at that frame",
+    t.add_item("eye", KeyType::vec3, "camera position at that frame",
           [](auto& c, std::size_t i) -> auto& { return c.scene.camera.path.at(i).eye; });
-    t.add("target", KeyType::vec3, "the point looked at at that frame",
+    t.add_item("target", KeyType::vec3, "the point looked at at that frame",
           [](auto& c, std::size_t i) -> auto& { return c.scene.camera.path.at(i).target; });
     l.items = std::move(t.keys);
     l.required = {"frame", "eye", "target"};
@@ -417,6 +414,17 @@ const ListSpec* find_list(const std::string& path) {
   return nullptr;
 }
 
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> parts;
+  std::size_t start = 0, dot;
+  while ((dot = path.find('.', start)) != std::string::npos) {
+    parts.push_back(path.substr(start, dot - start));
+    start = dot + 1;
+  }
+  parts.push_back(path.substr(start));
+  return parts;
+}
+
 const KeySpec* find_key(const std::string& path) {
   static const std::map<std::string, const KeySpec*> index = [] {
     std::map<std::string, const KeySpec*> m;
@@ -429,13 +437,6 @@ const KeySpec* find_key(const std::string& path) {
 
 namespace {
 
-std::vector<std::string> path_parts(const std::string& p) {
-  std::vector<std::string> v;
-  std::size_t start = 0, dot;
-  while ((dot = p.find('.', start)) != std::string::npos) v.push_back(p.substr(start, dot - start)), start = dot + 1;
-  v.push_back(p.substr(start));
-  return v;
-}
 
 std::string number_text(double v, bool integer, bool hex) {
   if (integer && hex) return fmt::format("{:#x}", static_cast<long long>(v));
@@ -463,10 +464,10 @@ std::string range_text(const KeySpec& k, bool integer) {
 std::vector<std::string> matching_keys(const std::string& pattern) {
   if (pattern.find('*') == std::string::npos)
     return find_key(pattern) ? std::vector<std::string>{pattern} : std::vector<std::string>{};
-  const std::vector<std::string> want = path_parts(pattern);
+  const std::vector<std::string> want = split_path(pattern);
   std::vector<std::string> out;
   for (const KeySpec& spec : schema()) {
-    const std::vector<std::string> have = path_parts(spec.path);
+    const std::vector<std::string> have = split_path(spec.path);
     if (have.size() != want.size()) continue;
     bool match = true;
     for (std::size_t i = 0; i < want.size() && match; ++i) match = want[i] == "*" || want[i] == have[i];

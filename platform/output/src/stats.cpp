@@ -27,36 +27,20 @@ double RunStats::frames_per_s() const {
 const nlohmann::json& extra_defaults() {
   // Built key by key: one nested initializer list of this size tripped
   // AddressSanitizer (stack-buffer-overflow in json_ref under GCC 12 -O1).
+  // The object sorts its keys, so the order here is not the output's.
   static const nlohmann::json d = [] {
     nlohmann::json j = nlohmann::json::object();
-    j["display_mode"] = "";
-    j["elaborate"] = "";
-    j["units_left_out"] = nlohmann::json::array();
-    j["elaborate_why"] = "";
-    j["stopped"] = "";
-    j["stop_message"] = "";
-    j["cpu"]["isa"] = "";
-    j["cpu"]["firmware"] = "";
-    j["cpu"]["instructions"] = 0;
-    j["cpu"]["cycles"] = 0;
-    j["cpu"]["bus_wait_ns"] = 0;
-    j["cpu"]["irq_wait_ns"] = 0;
-    j["cpu"]["exit_code"] = 0;
-    j["cpu"]["reads"] = 0;
-    j["cpu"]["writes"] = 0;
-    j["cpu"]["bus_errors"] = 0;
-    j["cpu"]["irq_waits"] = 0;
-    j["cpu"]["syncs"] = 0;
-    j["vertices_unpaired"] = 0;
-    j["drain_checks"] = 0;
-    j["strip_restarts"] = 0;
-    j["zbt_storage"]["words"] = 0;
-    j["zbt_storage"]["page_words"] = 0;
-    j["zbt_storage"]["pages_allocated"] = 0;
-    j["zbt_storage"]["bytes_allocated"] = 0;
-    j["zbt_storage"]["bytes_if_allocated_whole"] = 0;
-    j["cycle"]["zbt_granted_cycles"] = 0;
-    j["cycle"]["cpu_write_stall_cycles"] = 0;
+    for (const char* k : {
+        "/display_mode", "/elaborate", "/elaborate_why", "/stopped", "/stop_message", "/cpu/isa", "/cpu/firmware"})
+      j[nlohmann::json::json_pointer(k)] = "";
+    for (const char* k : {
+        "/cpu/instructions", "/cpu/cycles", "/cpu/bus_wait_ns", "/cpu/irq_wait_ns", "/cpu/exit_code", "/cpu/reads",
+        "/cpu/writes", "/cpu/bus_errors", "/cpu/irq_waits", "/cpu/syncs", "/vertices_unpaired", "/drain_checks",
+        "/strip_restarts", "/zbt_storage/words", "/zbt_storage/page_words", "/zbt_storage/pages_allocated",
+        "/zbt_storage/bytes_allocated", "/zbt_storage/bytes_if_allocated_whole", "/cycle/zbt_granted_cycles",
+        "/cycle/cpu_write_stall_cycles"})
+      j[nlohmann::json::json_pointer(k)] = 0;
+    j[nlohmann::json::json_pointer("/units_left_out")] = nlohmann::json::array();
     return j;
   }();
   return d;

@@ -271,14 +271,7 @@ Mesh parse_obj(const std::string& text, const std::string& name) {
 }
 
 Mesh load_obj(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "", "cannot read OBJ file: is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", std::string("cannot open OBJ file: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, 0, "", "cannot read OBJ file");
-  return parse_obj(text.str(), path);
+  return parse_obj(config::read_input_file(path, "OBJ file"), path);
 }
 
 }  // namespace gfx::scene

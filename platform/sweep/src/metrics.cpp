@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "gfx/config/input_error.h"
 #include "gfx/output/stats.h"
 
 namespace gfx::sweep {
@@ -60,21 +61,6 @@ const std::set<std::string>& stats_fields() {
     return out;
   }();
   return fields;
-}
-
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diag = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
 }
 
 // The stats.json value at a dotted path; nullptr if absent. In an array of
@@ -163,7 +149,7 @@ std::string check_metric(const std::string& name) {
   std::string best;
   std::size_t best_d = std::string::npos;
   auto consider = [&](const std::string& c) {
-    const std::size_t d = edit_distance(name, c);
+    const std::size_t d = config::edit_distance(name, c);
     if (d < best_d) best_d = d, best = c;
   };
   for (const std::string& f : stats_fields()) consider(f);

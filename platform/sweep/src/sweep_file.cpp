@@ -302,13 +302,7 @@ SweepFile parse_sweep(const std::string& text, const std::string& path) {
 }
 
 SweepFile load_sweep(const std::string& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw InputError(path, 0, "", "cannot read sweep file: is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", std::string("cannot open sweep file: ") + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_sweep(text.str(), path);
+  return parse_sweep(config::read_input_file(path, "sweep file"), path);
 }
 
 }  // namespace gfx::sweep

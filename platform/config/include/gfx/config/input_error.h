@@ -10,6 +10,7 @@
 // status 2 on an InputError.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -23,5 +24,13 @@ struct InputError : std::runtime_error {
   std::string key;      // dotted path ("platform.clocks.sys_mhz"); empty if none
   std::string message;  // what is wrong, without the location
 };
+
+// The whole text of a file the user named, or an InputError naming it:
+// "cannot read WHAT: is a directory", "cannot open WHAT: <strerror>",
+// "cannot read WHAT" (WHAT: "config", "OBJ file", "sweep file").
+std::string read_input_file(const std::string& path, const std::string& what);
+
+// Levenshtein distance, for the "did you mean" of an unknown key or metric.
+std::size_t edit_distance(const std::string& a, const std::string& b);
 
 }  // namespace gfx::config

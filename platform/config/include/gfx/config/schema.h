@@ -79,6 +79,8 @@ const std::vector<KeySpec>& schema();
 
 // The key with this dotted path, or nullptr.
 const KeySpec* find_key(const std::string& path);
+// "ip.clipper.ii_cycles" -> {"ip", "clipper", "ii_cycles"}.
+std::vector<std::string> split_path(const std::string& path);
 
 // The keys of the one-object short form (scene.model, scene.transform.*,
 // scene.color, scene.animation.*) that scene.objects replaces.
