@@ -4,8 +4,12 @@ add_library(gfx_config
   src/config.cpp
   src/dump.cpp
   src/input_error.cpp
+  src/key_tree.cpp
   src/load_config.cpp
-  src/schema.cpp)
+  src/rules.cpp
+  src/yaml_text.cpp
+  src/schema.cpp
+  src/schema_lookup.cpp)
 target_include_directories(gfx_config PUBLIC include)
 target_link_libraries(gfx_config
   PUBLIC gfx_numeric glm::glm nlohmann_json::nlohmann_json
