@@ -256,24 +256,27 @@ int run_command(const RunOptions& o) {
         output::write_png(
             (std::filesystem::path(o.out_dir) / fmt::format("scanout_{:04d}.png", f.index)).string(), img);
       };
+    top::PlatformRun run;
     try {
-      stats = top::run_platform(cfg, prog, po, [&](int k, const top::DrawnFrame& f) {
+      run = top::run_platform(cfg, prog, po, [&](int k, const top::DrawnFrame& f) {
         output::write_png((std::filesystem::path(o.out_dir) / output::frame_file_name(k)).string(), to_image(f));
         progress.frame_done(k + 1);
       });
     } catch (const config::InputError& e) {
       std::fprintf(stderr, "%s\n", e.what());
       return 2;
-    } catch (top::RunStopped& e) {
-      // Cut short or failed: what it did so far, then one line.
-      e.stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      add_run_facts(e.stats, cfg, o.overrides);
-      progress.end();
-      output::write_stats((std::filesystem::path(o.out_dir) / "stats.json").string(), e.stats);
-      std::fprintf(stderr, "vp: %s (%d frame(s) and stats.json written to %s)\n", e.what(), e.stats.frames,
-                   o.out_dir.c_str());
-      return e.exit_status;
     }
+    if (run.exit_status != 0) {
+      // Cut short or failed: what it did so far, then one line.
+      run.stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      add_run_facts(run.stats, cfg, o.overrides);
+      progress.end();
+      output::write_stats((std::filesystem::path(o.out_dir) / "stats.json").string(), run.stats);
+      std::fprintf(stderr, "vp: %s (%d frame(s) and stats.json written to %s)\n", run.message.c_str(),
+                   run.stats.frames, o.out_dir.c_str());
+      return run.exit_status;
+    }
+    stats = std::move(run.stats);
   }
   stats.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   add_run_facts(stats, cfg, o.overrides);

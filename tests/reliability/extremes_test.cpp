@@ -160,8 +160,10 @@ RunResult run_platform_in_child(const gfx::config::Config& cfg, const SceneProgr
     int status = 3;
     try {
       nlohmann::json frames = nlohmann::json::array();
-      const gfx::output::RunStats s = gfx::top::run_platform(
-          cfg, p, gfx::top::PlatformOptions{}, [&](int, const gfx::top::DrawnFrame& f) { frames.push_back(f.rgb666); });
+      const gfx::output::RunStats s =
+          gfx::top::run_platform(cfg, p, gfx::top::PlatformOptions{},
+                                 [&](int, const gfx::top::DrawnFrame& f) { frames.push_back(f.rgb666); })
+              .stats;
       std::ofstream(result) << nlohmann::json{{"stats", gfx::output::to_json(s)}, {"frames", frames}}.dump();
       status = 0;
     } catch (const std::exception& e) {

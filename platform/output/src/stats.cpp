@@ -25,9 +25,8 @@ double RunStats::frames_per_s() const {
 }
 
 const nlohmann::json& extra_defaults() {
-  // Built key by key: one nested initializer list of this size tripped
-  // AddressSanitizer (stack-buffer-overflow in json_ref under GCC 12 -O1).
-  // The object sorts its keys, so the order here is not the output's.
+  // Built key by key from lists. The object sorts its keys, so the order
+  // here is not the output's.
   static const nlohmann::json d = [] {
     nlohmann::json j = nlohmann::json::object();
     for (const char* k : {

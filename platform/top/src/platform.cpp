@@ -31,7 +31,7 @@ std::uint64_t picoseconds(const sc_core::sc_time& t) {
 }
 
 template <class T>
-output::RunStats run_format(const config::Config& cfg, const program::SceneProgram& program,
+PlatformRun run_format(const config::Config& cfg, const program::SceneProgram& program,
                             const PlatformOptions& options, const DrawnFrameSink& sink) {
   const pipeline::TimingLevel level = timing_level(cfg.platform.fidelity);
   const cpu::FirmwareSpec firmware = options.firmware ? *options.firmware : cpu::resolve_firmware(cfg, "");
@@ -145,13 +145,12 @@ output::RunStats run_format(const config::Config& cfg, const program::SceneProgr
   stats.extra["elaborate"] = std::string(config::elaborate_name(cfg.platform.elaborate));
   stats.extra["units_left_out"] = accel_opts.plan.left_out;
   cpu.fill_stats(stats);
-  if (outcome.exit_status != 0) throw RunStopped(std::move(stats), outcome.exit_status, outcome.message);
-  return stats;
+  return PlatformRun{std::move(stats), outcome.exit_status, outcome.message};
 }
 
 }  // namespace
 
-output::RunStats run_platform(const config::Config& cfg, const program::SceneProgram& program,
+PlatformRun run_platform(const config::Config& cfg, const program::SceneProgram& program,
                               const PlatformOptions& options, const DrawnFrameSink& sink) {
   return numeric::dispatch_format(cfg.platform.number_format, [&](auto tag) {
     using T = typename decltype(tag)::type;

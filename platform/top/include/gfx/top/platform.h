@@ -33,25 +33,27 @@ struct PlatformOptions {
   int gdb_port = -1;  // vp run --gdb PORT (RV32 firmware); -1: none
 };
 
-// A run that did not complete: the firmware's main returned non-zero, or
-// the run was cut (platform.max_sim_time_ms, a deadlock, SIGINT, a bus error
-// or illegal instruction on the ISS). `stats` hold what it did up to there
-// (stats.json "stopped" says why); the frames finished so far went to the
-// sink. vp run writes the stats, prints what() on one line and exits with
-// exit_status (1, or 130 after SIGINT).
-struct RunStopped : std::runtime_error {
-  RunStopped(output::RunStats s, int status, const std::string& message)
-      : std::runtime_error(message), stats(std::move(s)), exit_status(status) {}
+// What a run did. exit_status 0: it completed. Otherwise it did not: the
+// firmware's main returned non-zero, or the run was cut
+// (platform.max_sim_time_ms, a deadlock, SIGINT, a bus error or illegal
+// instruction on the ISS); `stats` hold what it did up to there (stats.json
+// "stopped" says why), the frames finished so far went to the sink, and
+// `message` says why on one line. vp run writes the stats, prints the message
+// and exits with exit_status (1, or 130 after SIGINT). A return, not an
+// exception: an exception thrown after SystemC's coroutines ran leaves
+// AddressSanitizer's stack shadow stale (google/sanitizers#189), which the
+// sanitizer build then reports falsely.
+struct PlatformRun {
   output::RunStats stats;
-  int exit_status;
+  int exit_status = 0;
+  std::string message;
 };
 
 using DrawnFrameSink = std::function<void(int frame, const DrawnFrame& f)>;
 
 // One simulation per process (SystemC elaborates once). Throws
-// config::InputError for a config the platform cannot be built from, and
-// RunStopped for a run that did not complete.
-output::RunStats run_platform(const config::Config& cfg, const program::SceneProgram& program,
+// config::InputError for a config the platform cannot be built from.
+PlatformRun run_platform(const config::Config& cfg, const program::SceneProgram& program,
                               const PlatformOptions& options, const DrawnFrameSink& sink);
 
 // The level that `platform.fidelity` picks for the stage modules and the CPU:
