@@ -20,10 +20,11 @@ if(GFX_WERROR)
   add_compile_options(-Werror)
 endif()
 
-# Sanitizers (scripts/sanitize, scripts/fuzz). GFX_SANITIZE: the whole build
-# with AddressSanitizer and UndefinedBehaviorSanitizer, stopping at the first
-# report. GFX_FUZZ: the same with clang's coverage instrumentation for
-# libFuzzer (scripts/fuzz builds only the targets of tests/fuzz).
+# Sanitizers. GFX_SANITIZE: the whole build with AddressSanitizer and
+# UndefinedBehaviorSanitizer, stopping at the first report. GFX_FUZZ: the
+# same with clang's coverage instrumentation for libFuzzer, and the libFuzzer
+# targets of tests/fuzz besides the rest: the sanitizer build of
+# scripts/sanitize and scripts/fuzz (scripts/sanitize-env).
 option(GFX_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(GFX_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang-14)" OFF)
 if(GFX_SANITIZE OR GFX_FUZZ)

@@ -4,24 +4,25 @@
 # LLVMFuzzerTestOneInput in fuzz_<name>.cpp with its seed corpus (and the
 # inputs of any bug it found) in corpus/<name>/.
 #
-# GFX_FUZZ=ON (clang-14, see scripts/fuzz): each target is a libFuzzer binary
-# fuzz_<name>, the whole project instrumented for coverage with ASan and
-# UBSan. Otherwise each target is built with replay_main.cpp as
-# fuzz_<name>_replay, and CTest runs it over its corpus, so the invariants
-# are checked on every test run (and under GFX_SANITIZE).
+# Each target's sources build once (an object library) and link into
+# fuzz_<name>_replay, with replay_main.cpp, which CTest runs over the corpus
+# (fuzz_corpus_<name>): every test run checks the invariants on the seeds
+# and the regressions, under the sanitizers too. With GFX_FUZZ (clang-14, the
+# sanitizer build of scripts/sanitize, which scripts/fuzz uses) the same
+# objects also link with libFuzzer into fuzz_<name>.
 function(gfx_fuzz_target name)
   cmake_parse_arguments(F "" "" "SOURCES;LIBS;INCLUDES" ${ARGN})
+  add_library(fuzz_${name}_input OBJECT ${F_SOURCES})
+  target_include_directories(fuzz_${name}_input PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${F_INCLUDES})
+  target_link_libraries(fuzz_${name}_input PUBLIC ${F_LIBS} fmt::fmt)
+  add_executable(fuzz_${name}_replay replay_main.cpp)
+  target_link_libraries(fuzz_${name}_replay PRIVATE fuzz_${name}_input)
+  add_test(NAME fuzz_corpus_${name} COMMAND fuzz_${name}_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
   if(GFX_FUZZ)
-    set(exe fuzz_${name})
-    add_executable(${exe} ${F_SOURCES})
-    target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
-  else()
-    set(exe fuzz_${name}_replay)
-    add_executable(${exe} ${F_SOURCES} replay_main.cpp)
-    add_test(NAME fuzz_corpus_${name} COMMAND ${exe} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+    add_executable(fuzz_${name} $<TARGET_OBJECTS:fuzz_${name}_input>)
+    target_link_libraries(fuzz_${name} PRIVATE ${F_LIBS} fmt::fmt)
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   endif()
-  target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${F_INCLUDES})
-  target_link_libraries(${exe} PRIVATE ${F_LIBS} fmt::fmt)
 endfunction()
 
 gfx_fuzz_target(config SOURCES fuzz_config.cpp LIBS gfx_config)
