@@ -6,6 +6,7 @@ add_library(gfx_config
   src/input_error.cpp
   src/key_tree.cpp
   src/load_config.cpp
+  src/processor_keys.cpp
   src/rules.cpp
   src/yaml_text.cpp
   src/schema.cpp

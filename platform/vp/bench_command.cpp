@@ -37,6 +37,7 @@
 #include "child_run.h"
 #include "commands.h"
 #include "gfx/config/config.h"
+#include "gfx/config/processor_keys.h"
 #include "gfx/output/png.h"
 
 namespace gfx::vp {
@@ -124,7 +125,9 @@ int bench(const BenchOptions& o) {
       return 2;
     }
     try {
-      scene_mhz[s] = config::load_config(path->string(), o.overrides).platform.clocks.sys_mhz;
+      std::vector<std::string> set = o.overrides;  // the clock only: the processor's keys at their defaults
+      for (const std::string& d : config::processor_default_overrides()) set.push_back(d);
+      scene_mhz[s] = config::load_config(path->string(), set).platform.clocks.sys_mhz;
     } catch (const config::InputError& e) {
       std::fprintf(stderr, "%s\n", e.what());
       return 2;
@@ -171,6 +174,8 @@ int bench(const BenchOptions& o) {
       args.insert(args.end(), {"--set", "platform.fidelity=" + p.level, "--set", "platform.number_format=" + p.format,
                                "--out", p.dir.string()});
       if (p.timed()) args.insert(args.end(), {"--set", "platform.cpu.isa=" + p.isa});
+      else  // no processor at reference: platform.cpu.* at their defaults
+        for (const std::string& d : config::processor_default_overrides()) args.insert(args.end(), {"--set", d});
       if (tty) {
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
         std::fprintf(stderr, "\rvp bench: run %zu/%zu (pass %d/%d) %s %s/%s, %.0f s so far          ", done, total,

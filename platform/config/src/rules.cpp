@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 
+#include "gfx/config/processor_keys.h"
 #include "gfx/config/schema.h"
 #include "load_parts.h"
 
@@ -129,6 +130,7 @@ void check_rules(const Config& c) {
     throw c.error_at(at, *message);
   }
   check_camera_path(c);
+  check_processor_keys(c);
 }
 
 }  // namespace gfx::config::detail

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "gfx/config/config.h"
+#include "gfx/config/processor_keys.h"
 
 namespace gfx::config {
 namespace {
@@ -370,6 +371,62 @@ TEST(SetErrors, RuleBrokenByTheFileIsReportedAtTheFileEvenAfterOverrides) {
   EXPECT_EQ(error_of("scene:\n  camera:\n    far: 0.5\n", {"platform.fidelity=at"}),
             "configs/cfg.yaml:3: scene.camera.far: scene.camera.far (0.5) must be greater than "
             "scene.camera.near (1)");
+}
+
+// --- the processor's keys at fidelity reference -------------------------------
+
+// No processor runs at reference: a platform.cpu.* key off its default would
+// be ignored, so it is refused where it was set; at its default (as
+// configs/default.yaml and the config.yaml vp run writes give every key) it
+// is fine.
+TEST(ProcessorKeys, OffTheirDefaultAtReferenceAreRefusedWhereSet) {
+  const std::string tail = " would be ignored: set platform.fidelity to lt, at or cycle, or leave platform.cpu.* at "
+                           "their defaults";
+  EXPECT_EQ(error_of("platform:\n  fidelity: reference\n  cpu:\n    isa: rv32\n"),
+            "configs/cfg.yaml:4: platform.cpu.isa: no processor runs at platform.fidelity reference, so rv32" + tail);
+  // The fidelity at its default (reference) counts the same.
+  EXPECT_EQ(error_of("platform:\n  cpu:\n    memory_bytes: 0x20000\n"),
+            "configs/cfg.yaml:3: platform.cpu.memory_bytes: no processor runs at platform.fidelity reference, so "
+            "131072" + tail);
+  EXPECT_EQ(error_of("platform:\n  cpu: {scene_base: 0x20000000}\n"),
+            "configs/cfg.yaml:2: platform.cpu.scene_base: no processor runs at platform.fidelity reference, so "
+            "0x20000000" + tail);
+  // From an override: the override is named.
+  EXPECT_EQ(error_of("platform:\n  fidelity: at\n", {"platform.cpu.cpi=2", "platform.fidelity=reference"}),
+            "--set platform.cpu.cpi=2: platform.cpu.cpi: no processor runs at platform.fidelity reference, so 2" +
+                tail);
+  EXPECT_EQ(error_of("scene:\n  frames: 1\n", {"platform.cpu.firmware=my.elf"}),
+            "--set platform.cpu.firmware=my.elf: platform.cpu.firmware: no processor runs at platform.fidelity "
+            "reference, so my.elf" + tail);
+  EXPECT_EQ(error_of("platform:\n  cpu:\n    bus_cycles_per_access: 4\n"),
+            "configs/cfg.yaml:3: platform.cpu.bus_cycles_per_access: no processor runs at platform.fidelity "
+            "reference, so 4" + tail);
+}
+
+TEST(ProcessorKeys, AtTheirDefaultAtReferenceOrAnyValueAboveItAreFine) {
+  EXPECT_EQ(error_of("platform:\n  fidelity: reference\n  cpu:\n    isa: host\n    firmware: example\n"
+                     "    cpi: 1\n    memory_base: 0\n"),
+            "(no error)");
+  for (const char* level : {"lt", "at", "cycle"})
+    EXPECT_EQ(error_of(std::string("platform:\n  fidelity: ") + level + "\n  cpu:\n    isa: rv32\n    cpi: 2\n"),
+              "(no error)")
+        << level;
+}
+
+TEST(ProcessorKeys, DefaultOverridesLetAToolDeriveAReferenceRun) {
+  // What sweep, tradeoff and bench add when they run a config at reference.
+  std::vector<std::string> set = {"platform.fidelity=reference"};
+  const std::vector<std::string> d = processor_default_overrides();
+  set.insert(set.end(), d.begin(), d.end());
+  EXPECT_THAT(d, ::testing::Contains("platform.cpu.isa=host"));
+  EXPECT_THAT(d, ::testing::Contains("platform.cpu.firmware=example"));
+  EXPECT_THAT(d, ::testing::Contains("platform.cpu.scene_base=0x10000000"));
+  const std::string yaml = "platform:\n  fidelity: at\n  cpu:\n    isa: rv32\n    cpi: 3\n    memory_bytes: 0x20000\n";
+  EXPECT_NE(error_of(yaml, {"platform.fidelity=reference"}), "(no error)");
+  const Config c = parse_config(yaml, "configs/cfg.yaml", set);
+  EXPECT_EQ(c.platform.cpu.isa, Isa::host);
+  EXPECT_EQ(c.platform.cpu.cpi, 1.0);
+  EXPECT_EQ(c.platform.cpu.memory_bytes, Config{}.platform.cpu.memory_bytes);
 }
 
 }  // namespace

@@ -1,0 +1,4 @@
+platform:
+  fidelity: reference
+  cpu:
+    isa: rv32
