@@ -27,6 +27,7 @@ gfx_add_test(vp_run_output_test SOURCES vp/run_output_test.cpp LIBS gfx_vp_runne
 gfx_add_test(vp_tradeoff_test SOURCES vp/tradeoff_test.cpp LIBS gfx_vp_runner fmt::fmt)
 gfx_add_test(vp_reproduce_thesis_test SOURCES vp/reproduce_thesis_test.cpp LIBS gfx_vp_runner fmt::fmt)
 gfx_add_test(vp_bench_test SOURCES vp/bench_test.cpp LIBS gfx_vp_runner nlohmann_json::nlohmann_json fmt::fmt)
+gfx_add_test(vp_log_option_test SOURCES vp/log_option_test.cpp LIBS gfx_vp_runner fmt::fmt)
 
 # Firmware that users bring (RV32 ELF and host .so), run by vp.
 add_subdirectory(firmware)

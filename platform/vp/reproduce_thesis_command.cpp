@@ -20,7 +20,9 @@
 #include "child_run.h"
 #include "cli_checks.h"
 #include "commands.h"
+#include "log_option.h"
 #include "gfx/config/config.h"
+#include "gfx/config/processor_keys.h"
 #include "gfx/scene/mesh.h"
 #include "gfx/sweep/metrics.h"
 
@@ -42,6 +44,7 @@ struct ReproduceOptions {
   std::size_t items = 10000;
   int fill_line_pixels = 320;
   bool skip_pipeline = false;
+  std::vector<std::string> log;  // --log, given to every child run (their lines: DIR/log.txt)
 };
 
 // A child run that failed: its exit status (2 = bad input) and its output.
@@ -56,7 +59,12 @@ json unit_bench(const ReproduceOptions& o, const std::string& stage, const std::
                                    "--line-pixels", std::to_string(line_pixels)};
   for (const auto& s : o.overrides) args.insert(args.end(), {"--set", s});
   for (const auto& s : extra) args.insert(args.end(), {"--set", s});
+  // The units alone have no processor: its keys at their defaults (the
+  // config may be at reference, which refuses others).
+  for (const std::string& d : config::processor_default_overrides()) args.insert(args.end(), {"--set", d});
+  for (const std::string& a : log_args(o.log)) args.push_back(a);
   const ChildResult r = run_vp_child(args);
+  keep_child_log(o.log, (fs::path(o.out_dir) / "log.txt").string(), false, args, r.output);
   if (r.exit_status != 0)
     throw ChildFailed(r.exit_status == 2 ? 2 : 1, "vp unit-bench --stage " + stage + " failed:\n" + r.output);
   const auto brace = r.output.rfind('{');
@@ -128,8 +136,15 @@ int reproduce(ReproduceOptions o) {
   std::vector<Row> rows;
   std::string md_tail;
   const fs::path out(o.out_dir);
+  if (!apply_log(o.log, "reproduce-thesis")) return 2;
+  if (!o.log.empty()) {  // DIR/log.txt anew: every child run appends to it
+    fs::create_directories(out);
+    std::ofstream(out / "log.txt", std::ios::trunc);
+  }
   try {
-    const config::Config cfg = config::load_config(o.config, o.overrides);
+    std::vector<std::string> set = o.overrides;  // the units' timing: the processor's keys at their defaults
+    for (const std::string& d : config::processor_default_overrides()) set.push_back(d);
+    const config::Config cfg = config::load_config(o.config, set);
     const auto& clocks = cfg.platform.clocks;
 
     // The thesis's transformation unit (26 cycles) is its multiplier (23)
@@ -175,7 +190,9 @@ int reproduce(ReproduceOptions o) {
       const fs::path run_dir = out / "pipeline";
       std::vector<std::string> args = {"run", o.scene, "--out", run_dir.string()};
       for (const auto& s : set) args.insert(args.end(), {"--set", s});
+      for (const std::string& a : log_args(o.log)) args.push_back(a);
       const ChildResult r = run_vp_child(args);
+      keep_child_log(o.log, (out / "log.txt").string(), false, args, r.output);
       if (r.exit_status != 0)
         throw ChildFailed(r.exit_status == 2 ? 2 : 1, "the pipeline run (vp run " + o.scene + ") failed:\n" + r.output);
       std::ifstream f(run_dir / "stats.json");
@@ -230,6 +247,7 @@ Command register_reproduce_thesis(CLI::App& app) {
   add_count_option(cmd, "--items", o->items, "Items fed to each unit alone");
   add_count_option(cmd, "--fill-line-pixels", o->fill_line_pixels, "Line length of the fill-rate run");
   cmd->add_flag("--skip-pipeline", o->skip_pipeline, "Only the units alone");
+  add_log_option(cmd, o->log, "given to every child run; what they print goes to DIR/log.txt");
   cmd->footer(
       "Example: vp reproduce-thesis --out out/thesis\n"
       "  vp reproduce-thesis --config my_timing.yaml     (the units and the pipeline run take its timing)\n"

@@ -18,6 +18,7 @@
 
 #include "cli_checks.h"
 #include "commands.h"
+#include "log_option.h"
 #include "progress.h"
 #include "run_output.h"
 #include "gfx/config/config.h"
@@ -132,13 +133,8 @@ void write_text(const std::string& path, const std::string& text) {
 }
 
 int run_command(const RunOptions& o) {
-  try {
-    if (o.log_registers) gfx::log::apply("regs=debug");
-    for (const std::string& spec : o.log) gfx::log::apply(spec);
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "vp run: %s\n", e.what());
-    return 2;
-  }
+  if (o.log_registers) gfx::log::apply("regs=debug");
+  if (!apply_log(o.log, "run")) return 2;
   config::Config cfg;
   program::SceneProgram prog;
   if (!load_config_and_scene(o.config, o.overrides, cfg, prog)) return 2;
@@ -297,10 +293,7 @@ Command register_run(CLI::App& app) {
   add_out_option(cmd, opts->out_dir);
   cmd->add_flag("--log-regs", opts->log_registers,
                 "Log every register access: time in ns, W/R, register, value (floats decoded); = --log regs=debug");
-  cmd->add_option("--log", opts->log,
-                  "Log level, for every module (LEVEL) or one (MODULE=LEVEL), repeatable, later ones winning; "
-                  "levels trace, debug, info, warn (default), error, off; modules regs (debug: every register "
-                  "access; warn: misuse), cpu, cycle (debug: the engine's counts), systemc (SystemC's reports)");
+  add_log_option(cmd, opts->log);
   cmd->add_option("--firmware", opts->firmware,
                   "Run this firmware instead of the example: an RV32 ELF (instruction-set simulator) or a host .so "
                   "(firmware_stubs/build-firmware rv32|host)");

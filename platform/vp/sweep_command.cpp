@@ -28,6 +28,7 @@
 
 #include "cli_checks.h"
 #include "commands.h"
+#include "log_option.h"
 #include "gfx/config/input_error.h"
 #include "gfx/output/progress_line.h"
 #include "gfx/sweep/plots.h"
@@ -52,7 +53,12 @@ struct SweepOptions {
   bool list = false;
   std::vector<std::string> merge;
   std::string point;
+  std::vector<std::string> log;  // --log, passed to every point's vp run
 };
+
+RunContext run_context(const SweepOptions& o, const std::string& out) {
+  return RunContext{self_path(), fs::absolute(out).string(), log_args(o.log)};
+}
 
 // "points done, failed, time left" on stderr, only when it is a terminal.
 class SweepProgress {
@@ -113,15 +119,18 @@ int finish(const SweepFile& s, const std::vector<Point>& points, const std::map<
 int list_points(const SweepOptions& o, const SweepFile&, const std::vector<Point>& points, const std::string& out) {
   const std::string sweep = fs::absolute(o.sweep).lexically_normal().string();
   const std::string dir = fs::absolute(out).lexically_normal().string();
-  for (const Point& p : points)
-    std::printf("%s\n", shell_command({self_path(), "sweep", sweep, "--point", p.id, "--out", dir}).c_str());
+  for (const Point& p : points) {
+    std::vector<std::string> argv = {self_path(), "sweep", sweep, "--point", p.id, "--out", dir};
+    for (const std::string& a : log_args(o.log)) argv.push_back(a);
+    std::printf("%s\n", shell_command(argv).c_str());
+  }
   return 0;
 }
 
 int run_one(const SweepOptions& o, const SweepFile& s, const std::vector<Point>& points, const std::string& out) {
   for (const Point& p : points) {
     if (p.id != o.point) continue;
-    const PointResult r = run_point(s, p, RunContext{self_path(), fs::absolute(out).string()});
+    const PointResult r = run_point(s, p, run_context(o, out));
     std::printf("vp sweep: %s %s%s (%.3f s); wrote %s\n", p.id.c_str(), r.status.c_str(),
                 r.reason.empty() ? "" : (": " + r.reason).c_str(), r.wall_s,
                 (fs::path(point_dir(out, p.id)) / "result.json").string().c_str());
@@ -181,7 +190,7 @@ int run_all(const SweepOptions& o, const SweepFile& s, const std::vector<Point>&
   }
   const std::size_t skipped = results.size();
 
-  const RunContext ctx{self_path(), fs::absolute(out).string()};
+  const RunContext ctx = run_context(o, out);
   unsigned jobs = o.jobs > 0 ? static_cast<unsigned>(o.jobs) : std::max(1u, std::thread::hardware_concurrency());
   jobs = static_cast<unsigned>(std::min<std::size_t>(jobs, std::max<std::size_t>(todo.size(), 1)));
 
@@ -255,6 +264,7 @@ int sweep_command(const SweepOptions& o) {
     std::fprintf(stderr, "vp sweep: command line: --list, --merge, --point and --resume exclude each other\n");
     return 2;
   }
+  if (!apply_log(o.log, "sweep")) return 2;  // checked here, applied in each point's vp run
   SweepFile s;
   try {
     s = load_sweep(o.sweep);
@@ -284,6 +294,7 @@ Command register_sweep(CLI::App& app) {
   cmd->add_option("--merge", opts->merge, "Gather the points' results found in these folders into results.csv")
       ->expected(1, -1);
   cmd->add_option("--point", opts->point, "Run only this point (what --list prints); leaves points/ID/result.json");
+  add_log_option(cmd, opts->log, "given to every point's vp run, whose log lines are in its points/ID/stderr.txt");
   cmd->footer(
       "Examples:\n"
       "  vp sweep configs/sweeps/clipper_pipelining.yaml -j 2\n"

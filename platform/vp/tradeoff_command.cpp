@@ -17,7 +17,9 @@
 #include "child_run.h"
 #include "cli_checks.h"
 #include "commands.h"
+#include "log_option.h"
 #include "gfx/config/config.h"
+#include "gfx/config/processor_keys.h"
 #include "gfx/output/png.h"
 #include "gfx/program/scene_program.h"
 #include "gfx/reference/endpoint_error.h"
@@ -37,6 +39,7 @@ struct TradeoffOptions {
   std::vector<std::string> overrides;
   std::string out_dir = "out/tradeoff";
   int repeat = 3;
+  std::vector<std::string> log;  // --log, given to every run (their lines: DIR/log.txt)
 };
 
 const std::vector<std::string> kLevels = {"reference", "lt", "at", "cycle"};
@@ -68,14 +71,20 @@ std::string opt(const std::optional<double>& v, const char* f = "{:.3f}") {
 }
 
 int tradeoff(const TradeoffOptions& o) {
+  if (!apply_log(o.log, "tradeoff")) return 2;
   config::Config cfg;
   program::SceneProgram prog;
-  if (!load_config_and_scene(o.config, o.overrides, cfg, prog)) return 2;
+  {  // the scene and the frames only: the processor's keys (which the reference level refuses) at their defaults
+    std::vector<std::string> set = o.overrides;
+    for (const std::string& d : config::processor_default_overrides()) set.push_back(d);
+    if (!load_config_and_scene(o.config, set, cfg, prog)) return 2;
+  }
   const fs::path out(o.out_dir);
   fs::create_directories(out / "runs");
 
   std::vector<Row> rows;
   std::vector<std::string> absent;
+  bool first_run = true;
   for (const auto& level : kLevels) {
     for (const auto& format : kFormats) {
       Row r;
@@ -89,7 +98,12 @@ int tradeoff(const TradeoffOptions& o) {
         for (const auto& s : o.overrides) args.insert(args.end(), {"--set", s});
         args.insert(args.end(), {"--set", "platform.fidelity=" + level, "--set", "platform.number_format=" + format,
                                  "--out", r.dir.string()});
+        if (level == "reference")  // no processor there: platform.cpu.* at their defaults
+          for (const std::string& d : config::processor_default_overrides()) args.insert(args.end(), {"--set", d});
+        for (const std::string& a : log_args(o.log)) args.push_back(a);
         const ChildResult c = run_vp_child(args);
+        keep_child_log(o.log, (out / "log.txt").string(), first_run, args, c.output);
+        first_run = false;
         if (c.exit_status == 2 && c.output.find("not built") != std::string::npos) {
           missing = true;
           break;
@@ -214,6 +228,7 @@ Command register_tradeoff(CLI::App& app) {
   add_config_options(cmd, o->config, o->overrides, "Override a config key for every run (repeatable)");
   add_out_option(cmd, o->out_dir);
   add_count_option(cmd, "--repeat", o->repeat, "Runs per point; the wall time is their median");
+  add_log_option(cmd, o->log, "given to every run; what the runs print goes to DIR/log.txt");
   cmd->footer(
       "Example: vp tradeoff configs/scenes/bunny.yaml --repeat 3 --out out/tradeoff\n"
       "Runs every fidelity level x number format; prints the table and writes tradeoff.csv, .md and .png.\n"

@@ -10,6 +10,7 @@
 
 #include "cli_checks.h"
 #include "commands.h"
+#include "log_option.h"
 #include "gfx/config/config.h"
 #include "gfx/top/unit_bench.h"
 
@@ -23,9 +24,11 @@ struct UnitBenchOptions {
   std::string stage;
   std::size_t items = 10000;
   int line_pixels = 1;
+  std::vector<std::string> log;  // --log
 };
 
 int unit_bench_command(const UnitBenchOptions& o) {
+  if (!apply_log(o.log, "unit-bench")) return 2;
   top::UnitThroughput u;
   try {
     const config::Config cfg = config::load_config(o.config, o.overrides);
@@ -59,6 +62,7 @@ Command register_unit_bench(CLI::App& app) {
       ->required();
   add_count_option(cmd, "--items", opts->items, "Tokens to feed (vertices; lines for the rasterizer)");
   add_count_option(cmd, "--line-pixels", opts->line_pixels, "rasterizer: pixels per line (1 = one-pixel lines)");
+  add_log_option(cmd, opts->log, "on stderr (the JSON stays alone on stdout)");
   cmd->footer(
       "Example: vp unit-bench configs/thesis_virtex5.yaml --stage clipper --items 20000\n"
       "Prints the unit's throughput at its clock (items/s, pixels/s) as JSON; vp reproduce-thesis runs it a unit.\n"

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "gfx/config/config.h"
+#include "gfx/config/processor_keys.h"
 #include "gfx/output/png.h"
 #include "gfx/sweep/metrics.h"
 #include "gfx/sweep/process.h"
@@ -22,6 +23,7 @@ std::vector<std::string> vp_run_argv(const SweepFile& s, const Point& p, const R
   std::vector<std::string> argv = {ctx.vp, "run", s.base};
   for (const std::string& o : p.overrides(s)) argv.insert(argv.end(), {"--set", o});
   for (const std::string& o : extra) argv.insert(argv.end(), {"--set", o});
+  argv.insert(argv.end(), ctx.vp_args.begin(), ctx.vp_args.end());
   argv.insert(argv.end(), {"--out", out});
   return argv;
 }
@@ -162,8 +164,11 @@ PointResult run_point(const SweepFile& s, const Point& p, const RunContext& ctx)
     } else {
       const fs::path ref = dir / "reference_double";
       double wall = 0.0;
-      why = run_once(vp_run_argv(s, p, ctx, ref.string(), {"platform.fidelity=reference", "platform.number_format=double"}),
-                     ref, s.time_limit_s, wall);
+      // No processor at reference: the point's platform.cpu.* go back to
+      // their defaults (the frames do not depend on them).
+      std::vector<std::string> set = {"platform.fidelity=reference", "platform.number_format=double"};
+      for (const std::string& d : config::processor_default_overrides()) set.push_back(d);
+      why = run_once(vp_run_argv(s, p, ctx, ref.string(), set), ref, s.time_limit_s, wall);
       if (!why.empty()) return finish("failed", "reference run in double: " + why);
       try {
         in.pixels_differing = pixels_differing(dir.string(), ref.string());

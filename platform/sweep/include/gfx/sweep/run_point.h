@@ -19,6 +19,7 @@ namespace gfx::sweep {
 struct RunContext {
   std::string vp;       // the vp executable
   std::string out_dir;  // the sweep's output folder
+  std::vector<std::string> vp_args;  // given to every vp run after the overrides (--log LEVEL ...)
 };
 
 PointResult run_point(const SweepFile& s, const Point& p, const RunContext& ctx);
