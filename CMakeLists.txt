@@ -55,6 +55,8 @@ option(GFX_BENCHMARKS "Build the Google Benchmarks (ip/*/bench) if Google Benchm
 if(GFX_BENCHMARKS)
   find_package(benchmark QUIET)
 endif()
+# Portable SIMD with run-time dispatch (libhwy-dev): the batch kernels.
+find_package(hwy REQUIRED)
 pkg_check_modules(MPFR IMPORTED_TARGET mpfr)
 
 enable_testing()

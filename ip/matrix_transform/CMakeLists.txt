@@ -1,8 +1,12 @@
 # Matrix transformation unit (world, view, projection, screen): the 4x4 by
 # 4x1 multiplier with optional divide by w (header-only template core), and
 # the host-side matrix builders on GLM.
-add_library(gfx_matrix_transform src/matrices.cpp)
-target_include_directories(gfx_matrix_transform PUBLIC include)
+# The batch forms (matrix_batch.h): SIMD kernels through Highway's headers,
+# one copy per target, chosen at run time by the kernels' own dispatch (not
+# libhwy.so, whose static initializer calibrates a timer at every start).
+add_library(gfx_matrix_transform src/matrices.cpp src/matrix_batch.cpp src/matrix_batch_simd.cpp)
+target_include_directories(gfx_matrix_transform PUBLIC include PRIVATE src)
+target_include_directories(gfx_matrix_transform SYSTEM PRIVATE $<TARGET_PROPERTY:hwy::hwy,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(gfx_matrix_transform PUBLIC gfx_numeric glm::glm)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)

@@ -12,3 +12,5 @@ gfx_add_test(stage_module_test SYSTEMC SOURCES stage_module_test.cpp LIBS gfx_st
 gfx_add_test(cycle_stage_test SOURCES cycle_stage_test.cpp LIBS gfx_pipeline_cycle)
 # The Chrome trace writer alone (plain C++).
 gfx_add_test(trace_recorder_test SOURCES trace_recorder_test.cpp LIBS gfx_pipeline_cycle nlohmann_json::nlohmann_json)
+# The stage kernels' batch forms against their per-item forms (no SystemC).
+gfx_add_test(kernels_test SOURCES kernels_test.cpp LIBS gfx_pipeline)

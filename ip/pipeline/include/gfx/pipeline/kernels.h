@@ -4,12 +4,15 @@
 // functions and add time, so every fidelity level draws the same pixels.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
 #include <optional>
 #include <string_view>
 
 #include "gfx/clipper/clip_line.h"
 #include "gfx/clipper/clip_line_2d.h"
 #include "gfx/float_to_int/float_to_int.h"
+#include "gfx/matrix_transform/matrix_batch.h"
 #include "gfx/matrix_transform/matrix_unit.h"
 #include "gfx/numeric/float_flags.h"
 #include "gfx/numeric/number_format.h"
@@ -29,6 +32,33 @@ template <class T>
 Vertex<T> transform_vertex(const matrix_transform::Mat4<T>& m, bool normalize, const Vertex<T>& in,
                            numeric::FloatFlags& flags) {
   return {matrix_transform::transform(m, in.v, normalize, flags), in.color};
+}
+
+// Blocks 1, 2, 4, 5 over a batch: in[0 .. n) through stages[0 .. count)
+// (1 to 4 units, each with its stage's flags; matrix_batch.h) into out (may
+// be in), colours passed on. Bit for bit and flag for flag the same as
+// transform_vertex on each vertex, unit after unit.
+template <class T>
+void transform_vertices(const matrix_transform::BatchStage<T>* stages, int count, const Vertex<T>* in,
+                        Vertex<T>* out, std::size_t n,
+                        matrix_transform::BatchPath path = matrix_transform::BatchPath::simd_skip) {
+  constexpr std::size_t kChunk = 128;
+  T c[4][kChunk];
+  for (std::size_t i = 0; i < n; i += kChunk) {
+    const std::size_t m = std::min(kChunk, n - i);
+    for (std::size_t j = 0; j < m; ++j) {
+      c[0][j] = in[i + j].v.x;
+      c[1][j] = in[i + j].v.y;
+      c[2][j] = in[i + j].v.z;
+      c[3][j] = in[i + j].v.w;
+    }
+    const matrix_transform::VertexColumns<T> cols{c[0], c[1], c[2], c[3]};
+    matrix_transform::transform_batch(stages, count, matrix_transform::ConstVertexColumns<T>(cols), cols, m, path);
+    for (std::size_t j = 0; j < m; ++j) {
+      out[i + j].v = {c[0][j], c[1][j], c[2][j], c[3][j]};
+      out[i + j].color = in[i + j].color;
+    }
+  }
 }
 
 // Pairs vertices into lines: line list (v0 v1, v2 v3, ...) or line strip
