@@ -2,6 +2,10 @@
 // and the thesis's code generator example (Fig. 4.7).
 #include "gfx/clipper/outcode.h"
 
+#include <limits>
+#include <random>
+#include <vector>
+
 #include "test_support.h"
 
 namespace gfx::clipper::test {
@@ -138,6 +142,39 @@ TYPED_TEST(OutcodeTest, VolumeValidity) {
   EXPECT_FALSE(is_valid(perspective_volume<T>(v<T>(-1))));
   EXPECT_FALSE(is_valid(perspective_volume<T>(v<T>(0.25))));
   EXPECT_FALSE(is_valid(perspective_volume<T>(v<T>(std::nan("")))));
+}
+
+// The batch form against outcode() vertex by vertex, in every volume, on
+// random points near and across the planes, on the planes, signed zeros and
+// non-finite coordinates.
+TYPED_TEST(OutcodeTest, BatchFormMatchesOutcode) {
+  using T = TypeParam;
+  using N = NumberFormat<T>;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-2.5, 1.0);
+  const double specials[] = {0.0, -0.0, 1.0, -1.0, -0.125, 0.125, std::numeric_limits<double>::infinity(),
+                             -std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()};
+  std::vector<T> c[4];
+  FloatFlags ignored;
+  for (int i = 0; i < 3000; ++i)
+    for (auto& col : c) {
+      const double d = (rng() % 5 == 0) ? specials[rng() % (i < 2900 ? 6 : 9)] : u(rng);
+      col.push_back(N::from_double(d, ignored));
+    }
+  for (const ClipVolume<T>& vol : {parallel_volume<T>(), perspective_volume<T>(v<T>(-0.125)), homogeneous_volume<T>()}) {
+    std::vector<std::uint8_t> got(c[0].size());
+    outcodes(c[0].data(), c[1].data(), c[2].data(), c[3].data(), got.size(), vol, got.data());
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      const Vec4<T> p{c[0][i], c[1][i], c[2][i], c[3][i]};
+      if (!(N::is_finite(p.x) && N::is_finite(p.y) && N::is_finite(p.z) && N::is_finite(p.w))) {
+        EXPECT_EQ(got[i], kNonFiniteCode) << i;
+        continue;
+      }
+      FloatFlags f;
+      ASSERT_EQ(got[i], outcode(p, vol, f)) << "vertex " << i << " volume " << static_cast<int>(vol.kind);
+      EXPECT_FALSE(f.any());
+    }
+  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include "gfx/pipeline/kernels.h"
 #include "gfx/rasterizer/draw_line.h"
+#include "object_pass.h"
 
 namespace gfx::reference {
 
@@ -73,76 +74,50 @@ RunStats run_format(const program::SceneProgram& p, const program::ElaborationPl
     s_rast.items_out += n;  // the rasterizer's output items are pixels
   };
 
+  const bool strip = p.primitive == program::Primitive::line_strip;
+  std::vector<detail::ObjectPass<T>> passes;
+  passes.reserve(p.objects.size());
+  for (const auto& ob : p.objects) passes.emplace_back(ob, strip);
+  const detail::Stages st{&s_input, &s_world, &s_view, &s_clip, &s_proj, &s_screen, &s_f2i, &s_rast};
+
   for (std::size_t k = 0; k < p.frames.size(); ++k) {
     const program::FrameSetup& f = p.frames[k];
     fb.clear(f.background);
     if (p.has_3d()) {
-      const auto view = matrix_transform::matrix_from_rows<T>(f.view, s_input.float_exceptions);
-      const auto proj = matrix_transform::matrix_from_rows<T>(f.projection, s_input.float_exceptions);
-      const auto screen = matrix_transform::matrix_from_rows<T>(f.screen, s_input.float_exceptions);
+      using matrix_transform::matrix_from_rows;
+      detail::FrameUnits<T> u;
+      u.view = matrix_transform::BatchUnit<T>(matrix_from_rows<T>(f.view, s_input.float_exceptions), false);
+      u.projection = matrix_transform::BatchUnit<T>(matrix_from_rows<T>(f.projection, s_input.float_exceptions),
+                                                    p.normalize_projection);
+      u.screen = matrix_transform::BatchUnit<T>(matrix_from_rows<T>(f.screen, s_input.float_exceptions), false);
       // As the firmware does at each frame start: CLIP_ZMIN through the converter.
-      const auto volume = make_volume<T>(p, s_clip.float_exceptions);
-      const bool strip = p.primitive == program::Primitive::line_strip;
-      LineAssembler<T> assembler(strip);
-      // As the firmware loads them: the world matrix and colour of the object
-      // being streamed (one load per object and frame).
-      matrix_transform::Mat4<T> world{};
-      std::uint32_t color = 0;
-
-      auto feed = [&](const glm::vec3& pos) {
-        ++stats.vertices_in;
-        ++s_input.items_in;
-        Vertex<T> v = convert_input<T>(HostVertex{pos.x, pos.y, pos.z, 1.0f, color}, s_input.float_exceptions);
-        ++s_input.items_out;
-        for (auto [on, st, m] : {std::tuple{plan.world, &s_world, static_cast<const matrix_transform::Mat4<T>*>(&world)}, std::tuple{plan.view, &s_view, &view}}) {
-          if (!on) continue;
-          ++st->items_in;
-          v = transform_vertex(*m, false, v, st->float_exceptions);
-          ++st->items_out;
+      u.volume = make_volume<T>(p, s_clip.float_exceptions);
+      // A line the clipper cuts: the per-item kernels from the clipper on.
+      auto draw_cut = [&](const Line<T>& line) {
+        const auto c = clip(u.volume, line, s_clip.float_exceptions);
+        if (!c.line) {
+          stats.count_rejection(std::string(c.reject_reason));
+          return;
         }
-        if (plan.clipper) ++s_clip.items_in;
-        const auto line = assembler.push(v);
-        if (!line) return;
-        ++stats.lines_in;
-        Line<T> l = *line;
-        if (plan.clipper) {
-          const auto c = clip(volume, *line, s_clip.float_exceptions);
-          if (!c.line) {
-            stats.count_rejection(std::string(c.reject_reason));
-            return;
-          }
-          s_clip.items_out += 2;  // the two endpoints of the accepted line
-          if (c.clipped) ++stats.lines_clipped;
-          l = *c.line;
-        }
-        for (auto [on, st, m, norm] : {std::tuple{plan.projection, &s_proj, &proj, p.normalize_projection},
-                                       std::tuple{plan.screen, &s_screen, &screen, false}}) {
+        s_clip.items_out += 2;  // the two endpoints of the accepted line
+        if (c.clipped) ++stats.lines_clipped;
+        Line<T> l = *c.line;
+        for (auto [on, s, unit] : {std::tuple{plan.projection, &s_proj, &u.projection},
+                                   std::tuple{plan.screen, &s_screen, &u.screen}}) {
           if (!on) continue;
-          st->items_in += 2;
-          l.p0 = transform_vertex(*m, norm, Vertex<T>{l.p0, l.color}, st->float_exceptions).v;
-          l.p1 = transform_vertex(*m, norm, Vertex<T>{l.p1, l.color}, st->float_exceptions).v;
-          st->items_out += 2;
+          s->items_in += 2;
+          l.p0 = transform_vertex(unit->matrix(), unit->normalize(), Vertex<T>{l.p0, l.color}, s->float_exceptions).v;
+          l.p1 = transform_vertex(unit->matrix(), unit->normalize(), Vertex<T>{l.p1, l.color}, s->float_exceptions).v;
+          s->items_out += 2;
         }
         draw(l);
       };
-
-      bool first_strip = true;
+      // The objects in order, each with the world matrix and colour the
+      // firmware loads for it (one load per object and frame).
       for (std::size_t o = 0; o < p.objects.size(); ++o) {
-        const program::SceneObject& ob = p.objects[o];
-        world = matrix_transform::matrix_from_rows<T>(f.objects[o].world, s_input.float_exceptions);
-        color = f.objects[o].color;
-        if (!strip) {
-          for (const auto& e : ob.edges) {  // line list: both endpoints of every edge
-            feed(ob.positions[e[0]]);
-            feed(ob.positions[e[1]]);
-          }
-          continue;
-        }
-        for (const auto& st : ob.strips) {  // line strip: a restart before every strip but the frame's first
-          if (!first_strip) assembler.reset();
-          first_strip = false;
-          for (std::uint32_t i : st) feed(ob.positions[i]);
-        }
+        const matrix_transform::BatchUnit<T> world(matrix_from_rows<T>(f.objects[o].world, s_input.float_exceptions),
+                                                   false);
+        passes[o].run(world, u, f.objects[o], plan, st, stats, sat, res, fb, draw_cut);
       }
     }
     // 2D mode: input -> window clip -> float to integer -> rasterizer; the

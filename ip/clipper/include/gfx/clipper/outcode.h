@@ -30,6 +30,8 @@
 // w is not looked at for the parallel and perspective volumes.
 #pragma once
 
+#include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <string_view>
 
@@ -137,6 +139,50 @@ std::uint8_t outcode(const Vec4<T>& p, const ClipVolume<T>& v, FloatFlags& f) {
   }
   return static_cast<std::uint8_t>((above ? kAbove : 0) | (below ? kBelow : 0) | (right ? kRight : 0) |
                                    (left ? kLeft : 0) | (behind ? kBehind : 0) | (front ? kFront : 0));
+}
+
+// Batch form: the outcodes of n vertices given as columns, into code[0 .. n).
+// A vertex with a NaN or infinite x, y, z or w gets kNonFiniteCode (bit 7,
+// beside the plane bits) instead: clip_line rejects such a line before it
+// compares anything. For the others, every comparison is done on the exact
+// double values (float18, float32 and double values are all doubles exactly,
+// -0 == +0, neg is exact), so the bits are outcode()'s; and as no NaN is
+// compared, outcode() would raise no flag for them either.
+inline constexpr std::uint8_t kNonFiniteCode = 0x80;
+
+template <class T>
+void outcodes(const T* x, const T* y, const T* z, const T* w, std::size_t n, const ClipVolume<T>& v,
+              std::uint8_t* code) {
+  using N = NumberFormat<T>;
+  const double z_min = N::to_double(v.z_min);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double px = N::to_double(x[i]), py = N::to_double(y[i]), pz = N::to_double(z[i]), pw = N::to_double(w[i]);
+    if (!(std::isfinite(px) && std::isfinite(py) && std::isfinite(pz) && std::isfinite(pw))) {
+      code[i] = kNonFiniteCode;
+      continue;
+    }
+    double top = 1, bottom = -1, near_z = 0, far_z = -1;  // parallel: y in [-1, 1] (x too), z in [-1, 0]
+    std::uint8_t c = 0;
+    switch (v.kind) {
+      case Volume::parallel:
+        break;
+      case Volume::perspective:  // |x|, |y| <= -z, -1 <= z <= z_min
+        top = -pz;
+        bottom = pz;
+        near_z = z_min;
+        break;
+      case Volume::homogeneous:  // |x|, |y|, |z| <= w
+        top = pw;
+        bottom = -pw;
+        c = static_cast<std::uint8_t>((pz > pw ? kBehind : 0) | (pz < -pw ? kFront : 0));
+        break;
+    }
+    c |= static_cast<std::uint8_t>((py > top ? kAbove : 0) | (py < bottom ? kBelow : 0) | (px > top ? kRight : 0) |
+                                   (px < bottom ? kLeft : 0));
+    if (v.kind != Volume::homogeneous)
+      c |= static_cast<std::uint8_t>((pz < far_z ? kBehind : 0) | (pz > near_z ? kFront : 0));
+    code[i] = c;
+  }
 }
 
 }  // namespace gfx::clipper

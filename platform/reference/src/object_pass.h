@@ -1,0 +1,121 @@
+// One object of one frame at fidelity `reference`: what streaming its
+// vertices one by one through the stage kernels gives (the same frame buffer
+// writes in the same order, the same counts, the same flags per stage),
+// computed per distinct position.
+//
+// Every unit up to float to integer is a pure function of its input: the
+// input converters of the host vertex, world and view of the converted
+// vertex, the clipper's outcodes of the view-space vertex, projection, screen
+// and float to integer of an endpoint the clipper accepted unchanged. So each
+// distinct position goes through them once per frame (the matrix units in
+// SIMD batches, matrix_batch.h), and what a vertex raises is counted as often
+// as the vertex is sent (input .. clipper's input) or drawn as an endpoint of
+// a line the clipper accepted whole (projection .. float to integer). Only
+// the vertices that raise a flag carry their own flags (FlaggedVertex); the
+// rest raise none. A line the clipper must cut (outcodes neither both zero
+// nor sharing a bit) takes the per-item kernels from the clipper on, at its
+// place in the stream, as before.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gfx/frame_buffer/frame_buffer.h"
+#include "gfx/matrix_transform/matrix_batch.h"
+#include "gfx/output/stats.h"
+#include "gfx/pipeline/kernels.h"
+#include "gfx/program/elaboration_plan.h"
+#include "gfx/program/scene_program.h"
+#include "gfx/rasterizer/draw_line.h"
+
+namespace gfx::reference::detail {
+
+using numeric::FloatFlags;
+using output::StageStats;
+
+inline void add_times(FloatFlags& to, const FloatFlags& f, std::uint64_t n) {
+  to.overflow += f.overflow * n;
+  to.underflow += f.underflow * n;
+  to.invalid += f.invalid * n;
+  to.div_by_zero += f.div_by_zero * n;
+}
+
+inline void add_times(float_to_int::SaturationCounts& to, const float_to_int::SaturationCounts& s, std::uint64_t n) {
+  to.x_low += s.x_low * n;
+  to.x_high += s.x_high * n;
+  to.y_low += s.y_low * n;
+  to.y_high += s.y_high * n;
+  to.non_finite += s.non_finite * n;
+}
+
+// The stages a run reports (a unit the plan leaves out points at a dummy).
+struct Stages {
+  StageStats *input, *world, *view, *clip, *projection, *screen, *f2i, *raster;
+};
+
+// A frame's view, projection and screen units, prepared for batches, and
+// its clip volume.
+template <class T>
+struct FrameUnits {
+  matrix_transform::BatchUnit<T> view, projection, screen;
+  clipper::ClipVolume<T> volume{};
+};
+
+// Per object: how often each position is sent (constant over the frames), and
+// the per-frame scratch, kept to save allocations.
+template <class T>
+class ObjectPass {
+ public:
+  static constexpr std::uint32_t kNoSlot = UINT32_MAX;
+
+  ObjectPass(const program::SceneObject& ob, bool strip) : ob_(ob), strip_(strip), sends_(ob.positions.size(), 0) {
+    if (strip)
+      for (const auto& st : ob.strips)
+        for (std::uint32_t i : st) ++sends_[i];
+    else
+      for (const auto& e : ob.edges) ++sends_[e[0]], ++sends_[e[1]];
+    for (std::uint32_t s : sends_) sent_ += s;
+  }
+
+  // The object's lines of this frame, drawn into fb in stream order, counted
+  // into stats, st and sat. draw_cut(line) takes a view-space line the
+  // clipper must cut through the per-item kernels (clipper, projection,
+  // screen, float to integer, rasterizer), counting as it goes.
+  template <class DrawCut>
+  void run(const matrix_transform::BatchUnit<T>& world, const FrameUnits<T>& u, const program::ObjectSetup& setup,
+           const program::ElaborationPlan& plan, const Stages& st, output::RunStats& stats,
+           float_to_int::SaturationCounts& sat, const float_to_int::Resolution& res, frame_buffer::FrameBuffer& fb,
+           DrawCut&& draw_cut);
+
+ private:
+  using Cols = matrix_transform::VertexColumns<T>;
+  void view_space(const matrix_transform::BatchUnit<T>& world, const FrameUnits<T>& u,
+                  const program::ElaborationPlan& plan, const Stages& st);
+  void screen_space(const FrameUnits<T>& u, const program::ElaborationPlan& plan, const float_to_int::Resolution& res);
+
+  const program::SceneObject& ob_;
+  bool strip_;
+  std::vector<std::uint32_t> sends_;
+  std::uint64_t sent_ = 0;
+  // Per frame: view space and outcodes by position; screen space, pixels and
+  // uses by slot (the positions an accepted line can reach).
+  std::vector<T> x_, y_, z_, w_;
+  std::vector<std::uint8_t> code_;
+  std::vector<std::uint32_t> slot_, slot_position_, uses_;
+  std::vector<T> sx_, sy_, sz_, sw_;
+  std::vector<float_to_int::ScreenPoint> pixel_;
+  std::vector<matrix_transform::FlaggedVertex> flagged_;
+  struct SlotExtra {
+    std::uint32_t slot;
+    FloatFlags f2i;
+    float_to_int::SaturationCounts sat;
+  };
+  std::vector<SlotExtra> f2i_extra_;
+  std::vector<matrix_transform::FlaggedVertex> screen_flagged_;
+  int screen_stages_ = 0;
+};
+
+}  // namespace gfx::reference::detail
+
+#include "object_pass_impl.h"

@@ -1,0 +1,165 @@
+// ObjectPass's members (object_pass.h says what they compute and why it is
+// the per-vertex result).
+#pragma once
+
+#include "gfx/clipper/outcode.h"
+
+namespace gfx::reference::detail {
+
+template <class T>
+void ObjectPass<T>::view_space(const matrix_transform::BatchUnit<T>& world, const FrameUnits<T>& u,
+                               const program::ElaborationPlan& plan, const Stages& st) {
+  using N = numeric::NumberFormat<T>;
+  const std::size_t n = ob_.positions.size();
+  x_.resize(n);
+  y_.resize(n);
+  z_.resize(n);
+  w_.resize(n);
+  // Block 10, the input converters: host (x, y, z, 1) to T.
+  FloatFlags ignored;
+  const T one = N::from_float(1.0f, ignored);  // exact
+  for (std::size_t p = 0; p < n; ++p) {
+    const glm::vec3& pos = ob_.positions[p];
+    FloatFlags f;
+    x_[p] = N::from_float(pos.x, f);
+    y_[p] = N::from_float(pos.y, f);
+    z_[p] = N::from_float(pos.z, f);
+    w_[p] = one;
+    if (f.any()) add_times(st.input->float_exceptions, f, sends_[p]);
+  }
+  // Blocks 1 and 2: world, view.
+  matrix_transform::BatchStage<T> chain[2];
+  FloatFlags scratch[2];
+  StageStats* stage[2] = {};
+  int k = 0;
+  if (plan.world) stage[k] = st.world, chain[k] = {&world, &scratch[k]}, ++k;
+  if (plan.view) stage[k] = st.view, chain[k] = {&u.view, &scratch[k]}, ++k;
+  if (k == 0) return;
+  flagged_.clear();
+  const Cols c{x_.data(), y_.data(), z_.data(), w_.data()};
+  matrix_transform::transform_batch(chain, k, matrix_transform::ConstVertexColumns<T>(c), c, n,
+                                    matrix_transform::BatchPath::simd_skip, &flagged_);
+  for (const auto& fv : flagged_)
+    for (int j = 0; j < k; ++j) add_times(stage[j]->float_exceptions, fv.stage[j], sends_[fv.index]);
+}
+
+template <class T>
+void ObjectPass<T>::screen_space(const FrameUnits<T>& u, const program::ElaborationPlan& plan,
+                                 const float_to_int::Resolution& res) {
+  const std::size_t n = ob_.positions.size();
+  slot_.assign(n, kNoSlot);
+  slot_position_.clear();
+  for (std::size_t p = 0; p < n; ++p)
+    if (sends_[p] && (!plan.clipper || code_[p] == 0)) {
+      slot_[p] = static_cast<std::uint32_t>(slot_position_.size());
+      slot_position_.push_back(static_cast<std::uint32_t>(p));
+    }
+  const std::size_t m = slot_position_.size();
+  sx_.resize(m);
+  sy_.resize(m);
+  sz_.resize(m);
+  sw_.resize(m);
+  for (std::size_t s = 0; s < m; ++s) {
+    const std::uint32_t p = slot_position_[s];
+    sx_[s] = x_[p];
+    sy_[s] = y_[p];
+    sz_[s] = z_[p];
+    sw_[s] = w_[p];
+  }
+  // Blocks 4 and 5: projection (with the divide by w), screen.
+  matrix_transform::BatchStage<T> chain[2];
+  FloatFlags scratch[2];
+  screen_stages_ = 0;
+  if (plan.projection) chain[screen_stages_] = {&u.projection, &scratch[0]}, ++screen_stages_;
+  if (plan.screen) chain[screen_stages_] = {&u.screen, &scratch[1]}, ++screen_stages_;
+  screen_flagged_.clear();
+  if (screen_stages_ > 0) {
+    const Cols c{sx_.data(), sy_.data(), sz_.data(), sw_.data()};
+    matrix_transform::transform_batch(chain, screen_stages_, matrix_transform::ConstVertexColumns<T>(c), c, m,
+                                      matrix_transform::BatchPath::simd_skip, &screen_flagged_);
+  }
+  // Block 6: float to integer.
+  pixel_.resize(m);
+  f2i_extra_.clear();
+  for (std::size_t s = 0; s < m; ++s) {
+    SlotExtra e{static_cast<std::uint32_t>(s), {}, {}};
+    pixel_[s] = float_to_int::to_pixel(sx_[s], sy_[s], res, e.sat, e.f2i);
+    if (e.f2i.any() || e.sat.total() != 0) f2i_extra_.push_back(e);
+  }
+  uses_.assign(m, 0);
+}
+
+template <class T>
+template <class DrawCut>
+void ObjectPass<T>::run(const matrix_transform::BatchUnit<T>& world, const FrameUnits<T>& u,
+                        const program::ObjectSetup& setup, const program::ElaborationPlan& plan, const Stages& st,
+                        output::RunStats& stats, float_to_int::SaturationCounts& sat,
+                        const float_to_int::Resolution& res, frame_buffer::FrameBuffer& fb, DrawCut&& draw_cut) {
+  view_space(world, u, plan, st);
+  const std::size_t n = ob_.positions.size();
+  code_.assign(n, 0);
+  // Block 3's outcodes (finite vertices compare no NaN: no flag).
+  if (plan.clipper) clipper::outcodes(x_.data(), y_.data(), z_.data(), w_.data(), n, u.volume, code_.data());
+  screen_space(u, plan, res);
+
+  stats.vertices_in += sent_;
+  st.input->items_in += sent_;
+  st.input->items_out += sent_;
+  for (StageStats* s : {plan.world ? st.world : nullptr, plan.view ? st.view : nullptr})
+    if (s) s->items_in += sent_, s->items_out += sent_;
+  if (plan.clipper) st.clip->items_in += sent_;
+
+  std::uint64_t non_finite = 0, outside = 0, whole = 0;
+  const std::uint32_t color = setup.color;
+  auto line = [&](std::uint32_t a, std::uint32_t b) {
+    ++stats.lines_in;
+    if (plan.clipper) {
+      const std::uint8_t ca = code_[a], cb = code_[b];
+      if ((ca | cb) != 0) {
+        if ((ca | cb) & clipper::kNonFiniteCode) ++non_finite;  // rejected before any arithmetic
+        else if ((ca & cb) != 0) ++outside;          // trivially rejected
+        else draw_cut(pipeline::Line<T>{{x_[a], y_[a], z_[a], w_[a]}, {x_[b], y_[b], z_[b], w_[b]}, color});
+        return;
+      }
+    }
+    ++whole;
+    const std::uint32_t sa = slot_[a], sb = slot_[b];
+    ++uses_[sa];
+    ++uses_[sb];
+    const std::size_t px = rasterizer::draw_line(pixel_[sa].x, pixel_[sa].y, pixel_[sb].x, pixel_[sb].y,
+                                                 [&](int x, int y) { fb.write_pixel(x, y, color); });
+    stats.pixels_written += px;
+    st.raster->items_out += px;
+  };
+  if (strip_) {
+    for (const auto& s : ob_.strips)
+      for (std::size_t i = 1; i < s.size(); ++i) line(s[i - 1], s[i]);
+  } else {
+    for (const auto& e : ob_.edges) line(e[0], e[1]);
+  }
+
+  if (non_finite) stats.count_rejection(std::string(clipper::reason_name(clipper::ClipStatus::rejected_non_finite)), non_finite);
+  if (outside) stats.count_rejection(std::string(clipper::reason_name(clipper::ClipStatus::rejected_outside)), outside);
+  // The lines accepted whole: two endpoints each through the clipper's
+  // output, projection, screen and float to integer; one line into the
+  // rasterizer.
+  if (plan.clipper) st.clip->items_out += 2 * whole;
+  for (StageStats* s : {plan.projection ? st.projection : nullptr, plan.screen ? st.screen : nullptr})
+    if (s) s->items_in += 2 * whole, s->items_out += 2 * whole;
+  st.f2i->items_in += 2 * whole;
+  st.f2i->items_out += whole;
+  st.raster->items_in += whole;
+  stats.lines_drawn += whole;
+  StageStats* screen_stage[2] = {};
+  int k = 0;
+  if (plan.projection) screen_stage[k++] = st.projection;
+  if (plan.screen) screen_stage[k++] = st.screen;
+  for (const auto& fv : screen_flagged_)
+    for (int j = 0; j < k; ++j) add_times(screen_stage[j]->float_exceptions, fv.stage[j], uses_[fv.index]);
+  for (const auto& e : f2i_extra_) {
+    add_times(st.f2i->float_exceptions, e.f2i, uses_[e.slot]);
+    add_times(sat, e.sat, uses_[e.slot]);
+  }
+}
+
+}  // namespace gfx::reference::detail
