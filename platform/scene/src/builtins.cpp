@@ -68,14 +68,21 @@ Mesh make_sphere(int triangles) {
   // north to south; the south pole last.
   std::vector<glm::vec3> p;
   p.reserve(s * (t - 1) + 2);
+  // (The sines and cosines of a ring's theta and of the slices' phi are
+  // computed once, not per vertex.)
+  std::vector<double> cos_phi(s), sin_phi(s);
+  for (std::uint32_t j = 0; j < s; ++j) {
+    const double phi = 2.0 * pi * j / s;
+    cos_phi[j] = std::cos(phi);
+    sin_phi[j] = std::sin(phi);
+  }
   p.emplace_back(0.0f, 1.0f, 0.0f);
   for (std::uint32_t i = 1; i < t; ++i) {
     const double theta = pi * i / t;
-    for (std::uint32_t j = 0; j < s; ++j) {
-      const double phi = 2.0 * pi * j / s;
-      p.emplace_back(static_cast<float>(std::sin(theta) * std::cos(phi)), static_cast<float>(std::cos(theta)),
-                     static_cast<float>(-std::sin(theta) * std::sin(phi)));
-    }
+    const double sin_theta = std::sin(theta), cos_theta = std::cos(theta);
+    for (std::uint32_t j = 0; j < s; ++j)
+      p.emplace_back(static_cast<float>(sin_theta * cos_phi[j]), static_cast<float>(cos_theta),
+                     static_cast<float>(-sin_theta * sin_phi[j]));
   }
   const std::uint32_t south = static_cast<std::uint32_t>(p.size());
   p.emplace_back(0.0f, -1.0f, 0.0f);

@@ -1,9 +1,14 @@
 // Polygons -> unique edges: merge equal positions, collect face sides, drop
 // degenerate ones, sort, deduplicate, keep only the vertices edges use.
+//
+// Linear time where it can be (a 70,000-triangle sphere is 210,000 face
+// sides): equal positions meet in an open-addressing hash table of indices,
+// and the edges are sorted by a counting sort on their first vertex, each
+// first vertex's few second vertices then sorted and deduplicated in place.
+// The result is the sorted unique list a comparison sort gives.
 #include <algorithm>
 #include <cstring>
 #include <stdexcept>
-#include <unordered_map>
 
 #include "gfx/scene/mesh.h"
 
@@ -43,16 +48,27 @@ Mesh mesh_from_polygons(const std::vector<glm::vec3>& positions, const std::vect
   m.source = std::move(source);
   m.faces = face_sizes.size();
 
-  // 1. Merge exactly equal positions: merged[i] is the first equal vertex.
+  // 1. Merge exactly equal positions: merged[i] is the first equal vertex
+  // (a table of indices, at most half full, probed linearly).
   std::vector<std::uint32_t> merged(positions.size());
   {
-    std::unordered_map<PositionKey, std::uint32_t, PositionHash> first;
-    first.reserve(positions.size());
+    std::size_t size = 16;
+    while (size < 2 * positions.size()) size *= 2;
+    std::vector<std::uint32_t> table(size, UINT32_MAX);
+    std::vector<PositionKey> keys(positions.size());
+    const PositionHash hash;
     for (std::uint32_t i = 0; i < positions.size(); ++i) {
       const glm::vec3& p = positions[i];
-      auto [it, fresh] = first.emplace(PositionKey{bits_of(p.x), bits_of(p.y), bits_of(p.z)}, i);
-      merged[i] = it->second;
-      if (!fresh) ++m.merged_vertices;
+      keys[i] = PositionKey{bits_of(p.x), bits_of(p.y), bits_of(p.z)};
+      std::size_t h = hash(keys[i]) & (size - 1);
+      while (table[h] != UINT32_MAX && !(keys[table[h]] == keys[i])) h = (h + 1) & (size - 1);
+      if (table[h] == UINT32_MAX) {
+        table[h] = i;
+        merged[i] = i;
+      } else {
+        merged[i] = table[h];
+        ++m.merged_vertices;
+      }
     }
   }
 
@@ -89,10 +105,24 @@ Mesh mesh_from_polygons(const std::vector<glm::vec3>& positions, const std::vect
     }
   for (auto& e : edges) e = {renumber[e[0]], renumber[e[1]]};
 
-  // 4. Sorted, unique.
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  m.edges = std::move(edges);
+  // 4. Sorted, unique: counting sort on the first vertex, then each first
+  // vertex's second vertices sorted and deduplicated.
+  const std::size_t nv = m.positions.size();
+  std::vector<std::uint32_t> start(nv + 1, 0);
+  for (const auto& e : edges) ++start[e[0] + 1];
+  for (std::size_t a = 0; a < nv; ++a) start[a + 1] += start[a];
+  std::vector<std::uint32_t> second(edges.size());
+  {
+    std::vector<std::uint32_t> next(start.begin(), start.end() - 1);
+    for (const auto& e : edges) second[next[e[0]]++] = e[1];
+  }
+  m.edges.reserve(edges.size());
+  for (std::size_t a = 0; a < nv; ++a) {
+    const auto b = second.begin() + start[a], e = second.begin() + start[a + 1];
+    std::sort(b, e);
+    for (auto it = b; it != e; ++it)
+      if (it == b || *it != *(it - 1)) m.edges.push_back({static_cast<std::uint32_t>(a), *it});
+  }
   return m;
 }
 
