@@ -52,15 +52,18 @@ void FrameBuffer::write_word(std::size_t addr, std::uint64_t data36, unsigned la
 }
 
 std::vector<std::uint8_t> FrameBuffer::to_rgb888() const {
-  std::vector<std::uint8_t> out;
-  out.reserve(static_cast<std::size_t>(width_) * height_ * 3);
-  for (int y = 0; y < height_; ++y)
-    for (int x = 0; x < width_; ++x) {
-      const Rgb666 c = read_pixel(x, y);
-      out.push_back(expand6to8(red6(c)));
-      out.push_back(expand6to8(green6(c)));
-      out.push_back(expand6to8(blue6(c)));
-    }
+  // Pixel i in row-major order is half i % 2 of word i / 2 (read_pixel's
+  // layout), taken word by word.
+  const std::size_t n = static_cast<std::size_t>(width_) * height_;
+  std::vector<std::uint8_t> out(n * 3);
+  std::uint8_t* o = out.data();
+  for (std::size_t i = 0; i < n; ++i, o += 3) {
+    const std::uint64_t w = words_[i / 2];
+    const Rgb666 c = static_cast<Rgb666>(i % 2 == 0 ? (w >> 18) & kRgb666Mask : w & kRgb666Mask);
+    o[0] = expand6to8(red6(c));
+    o[1] = expand6to8(green6(c));
+    o[2] = expand6to8(blue6(c));
+  }
   return out;
 }
 

@@ -1,6 +1,7 @@
 #include "gfx/output/png.h"
 
 #include <png.h>
+#include <zlib.h>
 
 #include <cstdio>
 #include <memory>
@@ -40,6 +41,12 @@ void write_png(const std::string& path, const RgbImage& image) {
     fail(path, "libpng failed while writing");
   }
   png_init_io(png, f.get());
+  // Frames are long runs of one colour: no row filter and zlib's run-length
+  // strategy make smaller files than the defaults (the 70,000-triangle
+  // sphere's frame: 782 instead of 1126 bytes) for about 27 M instructions
+  // fewer (callgrind), a quarter of the defaults' cost.
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+  png_set_compression_strategy(png, Z_RLE);
   png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
