@@ -9,3 +9,4 @@ target_link_libraries(vp PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_j
 # GFX_SOURCE_DIR: where vp finds the repository's files it defaults to when run from elsewhere.
 target_compile_definitions(vp PRIVATE GFX_VERSION="${PROJECT_VERSION}" GFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(vp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_subdirectory(softpipe)

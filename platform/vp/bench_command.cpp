@@ -7,7 +7,10 @@
 // At the timed levels the example firmware runs on each processor of
 // --isas (host code, and its RV32 build on the instruction-set simulator);
 // the goal for the simulator is its wall time over the host firmware's on
-// the 70,000-triangle sphere at lt.
+// the 70,000-triangle sphere at lt. With the reference level, Mesa's softpipe
+// draws each scene's edges too (vp-softpipe, when built): the reference's
+// goals are its wall time and whole process time against the simulated
+// frame, and softpipe's frame over its own.
 //
 // Which wall time: `wall_s` is the pipeline run as `vp run` measures it
 // (stats.json: the fidelity level's run, i.e. elaboration, simulation and
@@ -35,6 +38,7 @@
 
 #include "bench_util.h"
 #include "child_run.h"
+#include "softpipe_bench.h"
 #include "commands.h"
 #include "gfx/config/config.h"
 #include "gfx/config/processor_keys.h"
@@ -211,6 +215,10 @@ int bench(const BenchOptions& o) {
     std::fflush(stdout);
   }
   if (tty) std::fputc('\n', stderr);
+  // In the same run, for the reference level to beat: Mesa's softpipe.
+  const bool with_reference = std::find(o.levels.begin(), o.levels.end(), "reference") != o.levels.end();
+  const SoftpipeRuns softpipe =
+      with_reference ? measure_softpipe(o.scenes, scene_config, o.overrides, o.repeat) : SoftpipeRuns{};
   machine["load_average_end"] = load_average();
   const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
 
@@ -279,11 +287,34 @@ int bench(const BenchOptions& o) {
         }
       }
     }
-    for (Goal* g : {&g1, &g2, &g3, &g4, &g5, &g6, &g7}) {
+    // The reference level against real time (the simulated frame of a timed
+    // level in the same run) and against Mesa's softpipe (float32).
+    Goal g8 = make_goal("reference wall time / simulated time", "x", "<=", f == "float18" ? 0.5 : 0.25, f);
+    Goal g9 = make_goal("reference whole process wall time / simulated time", "x", "<=", 2.0, f);
+    Goal g10 = make_goal("softpipe frame / reference frame", "x", ">=", 10.0, f);
+    for (const auto& s : o.scenes) {
+      const Point* ref = find(s, "reference", f);
+      const Point* timed = nullptr;
+      for (const char* l : {"cycle", "at", "lt"})
+        if (!timed) timed = find(s, l, f);
+      if (ref && timed && timed->sim_time_ns > 0) {
+        const double sim_s = timed->sim_time_ns * 1e-9;
+        g8.by_scene[s] = ref->wall() / sim_s;
+        g8.by_scene_cpu[s] = ref->cpu() / sim_s;
+        g9.by_scene[s] = median(ref->process_wall_s) / sim_s;
+      }
+      const auto sp = softpipe.by_scene.find(s);
+      if (ref && ref->frames > 0 && sp != softpipe.by_scene.end())
+        g10.by_scene[s] = sp->second.at("frame_s").get<double>() / (ref->wall() / ref->frames);
+    }
+    if (!softpipe.note.empty()) g10.note = softpipe.note;
+    for (Goal* g : {&g1, &g2, &g3, &g4, &g5, &g6, &g7, &g8, &g9, &g10}) {
+      if (g == &g10 && f != "float32") continue;  // measured against float32
       for (const auto& [level, why] : absent)
         if ((g == &g1 && (level == "lt" || level == "reference")) || (g == &g2 && level == "lt") ||
             (g == &g3 && level == "at") || (g == &g4 && level == "cycle") || (g == &g5 && level == "lt") ||
-            ((g == &g6 || g == &g7) && level == "at") || (g == &g7 && level == "cycle"))
+            ((g == &g6 || g == &g7) && level == "at") || (g == &g7 && level == "cycle") ||
+            ((g == &g8 || g == &g9 || g == &g10) && level == "reference"))
           g->note = fmt::format("`{}` not built", level);
       if (g->by_scene.empty() && g->note.empty()) g->note = "not measured in this run";
       goals.push_back(*g);
@@ -333,6 +364,8 @@ int bench(const BenchOptions& o) {
     results.push_back(r);
   }
   j["results"] = results;
+  j["softpipe"] = softpipe.by_scene;
+  if (!softpipe.note.empty()) j["softpipe_note"] = softpipe.note;
   Json goals_j = Json::array();
   for (const auto& g : goals) {
     Json gj;
@@ -379,6 +412,19 @@ int bench(const BenchOptions& o) {
   }
   for (const auto& [level, why] : absent)
     md << fmt::format("\nLevel `{}` is absent: `vp run` said \"{}\".\n", level, why);
+  if (!softpipe.by_scene.empty())
+    md << "\nMesa drawing the same edges (vp-softpipe: OSMesa, GL_LINES; median frame: clear, draw, glFinish):\n\n"
+          "| scene | renderer | lines | frame ms | reference float32 frame ms | softpipe / reference |\n"
+          "|---|---|--:|--:|--:|--:|\n";
+  for (const auto& [s, sp] : softpipe.by_scene) {
+    const Point* ref = find(s, "reference", "float32");
+    const double frame = sp.at("frame_s").get<double>();
+    const double ref_frame = ref && ref->frames > 0 ? ref->wall() / ref->frames : 0;
+    md << fmt::format("| {} | {} | {} | {} | {} | {} |\n", s, sp.at("renderer").get<std::string>(),
+                      sp.at("lines").get<std::uint64_t>(), sig3(frame * 1e3), ref ? sig3(ref_frame * 1e3) : "-",
+                      ref_frame > 0 ? sig3(frame / ref_frame) : "-");
+  }
+  if (!softpipe.note.empty()) md << "\nsoftpipe: " << softpipe.note << ".\n";
 
   md << "\nGoals, from the wall times above; in brackets the same from the child process's CPU time.\n\n"
         "| goal | format | target |";
