@@ -5,6 +5,7 @@
 
 #include "gfx/numeric/float_flags.h"
 #include "gfx/pipeline/kernels.h"
+#include "gfx/pipeline/look_ahead.h"
 #include "gfx/pipeline/stage_module.h"
 
 namespace gfx::input_converter {
@@ -19,11 +20,32 @@ class InputConverterModule : public pipeline::StageModule<pipeline::HostVertex, 
   InputConverterModule(sc_core::sc_module_name name, std::unique_ptr<pipeline::StageTiming> timing)
       : Base(name, std::move(timing)) {}
 
+  // lt: the batch converted ahead, so that the matrix units can prepare
+  // theirs from it (look_ahead.h).
+  bool look_ahead(const pipeline::HostVertex* in, std::size_t n, pipeline::Vertex<T>* out) override {
+    ahead_.reset(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      numeric::FloatFlags f;
+      ahead_.inputs()[k] = in[k];
+      out[k] = pipeline::convert_input<T>(in[k], f);
+      ahead_.outputs()[k] = out[k];
+      if (f.any()) ahead_.set_flags(k, f);
+    }
+    return n > 0;
+  }
+
  protected:
   sc_core::sc_time on_item(const pipeline::Token<pipeline::HostVertex>& token, const sc_core::sc_time& start) override {
-    this->emit(pipeline::convert_input<T>(token.item, flags), this->ready_after_latency(start));
+    if (const pipeline::Vertex<T>* r = ahead_.find(token.item, token.seq, flags)) {
+      this->emit(*r, this->ready_after_latency(start));
+    } else {
+      this->emit(pipeline::convert_input<T>(token.item, flags), this->ready_after_latency(start));
+    }
     return this->busy_ii(start);
   }
+
+ private:
+  pipeline::LookAhead<pipeline::HostVertex, pipeline::Vertex<T>> ahead_;
 };
 
 }  // namespace gfx::input_converter

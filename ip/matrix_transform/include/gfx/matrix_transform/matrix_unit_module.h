@@ -8,9 +8,11 @@
 
 #include <array>
 
+#include "gfx/matrix_transform/matrix_batch.h"
 #include "gfx/matrix_transform/matrix_unit.h"
 #include "gfx/numeric/float_flags.h"
 #include "gfx/pipeline/kernels.h"
+#include "gfx/pipeline/look_ahead.h"
 #include "gfx/pipeline/stage_module.h"
 
 namespace gfx::matrix_transform {
@@ -39,6 +41,39 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
     for (int c = 0; c < 4; ++c) matrix[row & 3u][c] = numeric::NumberFormat<T>::from_float(values[c], conversion_flags);
   }
 
+  // lt: the batch through this unit in the batch kernel (matrix_batch.h),
+  // bit and flag for flag what on_item computes item by item.
+  bool look_ahead(const pipeline::Vertex<T>* in, std::size_t n, pipeline::Vertex<T>* out) override {
+    if (bypass || n == 0) {
+      ahead_.reset(0);
+      return Base::look_ahead(in, n, out);
+    }
+    ahead_.reset(n);
+    numeric::Vec4<T>* v = ahead_.inputs();
+    for (std::size_t k = 0; k < n; ++k) v[k] = in[k].v;
+    const BatchUnit<T> unit(matrix, normalize);
+    numeric::FloatFlags sum;
+    const BatchStage<T> stage{&unit, &sum};
+    cols_.resize(8 * n);
+    T* c = cols_.data();
+    const VertexColumns<T> a{c, c + n, c + 2 * n, c + 3 * n}, b{c + 4 * n, c + 5 * n, c + 6 * n, c + 7 * n};
+    for (std::size_t k = 0; k < n; ++k) {
+      a.x[k] = v[k].x;
+      a.y[k] = v[k].y;
+      a.z[k] = v[k].z;
+      a.w[k] = v[k].w;
+    }
+    flagged_.clear();
+    transform_batch(&stage, 1, ConstVertexColumns<T>(a), b, n, BatchPath::simd_skip, &flagged_);
+    numeric::Vec4<T>* r = ahead_.outputs();
+    for (std::size_t k = 0; k < n; ++k) {
+      r[k] = numeric::Vec4<T>{b.x[k], b.y[k], b.z[k], b.w[k]};
+      out[k] = pipeline::Vertex<T>{r[k], in[k].color};
+    }
+    for (const FlaggedVertex& f : flagged_) ahead_.set_flags(f.index, f.stage[0]);
+    return true;
+  }
+
  protected:
   sc_core::sc_time on_item(const pipeline::Token<pipeline::Vertex<T>>& token, const sc_core::sc_time& start) override {
     if (bypass) {
@@ -47,10 +82,19 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
       return next;
     }
     const unsigned extra = normalize ? divide_latency_cycles : 0;
-    this->emit(pipeline::transform_vertex(matrix, normalize, token.item, flags),
-               this->ready_after_latency(start) + this->timing().cycles(extra));
+    const sc_core::sc_time ready = this->ready_after_latency(start) + this->timing().cycles(extra);
+    if (const numeric::Vec4<T>* r = ahead_.find(token.item.v, token.seq, flags)) {
+      this->emit(pipeline::Vertex<T>{*r, token.item.color}, ready);
+    } else {
+      this->emit(pipeline::transform_vertex(matrix, normalize, token.item, flags), ready);
+    }
     return this->busy_ii(start);
   }
+
+ private:
+  pipeline::LookAhead<numeric::Vec4<T>, numeric::Vec4<T>> ahead_;
+  std::vector<T> cols_;
+  std::vector<FlaggedVertex> flagged_;
 };
 
 }  // namespace gfx::matrix_transform

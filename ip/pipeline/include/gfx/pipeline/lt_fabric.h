@@ -84,8 +84,37 @@ class LtFabric final : public sc_core::sc_module, public Fabric<T> {
   void end_of_run() override { chain_.publish(); }
 
  private:
+  // The batch's vertices through the stages that can work them out ahead
+  // (look_ahead.h): the input converters and the matrix units in batch
+  // kernels, each stage from what the one before it expects to emit.
+  void look_ahead() {
+    hosts_.clear();
+    for (Token<HostVertex>& tok : batch_)
+      if (tok.kind == TokenKind::item) {
+        tok.seq = static_cast<std::uint32_t>(hosts_.size());
+        hosts_.push_back(tok.item);
+      }
+    const std::size_t n = hosts_.size();
+    ahead_[0].resize(n);
+    ahead_[1].resize(n);
+    if (!chain_.input.module->look_ahead(hosts_.data(), n, ahead_[0].data())) return;
+    int a = 0;
+    for (auto& u : chain_.units) {
+      if (!u.module->look_ahead(ahead_[a].data(), n, ahead_[1 - a].data())) return;
+      a = 1 - a;
+    }
+  }
+
+  // What was prepared is forgotten once the batch is through (a matrix or a
+  // mode may change next).
+  void forget_look_ahead() {
+    chain_.input.module->look_ahead(nullptr, 0, nullptr);
+    for (auto& u : chain_.units) u.module->look_ahead(nullptr, 0, nullptr);
+  }
+
   void carry_batch() {
     const auto always = [](const sc_time&) { return true; };
+    look_ahead();
     for (Token<HostVertex>& tok : batch_) {
       // The CPU's write enters once the input stage took the token
       // almost_full before it; until then the bus access is held.
@@ -97,6 +126,7 @@ class LtFabric final : public sc_core::sc_module, public Fabric<T> {
       chain_.advance(always);
     }
     batch_.clear();
+    forget_look_ahead();
   }
 
   void run_due_calls() {
@@ -111,6 +141,8 @@ class LtFabric final : public sc_core::sc_module, public Fabric<T> {
 
   std::size_t batch_tokens_;
   Batch<HostVertex> batch_;
+  std::vector<HostVertex> hosts_;     // the batch's vertex items
+  std::vector<Vtx> ahead_[2];         // what one stage expects to emit, the next one's input
   sc_time lag_ = sc_core::SC_ZERO_TIME;  // how far the input held the CPU beyond its own time
   sc_time input_period_;
   StampChain<T> chain_;

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include <systemc>
@@ -58,6 +59,24 @@ class StageModule : public sc_core::sc_module {
     }
     pending_.clear();
     return std::max(busy_until, start);
+  }
+
+  // Fidelity lt, before a batch of the CPU's vertices is carried: what the
+  // stage expects to emit for each of the n items in[k] (the batch's vertex
+  // items as they reach it, in order) is written to out[k] (look_ahead.h).
+  // A stage whose work is a pure function of its item prepares exact
+  // results and takes them when the items come; the default guesses that
+  // the items pass unchanged (the clipper's endpoints of a line drawn
+  // unclipped) and returns false where In and Out differ (no guess: the
+  // stages after it get none). n = 0 forgets what was prepared.
+  virtual bool look_ahead(const In* in, std::size_t n, Out* out) {
+    if constexpr (std::is_same_v<In, Out>) {
+      std::copy(in, in + n, out);
+      return true;
+    } else {
+      (void)in, (void)n, (void)out;
+      return false;
+    }
   }
 
   // Fidelity lt: the bounds of the FIFO into this stage and of the one out
@@ -111,6 +130,7 @@ class StageModule : public sc_core::sc_module {
     Token<Out> t;
     t.item = item;
     t.t = ready;
+    t.seq = seq_;
     last_ready_ = std::max(last_ready_, ready);
     pending_.push_back(std::move(t));
     ++timing_->counters.items_out;
@@ -182,6 +202,7 @@ class StageModule : public sc_core::sc_module {
     switch (token.kind) {
       case TokenKind::item:
         ++timing_->counters.items_in;
+        seq_ = token.seq;
         return on_item(token, start);
       case TokenKind::frame_start: return on_frame_start(token, start);
       case TokenKind::frame_end: return on_frame_end(token, start);
@@ -225,6 +246,7 @@ class StageModule : public sc_core::sc_module {
   bool flush_after_item_ = false;           // bounded lt: a marker is pending
   bool shell_ = false;                      // run() moves the tokens (else process())
   sc_core::sc_time last_ready_ = sc_core::SC_ZERO_TIME;  // the latest stamp emit() gave
+  std::uint32_t seq_ = 0;                                   // of the item being worked on
   TraceRecorder* trace_ = nullptr;
   int trace_tid_ = 0;
 };

@@ -24,6 +24,9 @@ struct Token {
   Item item{};
   sc_core::sc_time t = sc_core::SC_ZERO_TIME;  // available to the next stage from then on
   std::uint64_t background_word = 0;           // frame_start: the clear colour, two pixels
+  // lt: the index in the CPU's batch of the vertex this item comes from (a
+  // stage's results carry the seq of the item it worked on; look_ahead.h).
+  std::uint32_t seq = 0;
 };
 
 template <class Item>
