@@ -49,7 +49,15 @@ Mesh mesh_from_polygons(const std::vector<glm::vec3>& positions, const std::vect
   m.faces = face_sizes.size();
 
   // 1. Merge exactly equal positions: merged[i] is the first equal vertex
-  // (a table of indices, at most half full, probed linearly).
+  // (a table of indices, at most half full, probed linearly). Measured
+  // against std::unordered_map<PositionKey, std::uint32_t, PositionHash>
+  // reserved to the positions' count (callgrind, mesh_from_polygons alone):
+  // sphere70k's 35,002 shared positions 30.9 M instructions here, 46.7 M with
+  // the map; the same triangles with a position per corner (210,000, as an
+  // OBJ without shared vertices gives them) 47.4 M and 66.8 M. The 15.8 M
+  // saved on the sphere are about 14 % of the whole vp run at reference
+  // (111 M), whose goal is at most twice the simulated frame, so the table
+  // stays.
   std::vector<std::uint32_t> merged(positions.size());
   {
     std::size_t size = 16;
