@@ -6,7 +6,9 @@
 // flags, markers around the items, and the timing: 26-cycle units not
 // pipelined finish N vertices at N * 26 * P, pipelined at (N - 1) * P +
 // 26 * P, the divide adds its 16 cycles of latency (not of initiation
-// interval), and a slow next stage stalls the unit at `at`.
+// interval), and a slow next stage stalls the unit at `at`. At lt a batch
+// prepared ahead in the batch kernel (look_ahead) gives token by token what
+// the unit computes alone.
 #include <array>
 #include <random>
 #include <string>
@@ -68,6 +70,9 @@ template <class T>
 struct Rigs {
   static constexpr int kOpen = Bench<T>::kUnbounded;
   UnitRig<T> lt_serial, lt_normalize, lt_pipelined, at_normalize, at_backpressure, identity;
+  // Driven by the test cases through process(), not by a bench: one with a
+  // batch prepared ahead (look_ahead), one that computes every token.
+  MatrixUnitModule<T> ahead, plain;
   FloatFlags conversion_flags;  // the 32-to-18-bit converters' flags of every load_row
 
   explicit Rigs(const std::string& n)
@@ -78,7 +83,13 @@ struct Rigs {
         at_normalize(n + "_at_normalize", TimingLevel::at, stage_params("projection", kP, kLatency, kLatency), 16,
                      kOpen),
         at_backpressure(n + "_at_backpressure", TimingLevel::at, stage_params("screen", kP, 1, 1), 16, 1),
-        identity(n + "_identity", TimingLevel::lt, stage_params("world", kP, 1, 1), 4, kOpen) {
+        identity(n + "_identity", TimingLevel::lt, stage_params("world", kP, 1, 1), 4, kOpen),
+        ahead((n + "_ahead").c_str(), pipeline::make_stage_timing(TimingLevel::lt, stage_params("view", kP, kLatency, 1))),
+        plain((n + "_plain").c_str(), pipeline::make_stage_timing(TimingLevel::lt, stage_params("view", kP, kLatency, 1))) {
+    for (unsigned row = 0; row < 4; ++row) {
+      ahead.load_row(row, kRows[row], conversion_flags);
+      plain.load_row(row, kRows[row], conversion_flags);
+    }
     const auto f = pipeline::testing::frame(vertices<T>());
     for (UnitRig<T>* r : {&lt_serial, &lt_normalize, &lt_pipelined, &at_normalize, &at_backpressure}) {
       for (unsigned row = 0; row < 4; ++row) r->stage.load_row(row, kRows[row], conversion_flags);
@@ -123,8 +134,8 @@ TYPED_TEST(MatrixUnitModuleTest, LoadRowConvertsEachRowThroughTheInputConverters
       for (int j = 0; j < 4; ++j)
         EXPECT_EQ(pipeline::testing::bits_of(r->stage.matrix[i][j]), pipeline::testing::bits_of(expected[i][j]))
             << r->stage.name() << " m[" << i << "][" << j << "]";
-  // Five units loaded, four rows each: the flags of five conversions of kRows.
-  EXPECT_EQ(rigs<T>().conversion_flags.total(), 5 * f.total());
+  // Seven units loaded, four rows each: the flags of seven conversions of kRows.
+  EXPECT_EQ(rigs<T>().conversion_flags.total(), 7 * f.total());
 }
 
 TYPED_TEST(MatrixUnitModuleTest, LoadRowFlagsOverflowAndSelectsTheRowModuloFour) {
@@ -217,6 +228,70 @@ TYPED_TEST(MatrixUnitModuleTest, ASlowNextStageStallsTheUnitAndNothingIsLost) {
   const auto items = r.bench.items();
   ASSERT_EQ(items.size(), n);
   for (std::size_t k = 0; k < n; ++k) EXPECT_EQ(items[k]->when, ns(40.0 * double(k + 1)));
+}
+
+// lt: a batch prepared ahead in the batch kernel (look_ahead) gives, token by
+// token, what the unit computes alone: the same bits, stamps and flags, with
+// and without the divide; an item that is not the prepared one for its seq
+// (a clipped endpoint) is computed.
+TYPED_TEST(MatrixUnitModuleTest, LookedAheadResultsAreThePerTokenResults) {
+  using T = TypeParam;
+  Rigs<T>& r = rigs<T>();
+  std::vector<Vertex<T>> in = vertices<T>();
+  FloatFlags f;
+  in.push_back({vertex_from_float<T>(100.0f, 200.0f, -50000.0f, 1.0f, f), 99});  // z * 1.5: float18 overflows
+  in.push_back({vertex_from_float<T>(-0.0f, 0.0f, 0.0f, 0.0f, f), 98});           // w = 0
+  const std::size_t n = in.size();
+  for (bool normalize : {false, true}) {
+    r.ahead.normalize = r.plain.normalize = normalize;
+    r.ahead.flags = r.plain.flags = FloatFlags{};
+    std::vector<Vertex<T>> guess(n);
+    ASSERT_TRUE(r.ahead.look_ahead(in.data(), n, guess.data()));
+    auto token = [](const Vertex<T>& v, std::size_t seq) {
+      pipeline::Token<Vertex<T>> t = pipeline::testing::item(v, ns(5));
+      t.seq = static_cast<std::uint32_t>(seq);
+      return t;
+    };
+    auto both = [&](const pipeline::Token<Vertex<T>>& t, const std::string& what) {
+      pipeline::Batch<Vertex<T>> a, p;
+      EXPECT_EQ(r.ahead.process(t, t.t, a), r.plain.process(t, t.t, p)) << what;
+      EXPECT_EQ(a.size(), 1u) << what;
+      EXPECT_EQ(p.size(), 1u) << what;
+      if (a.size() != 1 || p.size() != 1) return p.empty() ? Vertex<T>{} : p[0].item;
+      EXPECT_TRUE(pipeline::testing::same_bits(a[0].item.v, p[0].item.v)) << what;
+      EXPECT_EQ(a[0].item.color, p[0].item.color) << what;
+      EXPECT_EQ(a[0].t, p[0].t) << what;
+      return p[0].item;
+    };
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::string what = "normalize " + std::to_string(normalize) + " vertex " + std::to_string(k);
+      const Vertex<T> e = both(token(in[k], k), what);
+      EXPECT_TRUE(pipeline::testing::same_bits(guess[k].v, e.v)) << what;
+    }
+    both(token(in[n - 1], 3), "an item not prepared for its seq");
+    EXPECT_EQ(r.ahead.flags, r.plain.flags) << "normalize " << normalize;
+    if (std::is_same_v<T, Float18>) {
+      EXPECT_GT(r.plain.flags.overflow, 0u);
+    }
+    if (normalize) {
+      EXPECT_GT(r.plain.flags.div_by_zero, 0u);
+    }
+    // The prepared results are the ones taken: with the matrix changed behind
+    // the unit's back (the platform never does so within a batch) the
+    // prepared vertex still comes out; once forgotten, the new matrix's.
+    const Mat4<T> m = r.ahead.matrix;
+    r.ahead.matrix[0][3] = NumberFormat<T>::from_double(7.0, f);
+    pipeline::Batch<Vertex<T>> out;
+    r.ahead.process(token(in[0], 0), ns(5), out);
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_TRUE(pipeline::testing::same_bits(out[0].item.v, guess[0].v));
+    r.ahead.look_ahead(nullptr, 0, nullptr);
+    out.clear();
+    r.ahead.process(token(in[0], 0), ns(5), out);
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_FALSE(pipeline::testing::same_bits(out[0].item.v, guess[0].v));
+    r.ahead.matrix = m;
+  }
 }
 
 }  // namespace

@@ -14,3 +14,5 @@ gfx_add_test(cycle_stage_test SOURCES cycle_stage_test.cpp LIBS gfx_pipeline_cyc
 gfx_add_test(trace_recorder_test SOURCES trace_recorder_test.cpp LIBS gfx_pipeline_cycle nlohmann_json::nlohmann_json)
 # The stage kernels' batch forms against their per-item forms (no SystemC).
 gfx_add_test(kernels_test SOURCES kernels_test.cpp LIBS gfx_pipeline)
+# The store of a stage's results prepared at lt for a batch (no SystemC).
+gfx_add_test(look_ahead_test SOURCES look_ahead_test.cpp LIBS gfx_pipeline)

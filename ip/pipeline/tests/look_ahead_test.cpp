@@ -1,0 +1,87 @@
+// LookAhead, the store of a stage's results prepared for a batch at
+// fidelity lt (look_ahead.h): an item is found by the index of the CPU
+// vertex it came from or the one before, only when the prepared input has
+// its bits, and then adds the flags prepared for it, once per find.
+#include <cstdint>
+
+#include <gtest/gtest.h>
+
+#include "gfx/numeric/float_flags.h"
+#include "gfx/pipeline/look_ahead.h"
+
+namespace gfx::pipeline {
+namespace {
+
+using numeric::FloatFlags;
+
+struct In {
+  float x;
+  std::uint32_t tag;
+};
+
+// Items in[k] = {k + 0.5, k} -> out[k] = 10 k; item 2 raised an overflow.
+LookAhead<In, int> prepared(std::size_t n) {
+  LookAhead<In, int> a;
+  a.reset(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    a.inputs()[k] = In{float(k) + 0.5f, std::uint32_t(k)};
+    a.outputs()[k] = int(10 * k);
+  }
+  FloatFlags f;
+  f.overflow = 1;
+  a.set_flags(2, f);
+  return a;
+}
+
+TEST(LookAheadTest, FindsAnItemByItsSeqOrTheOneBeforeWithItsFlags) {
+  const LookAhead<In, int> a = prepared(4);
+  FloatFlags flags;
+  const int* r = a.find(In{1.5f, 1}, 1, flags);
+  ASSERT_NE(r, nullptr);
+  EXPECT_EQ(*r, 10);
+  EXPECT_FALSE(flags.any());
+  // The clipper's first endpoint comes from the vertex before the seq.
+  r = a.find(In{2.5f, 2}, 3, flags);
+  ASSERT_NE(r, nullptr);
+  EXPECT_EQ(*r, 20);
+  EXPECT_EQ(flags.overflow, 1u);
+  r = a.find(In{2.5f, 2}, 2, flags);  // each find adds the item's flags
+  ASSERT_NE(r, nullptr);
+  EXPECT_EQ(flags.overflow, 2u);
+  EXPECT_EQ(flags.total(), 2u);
+}
+
+TEST(LookAheadTest, AnItemWithOtherBitsOrOutsideTheBatchIsNotFound) {
+  const LookAhead<In, int> a = prepared(4);
+  FloatFlags flags;
+  EXPECT_EQ(a.find(In{1.5f, 2}, 1, flags), nullptr);     // one field differs
+  EXPECT_EQ(a.find(In{-0.0f, 0}, 0, flags), nullptr);    // -0 is not +0's bits
+  EXPECT_EQ(a.find(In{0.5f, 0}, 2, flags), nullptr);     // neither seq 2 nor 1
+  EXPECT_EQ(a.find(In{3.5f, 3}, 5, flags), nullptr);     // seq 5 and 4: past the end
+  flags = FloatFlags{};
+  const int* r = a.find(In{0.5f, 0}, 0, flags);  // seq 0: the one before wraps, is not looked at
+  ASSERT_NE(r, nullptr);
+  EXPECT_EQ(*r, 0);
+  EXPECT_FALSE(flags.any());
+}
+
+TEST(LookAheadTest, ResetForgetsWhatWasPrepared) {
+  LookAhead<In, int> a = prepared(4);
+  a.reset(0);
+  FloatFlags flags;
+  EXPECT_EQ(a.size(), 0u);
+  EXPECT_EQ(a.find(In{1.5f, 1}, 1, flags), nullptr);
+  // Prepared again with no flag: item 2's overflow is gone.
+  a.reset(3);
+  for (std::size_t k = 0; k < 3; ++k) {
+    a.inputs()[k] = In{float(k) + 0.5f, std::uint32_t(k)};
+    a.outputs()[k] = -int(k);
+  }
+  const int* r = a.find(In{2.5f, 2}, 2, flags);
+  ASSERT_NE(r, nullptr);
+  EXPECT_EQ(*r, -2);
+  EXPECT_FALSE(flags.any());
+}
+
+}  // namespace
+}  // namespace gfx::pipeline
