@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Firmware (C99, compiled as C): the HAL with the Xilinx standalone-BSP shape,
 # the register map (include/gfx3d_regs.h, shared with ip/register_bank), the
 # accelerator's driver, the example firmware, and build-firmware (a user's

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Integration tests: the reference pipeline on the standard scenes (golden
 # images, conservation, an independent projection check), `vp` itself, and
 # the SystemC platform at lt and at against reference.
@@ -43,3 +44,7 @@ add_subdirectory(reliability)
 add_test(NAME repo_stands_alone COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repo/stands_alone_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME repo_stands_alone_selftest
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repo/stands_alone_selftest.sh ${CMAKE_CURRENT_BINARY_DIR}/stands_alone_selftest)
+# Every source names its licence (SPDX), and the check finds one that does not.
+add_test(NAME repo_spdx COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repo/spdx_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME repo_spdx_selftest
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repo/spdx_selftest.sh ${CMAKE_CURRENT_BINARY_DIR}/spdx_selftest)

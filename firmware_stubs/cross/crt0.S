@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* crt0.S: minimal start-up for the bare-metal RV32 build (MicroBlaze V is
  * RISC-V): set the global pointer and the stack, zero .bss, call main, then
  * _exit(main's return value). _exit sleeps forever; the virtual platform's

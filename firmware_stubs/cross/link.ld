@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* link.ld: the bare-metal memory map: 64 KiB of local memory at 0 (the
  * MicroBlaze's LMB block RAM) for code, data and stack. The accelerator's
  * registers are at XPAR_GFX3D_0_BASEADDR, outside this memory. */

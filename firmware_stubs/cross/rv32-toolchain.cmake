@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # CMake toolchain file for firmware of the gfx3d platform on RV32 (MicroBlaze
 # V is RISC-V), for users whose firmware has a CMake build:
 #

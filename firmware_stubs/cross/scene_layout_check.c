@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* scene_layout_check.c: compiled with the RV32 cross compiler (no code):
  * fails the build if the target's layout of gfx3d_scene.h is not the one
  * the virtual platform serialises (platform/cpu/src/scene_image.cpp). */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* gfx3d.c: the gfx3d accelerator driver. Freestanding C99: only Xil_In32 /
  * Xil_Out32 / gfx_hal_wait_for_interrupt touch the device. */
 #include "gfx3d.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* gfx3d.h: the driver of the gfx3d accelerator (C99, freestanding).
  *
  * Every device access goes through Xil_In32 / Xil_Out32 (xil_io.h), so the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* draw_scene.c: the example firmware. Per frame: load the first object's
  * world matrix, the view, projection and screen matrices, set clip volume,
  * colour and background, start the frame, stream the object's edges (line

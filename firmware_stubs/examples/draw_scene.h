@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* draw_scene.h: the example firmware that draws a scene image's edges, one
  * frame per gfx3d_frame_params entry (C99). */
 #ifndef DRAW_SCENE_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* gfx3d_regs.h: THE register map of the gfx3d accelerator.
  *
  * The single source of offsets, bit fields, enums and reset values: the C

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* gfx3d_scene.h: the scene image the example firmware draws (C99).
  *
  * Plain data in the processor's memory, prepared by the host: the virtual

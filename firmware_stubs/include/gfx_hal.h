@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* gfx_hal.h: the one HAL call the Xilinx BSP has no simple form for:
  * sleeping until an interrupt (on the MicroBlaze `mbar 16` with the
  * interrupt controller set up; on RISC-V `wfi`).

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* xil_io.h: memory-mapped I/O in the shape of the Xilinx standalone BSP.
  *
  * Two back ends implement these functions (link exactly one):

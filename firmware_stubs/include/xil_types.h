@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* xil_types.h: the basic types of the Xilinx standalone BSP (the subset the
  * gfx3d driver uses), for both HAL back ends. C99, freestanding. */
 #ifndef XIL_TYPES_H

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* xparameters.h: base addresses, sizes, clocks and interrupt numbers of the
  * gfx3d system, in the shape the Xilinx standalone BSP generates.
  *

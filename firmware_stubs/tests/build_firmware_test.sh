@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # firmware_stubs/build-firmware and cross/rv32-toolchain.cmake, as a user
 # runs them: the example both ways (an RV32 ELF with debug information and
 # _exit, a host .so exporting main and the HAL binding), a compile error

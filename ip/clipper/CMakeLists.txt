@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Clipper: outcodes, edge intersection calculator and Cohen-Sutherland line
 # clipping in 3D (parallel, perspective, homogeneous volumes) and 2D.
 # Header-only templates over the number type.

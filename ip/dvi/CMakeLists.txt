@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # DVI display controller: plain C++ scan timing (640 x 480 at 60 Hz showing
 # the QVGA frame buffer doubled), line buffer and frame capture, and the
 # SystemC controller that scans the ZBT out through its DVI read port.

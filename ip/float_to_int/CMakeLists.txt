@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Float to integer: screen coordinates (any number format) to the
 # rasterizer's 9-bit x / 8-bit y pixel ports, floor and saturate, counted.
 add_library(gfx_float_to_int INTERFACE)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Block 10: float32 host input to the pipeline's number format (the core is
 # NumberFormat<T>::from_float; this folder holds its SystemC stage).
 add_library(gfx_input_converter_module INTERFACE)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The one logger (spdlog): a logger a module with its own level, set from the
 # command line (vp run --log LEVEL, --log MODULE=LEVEL), all writing to one
 # stderr sink that tests can capture. Also takes SystemC's reports.

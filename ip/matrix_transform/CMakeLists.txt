@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Matrix transformation unit (world, view, projection, screen): the 4x4 by
 # 4x1 multiplier with optional divide by w (header-only template core), and
 # the host-side matrix builders on GLM.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Number formats: float18 (bit-exact to the accelerator), float32, double,
 # behind one NumberFormat<T> interface.
 add_library(gfx_numeric src/float18.cpp src/number_format.cpp)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The pipeline's common parts: the items between stages, the stage kernels
 # every fidelity level shares (no SystemC), and the SystemC stage shell with
 # the timing interface behind which `lt` and `at` differ.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Rasterizer: Bresenham line drawing for all eight octants, one pixel per
 # step (the thesis's line rasterizer, section 3.3.1). Header only.
 add_library(gfx_rasterizer INTERFACE)

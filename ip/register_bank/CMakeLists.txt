@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Register bank: the accelerator's memory-mapped registers as a TLM-2.0
 # target, on the reusable target base Peripheral (src/peripheral.cpp). Its
 # register map is firmware_stubs/include/gfx3d_regs.h (target

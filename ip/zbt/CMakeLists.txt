@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # ZBT SRAM and its controller: plain C++ storage (36-bit words, byte lanes,
 # pages allocated on first touch) and port arbiter (one access per ZBT
 # clock, a calendar of booked cycles), and the SystemC module around them.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # YAML platform configs: the key schema, the loader with --set overrides, and
 # the effective config dumped as YAML or JSON.
 add_library(gfx_config

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The CPU models that run the firmware: the host-code CPU (C firmware through
 # the virtual platform's HAL back end, linked in or a dlopen'd .so) and the
 # RV32 instruction-set simulator (Unicorn; ELFs read with libelf; a GDB

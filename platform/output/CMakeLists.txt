@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Outputs of a run: PNG frames (libpng) and stats.json (nlohmann-json).
 add_library(gfx_output src/png.cpp src/stats.cpp)
 target_include_directories(gfx_output PUBLIC include)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Meshes for the pipeline: OBJ files through tinyobjloader and the built-in
 # cube, grid and UV sphere, all as unique edges; and the scene's mesh from a
 # config.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Throughput sweeps: sweep files (a base config, a grid, zips,
 # metrics), their points, running one point as a child `vp run` with a time
 # limit, metrics from stats.json, results.csv and gnuplot plots. Plain C++

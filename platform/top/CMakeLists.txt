@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The platform top: the accelerator's blocks joined by TLM FIFOs, the register
 # bank, the CPU running the firmware; fidelity lt, at and cycle; one unit
 # alone at cycle (unit_bench, for vp reproduce-thesis).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # `vp`: the platform's command line. Every *_command.cpp here is a
 # sub-command (registered in main.cpp), so adding one needs no edit here.
 file(GLOB VP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)

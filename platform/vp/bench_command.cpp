@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `vp bench [--out DIR] [--repeat N] [--levels ...] [--formats ...] [--scenes ...]`:
 // the standard scenes at every fidelity level that is built, in float18 and
 // float32, each run a child `vp run` process (SystemC elaborates once per

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `vp bench`'s helpers (bench_util.h).
 #include "bench_util.h"
 

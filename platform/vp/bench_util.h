@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Helpers of `vp bench`: medians, the scene
 // lookup, the machine's description, file comparison, number formatting.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Running `vp` itself in a child process (SystemC elaborates once per
 // process, so commands that compare many runs start one process a run),
 // through the one child-process runner (gfx/sweep/process.h).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The sub-commands of `vp`. Each file that defines one has a register
 // function that adds its options to the CLI11 app and returns the action to
 // run if that sub-command was chosen. An action returns the process exit

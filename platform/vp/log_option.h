@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // --log LEVEL | MODULE=LEVEL on every sub-command that runs the platform
 // (gfx/log/log.h names the modules and levels). `vp run` and `vp unit-bench`
 // apply it in their own process; the commands that start `vp run` children

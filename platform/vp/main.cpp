@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // vp: the gfx3d virtual platform's command line. Each sub-command lives in
 // its own file (run_command.cpp, ...) and registers itself here.
 #include <CLI/CLI.hpp>

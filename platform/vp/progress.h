@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `vp run`'s progress on stderr, drawn only when stderr is a terminal
 // (nothing in logs or pipes): frames done with a bar and the time left, and,
 // inside a frame, the vertices streamed so far, so that a long single frame

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `vp reproduce-thesis [--config FILE] [--scene FILE] [--out DIR]`: the
 // thesis's throughput figures (chapter 5) measured in simulation at fidelity
 // cycle — each unit alone, back to back, at its own clock (child

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `vp run`: load the config and scene, build the scene program, run it at the
 // configured fidelity, write one PNG per frame and stats.json.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `vp bench`'s yardstick: Mesa's softpipe drawing the same edges, measured by
 // the vp-softpipe executable built beside vp when OSMesa is found (a separate
 // program, so vp itself never loads Mesa).

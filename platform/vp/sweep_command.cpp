@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `vp sweep SWEEP [--out DIR] [-j N] [--resume] [--list] [--merge DIR...] [--point ID]`:
 // runs every point of a sweep file (platform/sweep) as its own `vp run`
 // child process, N at a time, and writes DIR/results.csv (rows in point

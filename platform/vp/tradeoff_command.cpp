@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `vp tradeoff CONFIG [--out DIR]`: the config's scene at every fidelity level
 // and every number format — what each costs (wall time) and what it gets
 // wrong (frame time against `cycle`, pixels and endpoints against

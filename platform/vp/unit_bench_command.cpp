@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `vp unit-bench CONFIG --stage S [--items N] [--line-pixels L] [--set k=v]...`
 // (vp reproduce-thesis runs it in a child process a unit: one SystemC
 // elaboration per process). Elaborates the one stage at fidelity

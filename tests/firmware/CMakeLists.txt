@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Firmware that users bring, built by build-firmware both ways (RV32 ELF and
 # host .so) by the normal build, and the tests that run them with `vp run`
 # (each run its own vp process): the example's RV32 build against its host

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* faults.c: RV32 firmware that breaks the processor's rules after one
  * register access: FAULT_BUS_ERROR stores to an address no region maps,
  * FAULT_ILLEGAL executes an illegal instruction, FAULT_EXIT returns 3. */

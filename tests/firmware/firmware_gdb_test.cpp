@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // GDB on the RV32 firmware: vp run --gdb 0 waits for gdb-multiarch on a
 // free port (it says which); a scripted `gdb-multiarch -batch` session
 // breaks in the driver (gfx3d_frame_start), continues to it, reads a

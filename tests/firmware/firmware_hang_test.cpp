@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Hangs end with a line, at every level and on both processors: a firmware
 // that forgets FRAME_END and sleeps on the interrupt is a deadlock found at
 // once (even with the timed display, whose scan-out never stops), one that

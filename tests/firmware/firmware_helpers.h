@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test helpers for runs of vp with a firmware: one vp process a run, its
 // stats.json and frames.
 #pragma once

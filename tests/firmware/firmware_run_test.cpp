@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Firmware that users bring, run by vp (one process a run): the example
 // firmware's RV32 build on the instruction-set simulator draws the frames
 // of its host build, byte for byte, at lt, at and cycle on the standard

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* hang.c: a firmware that forgets FRAME_END and waits for its frame:
  * HANG_POLL set polls IRQ_STATUS (the run ends at platform.max_sim_time_ms),
  * else it sleeps on the interrupt (a deadlock: nothing can raise it). */

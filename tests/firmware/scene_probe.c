@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* scene_probe.c: returns a digest of the scene image gfx3d_scene() gives
  * (99 for none), read field by field: host and RV32 builds must return the
  * same number, which checks the platform's RV32 layout of the image. */

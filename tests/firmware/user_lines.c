@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* user_lines.c: a user's own firmware, not drawing the config's scene: per
  * frame a wireframe box in 3D (its own matrices, no gfx3d_scene()) and a
  * fan of 2D lines in 2D mode; three frames, the box moving. Built both

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Fuzz targets (libFuzzer) for the inputs a user or a firmware controls: the
 # config loader, the OBJ loader, register-bank access sequences, float18
 # arithmetic against MPFR, and the clipper's guarantees. Each target is one

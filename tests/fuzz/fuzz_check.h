@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared by the libFuzzer targets in tests/fuzz: FUZZ_CHECK(cond, fmt, ...)
 // states an invariant; when it fails it prints one line (file, line, the
 // condition and the formatted detail) and aborts, which libFuzzer reports

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: the clipper's guarantees (ip/clipper, clip_line.h and
 // clip_line_2d.h) on fuzzed segments, in every number format and volume.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: the config loader (platform/config) on arbitrary text.
 //
 // Input: YAML text, optionally followed by --set overrides, each introduced

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: float18 arithmetic (ip/numeric) against MPFR.
 //
 // Each input is a sequence of 9-byte records: an operation byte and two

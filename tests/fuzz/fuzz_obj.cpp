@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: the OBJ loader (platform/scene, parse_obj) on arbitrary
 // bytes.
 //

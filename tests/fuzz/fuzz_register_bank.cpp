@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: access sequences against the register bank
 // (ip/register_bank), a TLM-2.0 target in SystemC.
 //

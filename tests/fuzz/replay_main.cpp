@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // main() for a fuzz target built without libFuzzer: runs every file named on
 // the command line (or found in a named directory) once through
 // LLVMFuzzerTestOneInput, so the seed corpora and the regression inputs of

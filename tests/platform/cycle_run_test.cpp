@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fidelity cycle end to end (each run its own `vp` process): the idle skip
 // changes nothing but the wall time; --vcd writes a VCD that a waveform
 // viewer can read; --trace writes Chrome trace-event JSON whose busy time

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Elaboration follows the scene (platform.elaborate, gfx/program/
 // elaboration_plan.h): stats.json's modules_elaborated lists exactly the
 // units the scene needs (2D-only, parallel, geometry inside the volume,

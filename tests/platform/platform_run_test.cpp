@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Integration: the whole platform (CPU running the firmware through the HAL,
 // register bank, stage modules on TLM FIFOs or clocked drivers, ZBT) at
 // fidelity lt, at and cycle, on

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // How far `lt` and `at` are from `cycle` (the timing reference) on the
 // standard scenes with the default config: the simulated time of the run
 // within 2 % at `at` and within 10 % at `lt` (accuracy bounds, not speed).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Conservation on every reference run: every vertex and line in is counted
 // out, drawn or rejected with a reason.
 #include <gtest/gtest.h>

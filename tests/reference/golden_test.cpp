@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Golden images: the cube and bunny scenes at float18 and double, compared
 // exactly with the PNGs in tests/golden/. The goldens are regression
 // references made by this pipeline; independent_projection_test.cpp checks

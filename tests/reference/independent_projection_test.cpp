@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The pipeline's geometry checked against an independent one: GLM's own
 // glm::perspective * glm::lookAt * model and the OpenGL viewport with y
 // flipped, in double. The pipeline goes a different way (Foley's N_per, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test helper: run a config from configs/ through the reference pipeline and
 // keep its frames.
 #pragma once

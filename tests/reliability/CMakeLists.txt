@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Reliability tests: determinism of `vp run` at every fidelity
 # level, and docs/errors.md checked against what `vp` really says for every
 # bad input (inputs/ holds the files its rows use).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Determinism: two runs of one config give byte-identical frames and the same
 // stats.json apart from wall_s, at every fidelity level (reference, lt, at,
 // cycle), in float18 and in float32. Each run is its own `vp` process writing

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // docs/errors.md is the table of every error `vp` reports for bad input:
 // this test runs each row's command and requires exactly the row's message
 // (one line on stderr, nothing on stdout) and exit status, so the table

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Numerical extremes end to end: a scene program whose vertices
 // sit at the float18 extremes (near 65528, near 2^-14, below it), behind the
 // eye, on the eye, on lines crossing the eye plane, NaN and +-infinity, and

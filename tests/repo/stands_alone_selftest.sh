@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # stands_alone_test.sh can fail: planted mentions are found in a git checkout
 # (tracked and untracked files, not ignored ones) and in a plain directory
 # (not in build trees), and a clean tree passes.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The repository stands alone: no file refers to design notes that are not in
 # it, to a directory outside it, or to a tracker's issue numbers (users have
 # no tracker). Checks the files of a git checkout (tracked, and untracked

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // main() of every SystemC test executable run by GoogleTest (target
 // gfx_sc_gtest_main; gfx_add_test(... SYSTEMC ...) links it instead of
 // gtest_main). A SystemC 2.3 simulation can be elaborated once per process,

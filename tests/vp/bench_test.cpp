@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `vp bench`: its frames/s is the wall clock's, and says so (bench.json's
 // wall_frames_per_s and bench.md's "frames per wall s" column), beside the
 // simulated time. One small point keeps it fast.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // --log LEVEL | MODULE=LEVEL on every sub-command that runs the platform:
 // checked before anything runs (exit 2, one line naming the command), then
 // applied in unit-bench's own process (which logs nothing of its own yet) and passed to each child run of sweep,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `vp reproduce-thesis`: the table has the thesis's rows and the documented
 // columns, the units' figures are what the configured clocks and cycles give
 // (so they come from the runs, not from constants), and changing a clock or

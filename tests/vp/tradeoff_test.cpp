@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `vp tradeoff`: one row per fidelity level and number format, with the
 // columns the README names, and errors that can be checked: double frames
 // equal reference/double, timed rows have a speed ratio, reference has none.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `vp` as a user runs it: outputs, exit statuses, one-line errors.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "vp_runner.h"
 
 #include <sys/wait.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test helper: run the `vp` binary as a user would and collect what it says.
 #pragma once
 

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* xil_io_baremetal.c: the bare-metal HAL back end: volatile pointer
  * accesses, and a sleep instruction to wait for an interrupt. Freestanding
  * C99: no C library. The same code runs on the virtual platform's RV32

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* gfx_hal_vp.h: how the virtual platform's CPU model plugs into the C HAL.
  *
  * The firmware calls Xil_In32 / Xil_Out32 / gfx_hal_wait_for_interrupt /

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* xil_io_vp.c: the virtual platform's HAL back end. Every access goes to
  * the CPU model bound with gfx_hal_vp_bind (see gfx_hal_vp.h). Host code:
  * may use the C library. */

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Cost of Cohen-Sutherland 3D line clipping per number format
 # (benchmarks). Built only when Google Benchmark is found.
 if(TARGET benchmark::benchmark)

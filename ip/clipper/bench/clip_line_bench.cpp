@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // clip_line per number format (float18, float32, double) against the
 // canonical perspective volume the platform clips in (thesis Table 3.2:
 // |x|, |y| <= -z, -1 <= z <= z_min, z_min = -0.1 for near 1, far 10), on

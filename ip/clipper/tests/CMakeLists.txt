@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Clipper tests: outcodes, edge intersection, 3D and 2D clipping, each typed
 # over float18, float32 and double.
 gfx_add_test(gfx_clipper_tests

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // 2D clipping against a window (the accelerator's 2D mode): unit cases and
 // seeded property tests with the same invariants as the 3D ones
 // (clip_line_property_test.cpp; here without the near-scale check), in every

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Seeded property tests of the 3D clipper in every number format and volume:
 // thousands of random and adversarial segments each (on a plane, through a
 // corner or edge, parallel to a plane, crossing the eye plane, one endpoint

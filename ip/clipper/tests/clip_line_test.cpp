@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cohen-Sutherland 3D clipping: the outcomes one by one on hand-made
 // segments (the seeded property tests are in clip_line_property_test.cpp).
 #include "gfx/clipper/clip_line.h"

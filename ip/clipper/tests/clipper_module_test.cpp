@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test bench of block 3, the clipper, as a SystemC stage (ClipperModule), in
 // float18 and double, at fidelity lt and at, against the parallel volume
 // (-1 <= x, y <= 1, -1 <= z <= 0). A crafted vertex stream gives lines that

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The edge intersection calculator: the thesis's bottom-edge example, the
 // documented operation order (divide before multiply, clamp of t), the
 // numerator/denominator of every plane against the tables' formulas, and the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Outcodes: every bit of every volume, points exactly on each plane (inside),
 // and the thesis's code generator example (Fig. 4.7).
 #include "gfx/clipper/outcode.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Helpers for the clipper tests: the three number formats as typed-test
 // types, exact bit comparison, a portable seeded generator, and a
 // long-double reference for "does the segment meet the volume".

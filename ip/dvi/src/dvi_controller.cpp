@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // DVI display controller: row fetches booked ahead on the ZBT's DVI port,
 // read at scan time into the line buffer, frames captured (see
 // dvi_controller.h for what is modelled).

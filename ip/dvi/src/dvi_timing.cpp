@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // DVI/VGA scan timing arithmetic (see dvi_timing.h).
 #include "gfx/dvi/dvi_timing.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Line buffer, captured frames and the frame sink (see scan_out.h).
 #include "gfx/dvi/scan_out.h"
 

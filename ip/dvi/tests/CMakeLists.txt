@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 gfx_add_test(dvi_timing_test SOURCES dvi_timing_test.cpp LIBS gfx_dvi_core)
 gfx_add_test(dvi_scan_out_test SOURCES scan_out_test.cpp LIBS gfx_dvi_core)
 # SystemC 2.3 allows one elaboration per process, so each SystemC scenario

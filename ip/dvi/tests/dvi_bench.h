@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Helpers shared by the DVI SystemC test benches: known frame-buffer
 // patterns, filling a ZBT with them, and comparing captured frames.
 #pragma once

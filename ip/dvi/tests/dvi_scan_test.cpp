@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // SystemC test bench (one elaboration, phases in simulated time): a DVI
 // controller scanning a ZBT filled with known patterns captures exactly
 // them, switches buffers at a frame boundary when asked at vsync, never

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // SystemC test bench (one elaboration; single and double buffering side by
 // side): the frame buffer is redrawn in the middle of frame 1's scan-out.
 // Single-buffered, the captured frame 1 tears at the row being fetched when

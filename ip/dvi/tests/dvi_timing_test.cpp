@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // DviTiming: the 640 x 480 at 60 Hz arithmetic, the QVGA doubling, the
 // row fetch and word deadline times, and configuration checks.
 #include "gfx/dvi/dvi_timing.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // SystemC test bench (one elaboration; the three configurations compared
 // are independent ZBT + DVI pairs side by side): an underrun appears when a
 // competing port saturates the ZBT and the DVI books its reads only at fetch

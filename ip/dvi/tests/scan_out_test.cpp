@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ScanOut and DviSink: rows into the captured frame, late words showing the
 // line buffer's stale word, frames handed to the sink.
 #include "gfx/dvi/scan_out.h"

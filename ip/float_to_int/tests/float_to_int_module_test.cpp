@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test bench of block 6, float to integer, as a SystemC stage
 // (FloatToIntModule), in float18 and double, at fidelity lt and at: it pairs
 // the clipper's endpoints back into lines, each line bit for bit what

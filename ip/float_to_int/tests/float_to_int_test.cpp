@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Float to integer in all three number formats: floor, negatives, the closed
 // viewport edge, saturation counts, NaN/inf, and (float18) every encoding
 // against an integer-only decoding of the bits.

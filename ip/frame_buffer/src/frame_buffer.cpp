@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "gfx/frame_buffer/frame_buffer.h"
 
 #include <algorithm>

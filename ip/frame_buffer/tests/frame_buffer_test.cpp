@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Frame buffer: RGB 6:6:6 packing, two pixels per 36-bit ZBT word, the four
 // 9-bit write lanes, clear, round trip, expansion to 8 bits, out of range.
 #include "gfx/frame_buffer/frame_buffer.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test bench of block 10, the float32 input converters, as a SystemC stage
 // (InputConverterModule), in float18 and double, at fidelity lt and at:
 // every vertex out bit for bit what convert_input gives, the same float

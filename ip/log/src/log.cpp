@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The loggers, their levels and the one sink (see gfx/log/log.h).
 #include "gfx/log/log.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // SystemC's reports through module `systemc` of the one logger.
 #include <systemc>
 

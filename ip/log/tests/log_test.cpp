@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one logger: levels per module from --log specs, errors that name what
 // is wrong, one sink a test can capture, SystemC's reports routed through it.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Cost of the matrix transformation unit's arithmetic per number format
 # (matrix_unit_bench), and of its batch forms per format, path and SIMD
 # target (matrix_batch_bench). Built only when Google Benchmark is found.

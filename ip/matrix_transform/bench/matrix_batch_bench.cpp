@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The batch matrix unit (matrix_batch.h): ns a vertex through the four units
 // (world, view, projection with the divide by w, screen) on the platform's
 // own matrices (the sphere70k camera: eye (0, 0, 4), fov 45, near 1, far 10,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The matrix transformation unit's arithmetic per number format (float18,
 // float32, double), on the platform's own matrices (default camera: eye
 // (0, 0, 4), fov 45, near 1, far 10; 320 x 240) and 1024 seeded model-space

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The batch forms of the matrix unit: plans, the scalar path, the exact
 // recompute of a lane the SIMD guard flagged, and dispatch to the kernels of
 // matrix_batch_simd.cpp.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Between matrix_batch.cpp (plans, the scalar path, the exact recompute of a
 // guarded lane) and matrix_batch_simd.cpp (the Highway kernels, one copy per
 // SIMD target). Elements: float18 as its 18-bit pattern in a uint32_t,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The SIMD kernels of the batch matrix unit (matrix_batch.h says what they
 // guarantee), written once with Highway and compiled for every target it
 // offers here (foreach_target: EMU128, SSE4, AVX2, AVX-512 on x86), chosen

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 gfx_add_test(matrix_unit_test SOURCES matrix_unit_test.cpp LIBS gfx_matrix_transform)
 gfx_add_test(matrices_test SOURCES matrices_test.cpp LIBS gfx_matrix_transform)
 # The unit's SystemC stage in the shared stage test bench (ip/pipeline/tests).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the matrix builders (matrices.h): against GLM's own where they
 // overlap, the Foley chain against gluPerspective + OpenGL's viewport, the
 // canonical volumes' corners, and the thesis's Fig. 2.6 matrix.

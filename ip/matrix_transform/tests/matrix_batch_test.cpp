@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The batch matrix unit against the scalar path, bit for bit (NaN payloads
 // included) and flag for flag per stage: every SIMD target this CPU runs,
 // both SIMD paths, float18, float32 and double, chains of one to four units

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test bench of a matrix transformation unit as a SystemC stage
 // (MatrixUnitModule: world, view, projection, screen), in float18 and
 // double, at fidelity lt and at: the matrix loaded row by row through the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of the matrix transformation unit's arithmetic (matrix_unit.h) in
 // every number format, and bit-exact float18 results for its fixed order.
 #include "gfx/matrix_transform/matrix_unit.h"

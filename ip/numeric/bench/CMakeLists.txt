@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Cost of one operation through NumberFormat<T> in each format (for the
 # speed/accuracy trade). Built only when Google Benchmark is found.
 if(TARGET benchmark::benchmark)

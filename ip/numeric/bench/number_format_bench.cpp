@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The operations of NumberFormat<T> for float18, float32 and double: add,
 // sub, mul, div, lt (an ordered compare), the conversions from float (the
 // input converters), from double, to double, and to_int_floor (the

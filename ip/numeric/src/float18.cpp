@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // float18 conversions and arithmetic.
 //
 // Why computing in double and rounding once gives the correctly rounded

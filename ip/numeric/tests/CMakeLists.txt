@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # float18 proven against MPFR, plus the float32/double formats' flags.
 if(NOT TARGET PkgConfig::MPFR)
   message(FATAL_ERROR "The numeric tests need MPFR (libmpfr-dev): the float18 reference")

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // All 2^18 float18 encodings: decode (to_double) gives the exact value MPFR
 // reads from the bits, and re-encoding (from_double, from_float) gives the
 // encoding back without a flag -- except the subnormal encodings, which read

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // float18 at its edges, case by case: the largest finite value and rounding
 // into overflow, the smallest normal and rounding into it (or flushing below
 // it), ties to even, signed zeros, the invalid and divide-by-zero cases, NaN

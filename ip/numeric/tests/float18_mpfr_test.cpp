@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every float18 operation against the MPFR reference (mpfr_reference.h):
 // value bits and flags must agree on every input. Inputs: all pairs of the
 // structured set (1024 encodings -> 1,048,576 pairs), 300,000 uniform random

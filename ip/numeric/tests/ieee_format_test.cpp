@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NumberFormat<float> and NumberFormat<double>: the values are native IEEE
 // arithmetic bit for bit, and the four flags are what the interface defines
 // -- checked case by case and, on seeded random operands, against the flags

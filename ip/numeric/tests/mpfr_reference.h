@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The float18 reference the tests check against: each operation computed by
 // MPFR, correctly rounded to 13 significant bits (round to nearest even) with
 // MPFR's unbounded exponent, then the float18 range rules applied to that

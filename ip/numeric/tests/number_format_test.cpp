@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The run-time format selection: names round-trip through parse_format,
 // unknown names are refused, and dispatch_format picks the C++ type whose
 // NumberFormat carries that name.

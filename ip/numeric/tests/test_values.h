@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Input sets for the float18 checks: a structured set of encodings (every
 // sign and exponent with edge fractions, so all pairs of them meet every
 // special case, every exponent difference and the rounding edges) and seeded

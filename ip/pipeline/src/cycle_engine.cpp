@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CycleEngine: the SC_METHOD that advances the clocks (see cycle_engine.h).
 #include "gfx/pipeline/cycle_engine.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Clocked components and their scheduler (see cycle_scheduler.h).
 #include "gfx/pipeline/cycle_scheduler.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The two factories that choose a fidelity level: a stage's timing
 // (make_stage_timing) and the fabric that links the stages (make_fabric).
 // Nothing else in the platform looks at the level.

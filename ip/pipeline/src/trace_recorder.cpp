@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // TraceRecorder: a bounded buffer, sorted runs spilled to temporary files,
 // merged by time into Chrome trace-event JSON.
 #include "gfx/pipeline/trace_recorder.h"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The stage test bench every block's SystemC tests share (driver, sink,
 # rigs; include/gfx/pipeline/testing/): one SystemC elaboration per
 # executable, see tests/support/sc_gtest_main.cpp, the main() a test gets

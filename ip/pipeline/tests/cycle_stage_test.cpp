@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The clocked core of fidelity cycle alone (plain C++, no SystemC kernel):
 // exact cycle timing of a stage fed back to back, the almost-full threshold,
 // back-pressure freezing a stage, clock domains, and the idle skip giving

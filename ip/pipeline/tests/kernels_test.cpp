@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The stage kernels' batch form (transform_vertices) against the per-item
 // kernel (transform_vertex): the same vertices, colours and flags per stage,
 // in every format, through world + view and projection + screen of random

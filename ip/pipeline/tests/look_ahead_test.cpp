@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LookAhead, the store of a stage's results prepared for a batch at
 // fidelity lt (look_ahead.h): an item is found by the index of the CPU
 // vertex it came from or the one before, only when the prepared input has

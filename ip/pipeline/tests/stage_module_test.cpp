@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The stage shell (StageModule) with a toy stage that doubles integers, at
 // both timing levels: results and frame markers in order, batching at lt,
 // the finish times of back-to-back items (not pipelined: N * L * P;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // StageTiming, the interface behind which the fidelity levels differ:
 //   lt  start = max(arrival, free) on the stamps, nothing waits; busy and
 //       stall_in counted in cycles; FIFO occupancy derived from the stamps;

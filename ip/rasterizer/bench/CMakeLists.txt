@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Cost of Bresenham line drawing, alone and behind float to integer per
 # number format (benchmarks). Built only when Google Benchmark is found.
 if(TARGET benchmark::benchmark)

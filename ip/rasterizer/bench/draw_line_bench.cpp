@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The rasterizer's Bresenham loop on 1024 seeded lines inside the 320 x 240
 // frame, plotting into a frame-sized array, for three length mixes:
 //   short  1 to 4 pixels long (the 70,000-triangle sphere averages about 2)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 gfx_add_test(rasterizer_test SOURCES line_drawer_test.cpp line_properties_test.cpp
   LIBS gfx_rasterizer)
 # The SystemC stage with a ZBT, in the shared stage test bench (ip/pipeline/tests).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Bresenham unit tests: the thesis's first-octant walk with its decision
 // variable, each octant, horizontal/vertical/diagonal/single-pixel lines,
 // the tie rule, and the LineDrawer stepping interface.

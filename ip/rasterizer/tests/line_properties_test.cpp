@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Seeded property tests of the rasterizer invariants over many random lines
 // within 512 x 256 (the 9-bit x / 8-bit y port range): pixel count, both
 // endpoints, 8-connectivity, order independence, half-pixel distance with

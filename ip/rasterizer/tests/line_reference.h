@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test helpers: a line's pixels via draw_line, and an independent reference
 // pixel set computed from the ideal line with exact integer rationals
 // (minor = ideal rounded to nearest, ties to the smaller minor coordinate).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test bench of block 7, the rasterizer, as a SystemC stage
 // (RasterizerModule) writing a ZBT (gfx::zbt::Zbt), at fidelity lt and at,
 // on a 16 x 8 screen: pixels land in the right words and halves (read back

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The register access log's lines (module `regs`, level debug).
 #include <cstring>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Peripheral: decoding, error responses, the access log, debug access.
 #include "gfx/register_bank/peripheral.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Register: plain storage semantics per access type, or the callbacks; a
 // register of a peripheral adds itself to it.
 #include "gfx/register_bank/register.h"

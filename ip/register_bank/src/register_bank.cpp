@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // RegisterBank: the registers' behaviour, the interrupt (the bus plumbing is
 // the Peripheral's).
 #include "gfx/register_bank/register_bank.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // RegisterBank's ZBT window: ZBT_DATA reads and writes one ZBT word at
 // ZBT_ADDR and advances it, or refuses an address beyond the window.
 #include <algorithm>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # One SystemC elaboration per executable; tests/support/sc_gtest_main.cpp explains.
 gfx_add_test(register_bank_test SYSTEMC
   SOURCES register_bank_test.cpp peripheral_test.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test bench of the register bank: a fake accelerator behind the bank, a
 // scripted TLM initiator in front of it, the interrupt line, the bank's log;
 // and, on the same simulation, a second, minimal peripheral on the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Peripheral base on its own, as a model other than the register bank
 // uses it (bank_bench.h's ScratchPeripheral): registers that add themselves
 // in declaration order, member-function callbacks, decoding and error

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The register bank against gfx3d_regs.h: every register's reset value and
 // read-back, read-only and write-one-to-clear behaviour, every error
 // response, reserved bits and values refused, the stall on a full vertex

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ZBT SRAM + controller SystemC module (see zbt.h).
 #include "gfx/zbt/zbt.h"
 

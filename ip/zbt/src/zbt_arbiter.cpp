@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ZBT port arbiter on a sliding-window calendar of booked cycles (see
 // zbt_arbiter.h for the priority rule and out-of-order behaviour).
 #include "gfx/zbt/zbt_arbiter.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ZBT SRAM contents with lazy page allocation (see zbt_storage.h).
 #include "gfx/zbt/zbt_storage.h"
 

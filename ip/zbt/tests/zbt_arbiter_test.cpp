@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ZbtArbiter: one access per cycle, exact conflict counts, out-of-order
 // arrival on the calendar, the priority rule, the sliding window.
 #include "gfx/zbt/zbt_arbiter.h"

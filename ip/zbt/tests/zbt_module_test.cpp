@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Zbt SystemC module's ports: time arithmetic of the ZBT clock, data
 // through each port, and contention between ports showing in the times and
 // the stats. No simulation is started; the ports are called with times.

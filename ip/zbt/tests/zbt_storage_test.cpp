@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ZbtStorage: byte lanes, bounds (nothing written outside), lazy pages.
 #include "gfx/zbt/zbt_storage.h"
 

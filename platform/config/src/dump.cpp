@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The effective config written back out, walking the schema in order.
 #include <algorithm>
 #include <functional>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The shape of the key tree (the sections above the schema's keys) and the
 // message for a key that is not in it.
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Loading a config: YAML text -> schema-checked values -> Config, then
 // --set overrides, then the rules between keys. Every error is an InputError
 // naming the file (or the override), the line and the dotted key.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The loader's parts (load_config.cpp), each in its own file: the shape of
 // the key tree and the unknown-key message (key_tree.cpp), the rules
 // between keys (rules.cpp), and the checks of the text before yaml-cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The processor's keys (platform.cpu.*) against the fidelity: at reference
 // no processor runs, so a value other than the default would be ignored
 // silently; it is refused instead, where it was set.

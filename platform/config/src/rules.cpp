@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The rules between keys: what no one key's range can say.
 #include <algorithm>
 #include <functional>

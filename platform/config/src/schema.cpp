@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The key table. Defaults are not written here: they are what a
 // default-constructed Config holds (config.h), read back through `get`.
 #include "gfx/config/schema.h"

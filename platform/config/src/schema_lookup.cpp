@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Looking keys up in the schema: by path, by pattern, a list's items, and
 // what a key takes in words (vp keys, the loader's messages).
 #include <algorithm>

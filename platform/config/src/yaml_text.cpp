@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The config's text checked before yaml-cpp reads it: no control bytes, no
 // text on which its parser would loop, and where a tab indents a line.
 #include <sstream>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every platform config in configs/ loads; default.yaml is complete and
 // holds the defaults; thesis_virtex5.yaml puts each unit on its own clock.
 #include <filesystem>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every error path of the config loader: one line naming file, line and key.
 #include <cstdio>
 #include <filesystem>

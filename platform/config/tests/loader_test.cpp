@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Defaults, overrides, origins and the YAML/JSON dumps.
 #include <set>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cpu: the firmware thread, the HAL callbacks and the bus accesses.
 #include "gfx/cpu/cpu.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // CpuSystem: the CPU and its firmware built from the config, bound to the
 // register bank, and the run control (time limit, deadlock, SIGINT).
 #include "gfx/cpu/cpu_system.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ElfImage: libelf reads the headers, the segments and the symbol table of a
 // file held in memory (so a truncated file is found by bounds, not by a
 // read that fails half-way).

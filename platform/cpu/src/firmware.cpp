@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // resolve_firmware: the firmware file named by the command line or the
 // config, checked (ELF loaded, .so opened) before the run.
 #include "gfx/cpu/firmware.h"

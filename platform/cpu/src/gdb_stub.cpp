@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // GdbStub: packets ($payload#checksum, acknowledged with +) over one TCP
 // connection, and the commands gdb-multiarch sends to an RV32 target.
 #include "gfx/cpu/gdb_stub.h"

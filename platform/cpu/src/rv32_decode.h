@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // RV32IMC decoding the instruction-set simulator needs beside Unicorn: an
 // instruction's length, and a load's or store's register and offset (to
 // find which instruction of a block made a faulting access).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Rv32Iss: Unicorn's RISCV32 core on the Cpu's thread, its hooks and the
 // run loop (wfi, _exit, faults, the debugger's stops).
 #include "gfx/cpu/rv32_iss.h"

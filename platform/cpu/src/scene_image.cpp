@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The scene image in the host's layout and in the RV32 target's.
 #include "gfx/cpu/scene_image.h"
 

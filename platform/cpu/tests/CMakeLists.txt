@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # One SystemC elaboration per executable; tests/support/sc_gtest_main.cpp explains.
 # The firmware programs are C files compiled as C (with -fexceptions, as the
 # firmware library is, so unwinding may cross them).

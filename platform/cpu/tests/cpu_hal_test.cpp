@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The CPU model with the C HAL: a C firmware program's Xil_Out32 / Xil_In32
 // calls arrive as TLM transactions at a recording target, with the right
 // addresses, values and time per access; loosely-timed and strict CPUs give

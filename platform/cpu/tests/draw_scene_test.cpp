@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The driver and the draw_scene example firmware, run on the CPU model
 // through the HAL against the real register bank in front of a fake
 // accelerator: the register writes for a 1-frame, 2-edge scene image are

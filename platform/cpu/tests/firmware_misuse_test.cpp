@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Firmware misuse (gfx3d_regs.h "Misuse"; docs/firmware_misuse.md):
 // each test runs one small C firmware program (misuse_firmware.c) on the CPU
 // model, through the HAL, against the real register bank in front of a fake

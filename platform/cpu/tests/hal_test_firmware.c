@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* hal_test_firmware.c: see hal_test_firmware.h. Compiled as C99. */
 #include "hal_test_firmware.h"
 

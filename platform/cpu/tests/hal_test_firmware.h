@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* hal_test_firmware.h: a small C firmware program that exercises the HAL
  * (Xil_Out32, Xil_In32, gfx_hal_wait_for_interrupt), for the CPU tests. */
 #ifndef HAL_TEST_FIRMWARE_H

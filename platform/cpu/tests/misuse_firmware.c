@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* misuse_firmware.c: see misuse_firmware.h. Compiled as C99. */
 #include "misuse_firmware.h"
 

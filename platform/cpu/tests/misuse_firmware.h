@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: Apache-2.0 */
 /* misuse_firmware.h: small C firmware programs that misuse the gfx3d
  * accelerator on purpose, one misuse each (gfx3d_regs.h, "Misuse";
  * docs/firmware_misuse.md), for firmware_misuse_test.cpp. Each program:

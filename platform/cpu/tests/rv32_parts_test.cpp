@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The RV32 simulator's parts that need no simulation: the decoding that
 // finds a faulting load or store (its base register and offset, each
 // compressed and full encoding), ElfImage on the example firmware's RV32

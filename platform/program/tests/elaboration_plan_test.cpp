@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The scene program of a parallel projection and of 2D lines, and the
 // elaboration plan: which units a scene needs, and the conservative check
 // that lets `minimal` leave out the clipper. The reference run with the plan

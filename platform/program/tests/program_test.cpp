@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The scene program: line strips cover every edge exactly once in its own
 // direction; several objects get their own world matrix and colour per
 // frame; the camera follows its path; the short form is a one-object scene.

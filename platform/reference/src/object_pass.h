@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One object of one frame at fidelity `reference`: what streaming its
 // vertices one by one through the stage kernels gives (the same frame buffer
 // writes in the same order, the same counts, the same flags per stage),

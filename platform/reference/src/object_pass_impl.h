@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ObjectPass's members (object_pass.h says what they compute and why it is
 // the per-vertex result).
 #pragma once

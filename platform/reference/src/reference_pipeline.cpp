@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "gfx/reference/reference_pipeline.h"
 
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The built-in models: cube, grid, UV sphere, as polygons through the same
 // edge rules as OBJ files.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Polygons -> unique edges: merge equal positions, collect face sides, drop
 // degenerate ones, sort, deduplicate, keep only the vertices edges use.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // OBJ files: a line-by-line check that names the line of any problem, then
 // tinyobjloader for the reading itself, then the edge rules of mesh.h.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The mesh a config's scene draws: a built-in or an OBJ file.
 #include <filesystem>
 #include <map>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The built-in cube, grid and UV sphere: counts, topology, geometry.
 #include <cmath>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared checks for the mesh tests: the edge-list invariants of mesh.h.
 #pragma once
 

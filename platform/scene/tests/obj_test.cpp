@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // OBJ loading: the vendored models against an independent count, the edge
 // rules on small files, and every error with its file and line.
 #include <array>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The scene's mesh from a config: built-ins with their parameters, OBJ
 // paths relative to the config, and the scene configs of configs/.
 #include <gtest/gtest.h>

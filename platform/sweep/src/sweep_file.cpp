@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Loading a sweep file: YAML -> SweepFile, every error an InputError naming
 // the sweep file, the line and the key; then each point's overrides checked
 // by loading the base config with them.

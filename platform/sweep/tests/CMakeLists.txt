@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The sweep library alone (sweep files, points, metrics, CSV, child
 # processes), and `vp sweep` end to end on tiny sweeps of the cube scene.
 gfx_add_test(sweep_test

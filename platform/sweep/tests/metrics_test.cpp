@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Metrics from a stats.json: dotted paths, stages by name, derived rates,
 // the bounding unit (busy time at each unit's own clock, the CPU included).
 #include <gmock/gmock.h>

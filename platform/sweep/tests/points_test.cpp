@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Point expansion: the cartesian product of the grid, zips advancing
 // together, a fixed order and fixed ids.
 #include <gtest/gtest.h>

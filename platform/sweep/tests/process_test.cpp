@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Child processes: exit status, a crash, the time limit, a program that
 // does not exist; each becomes an outcome with a reason, never an exception.
 #include <cstdio>

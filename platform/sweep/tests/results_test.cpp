@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // results.csv: quoting, rows in point order, reading it back for --resume,
 // point results as JSON for --merge, medians.
 #include <filesystem>

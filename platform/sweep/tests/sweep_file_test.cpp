@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Sweep files: what a valid one gives, and every validation error as one
 // InputError naming the sweep file, the line and the key.
 #include <filesystem>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `vp sweep` end to end, on tiny sweeps of the cube scene (reference and lt
 // fidelity, 2-4 points): failing points are recorded and the others go on,
 // resume, results.csv deterministic but for wall time, plots, and the GNU

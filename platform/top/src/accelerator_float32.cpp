@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Accelerator<float>: one translation unit per number format, so the three
 // instances compile in parallel.
 #include "accelerator_impl.h"

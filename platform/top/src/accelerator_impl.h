@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Accelerator<T>'s elaboration and its AcceleratorPort (what the register
 // bank drives); what it shows of a run (trace, VCD, stats) is in
 // accelerator_observation.h. Included by the one .cpp per number format that

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What Accelerator<T> shows of a run: the Chrome trace's tracks (vp run
 // --trace), the VCD signals (--vcd, fidelity cycle), the end-of-run
 // accounting and the stats.json counters, all read off the stage table

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // measure_unit_alone: one stage module behind its clocked driver, fed back
 // to back by a source at its clock, its results taken at once (see
 // unit_bench.h).

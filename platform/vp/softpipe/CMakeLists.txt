@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # vp-softpipe: the scene's edges drawn by Mesa (OSMesa, GL_LINES), the
 # yardstick of `vp bench`. A separate executable, so `vp` itself does not load
 # Mesa at every start; built only when OSMesa (libosmesa6-dev) is found.

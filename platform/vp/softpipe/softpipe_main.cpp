@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // vp-softpipe CONFIG [--set key=value]... [--repeat N] [--driver NAME]: the
 // 3D edges of the config's first frame drawn by Mesa's software renderer
 // through OSMesa (GL_LINES from a vertex array, one draw per object), the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cohen-Sutherland 3D line clipping (thesis section 3.2.2) against the
 // parallel, perspective or homogeneous clip volume (outcode.h), with the
 // edge intersection calculator (edge_intersection.h). The loop and its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // 2D Cohen-Sutherland line clipping against a window (the accelerator's 2D
 // mode; thesis sections 3.2 and 3.2.1), with the same loop, guarantees and
 // edge intersection calculator as the 3D clipper (clip_line.h).

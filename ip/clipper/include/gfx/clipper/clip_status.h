@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the clipper did with a line, and the stable names of those outcomes
 // (they are the keys of stats.json "lines_rejected_by_reason").
 #pragma once

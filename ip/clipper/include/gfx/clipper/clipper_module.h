@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Block 3, the clipper, as a SystemC stage: it takes the vertex stream
 // (thesis Fig. 4.10: x_in, y_in, z_in, color_in), pairs it into lines (line
 // list or line strip; a strip restart token starts a new strip), clips each line (clip_line.h) and passes the two

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Cohen-Sutherland loop shared by the 3D and 2D clippers, over a
 // geometry (outcodes, plane intersections, final snap) and a point type.
 //

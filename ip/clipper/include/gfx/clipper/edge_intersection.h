@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The edge intersection calculator of the clipping unit (thesis Fig. 3.9)
 // and the mapping of every clip plane (Tables 3.3 and 3.4, plus homogeneous
 // clip space) onto it.

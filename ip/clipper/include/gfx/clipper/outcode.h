@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Outcodes of the clipping unit (thesis section 3.2, Tables 3.1 and 3.2):
 // six bits that say on which side of each plane of the clip volume a vertex
 // lies. A vertex exactly on a plane is inside it (the tables test strict

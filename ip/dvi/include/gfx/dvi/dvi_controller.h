@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The DVI display controller as a SystemC module: scans the frame buffer out
 // of the ZBT through its DVI read port at the display's pixel timing.
 //

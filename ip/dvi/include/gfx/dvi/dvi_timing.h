@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // DVI/VGA scan timing: 640 x 480 at 60 Hz by default (25.175 MHz pixel
 // clock, 800 x 525 total: front porch 16, sync 96, back porch 48 pixels;
 // 10, 2, 33 lines), showing a 320 x 240 (QVGA) frame buffer with each pixel

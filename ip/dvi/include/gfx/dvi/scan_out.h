@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the DVI puts on the wire, as plain C++: the line buffer that holds
 // the frame-buffer row being shown, the frame captured from it, and the
 // sink that receives captured frames.

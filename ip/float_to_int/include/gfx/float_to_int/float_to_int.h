@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Float to integer: the pipeline stage between screen translation and the
 // rasterizer. It turns a screen-space vertex (x, y in the configured number
 // format) into the integer pixel the rasterizer's ports take (x: 9 bits,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Block 6, float to integer, as a SystemC stage: screen-space endpoints in,
 // integer lines (x: 9 bit, y: 8 bit) out to the rasterizer. The clipper
 // always passes a line's two endpoints one after the other, so this stage

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The frame buffer as the ZBT SRAM holds it: RGB 6:6:6 pixels (18 bits),
 // two per 36-bit word.
 //

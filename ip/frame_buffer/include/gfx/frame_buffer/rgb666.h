@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // RGB 6:6:6, the accelerator's 18-bit pixel colour (the rasterizer's
 // `color` port): r in bits 17..12, g in 11..6, b in 5..0.
 //

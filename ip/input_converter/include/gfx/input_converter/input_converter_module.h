@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Block 10, the 32-bit to 18-bit converters, as a SystemC stage: host
 // float32 vertices (x, y, z, w) in, vertices in the configured number format
 // out (thesis: "host floats enter as IEEE float32 and are converted").

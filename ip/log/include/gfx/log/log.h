@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One logger for the whole platform, on spdlog: each module logs through its
 // own named logger, whose level is set on its own (vp run --log LEVEL sets
 // every module, --log MODULE=LEVEL one; the flags repeat and combine, later

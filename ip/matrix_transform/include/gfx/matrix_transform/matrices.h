@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Matrix builders for the four matrix transformation units (world, view,
 // projection, screen), in double on GLM. The host computes them and sends
 // them row by row as float32 (to_float_rows); the units convert to their

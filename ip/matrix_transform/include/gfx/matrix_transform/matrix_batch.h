@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Batch forms of the matrix transformation unit (matrix_unit.h): n vertices
 // through one unit, or through a chain of up to four units one after the
 // other (world then view; projection then screen), in structure-of-arrays

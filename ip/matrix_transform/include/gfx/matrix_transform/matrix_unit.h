@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The matrix transformation unit's arithmetic (thesis 3.1.1, 4.2, 5.1-5.2,
 // Appendix A): a 4x4 matrix times a 4x1 vertex, then, in the units built with
 // NORMALIZE = 1 (projection), the divide by w. One template over the number

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A matrix transformation unit as a SystemC stage (thesis Fig. 3.3 and
 // Appendix A): the world, view, projection and screen units are four
 // instances. The matrix is written row by row from the register bank

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // float18: the accelerator's 18-bit floating-point format.
 //
 //   bit 17      sign

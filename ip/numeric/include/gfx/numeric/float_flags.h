@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The four exception flags of the Xilinx Floating-Point Operator cores
 // (underflow, overflow, invalid operation, divide by zero), as counters that
 // a pipeline stage accumulates over every operation it performs.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One interface over the three number formats (float18, float32, double), so
 // each algorithm core is a single template over its number type T:
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A homogeneous vertex (x, y, z, w) in any number format.
 #pragma once
 

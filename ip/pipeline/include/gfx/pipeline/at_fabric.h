@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fidelity at: every CPU bus access, every FIFO bound and every ZBT request
 // at its own simulated time, with no quantum; the SystemC work is where time
 // is decided. The stages run in the timestamp algebra (stamp_chain.h): a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fidelity `cycle` in SystemC: the CycleEngine advances the clocks of a
 // CycleScheduler (cycle_scheduler.h) in simulated time, and the glue that
 // puts a StageModule's work behind a CycleStage.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fidelity cycle: each stage's FIFO and clocked driver (cycle_stage.h), the
 // CPU as the bus master of the input FIFO, clocked observers (the ZBT
 // monitor), and the engine, in the scheduler's order: downstream first, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The clocked core of fidelity `cycle`, in plain C++ (no SystemC): clocked
 // components and the scheduler that evaluates them edge by edge.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fidelity `cycle`, plain C++ (no SystemC): a stage's input FIFO, the
 // clocked state machine of a stage around its work function, and the bus
 // master that pushes into the first FIFO. Times and periods as in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The fabric: what links the pipeline's stage modules at one fidelity level.
 // It carries the tokens from stage to stage, bounds the FIFOs between them
 // (almost_full: pix_ready = not almost_full) and meets the CPU's bus at the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The items that travel between pipeline stages (the thesis's wires: colour +
 // x, y, z, w between the matrix units; two endpoints after the clipper;
 // integer endpoints into the rasterizer).

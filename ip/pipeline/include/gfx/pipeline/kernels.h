@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Stage kernels: what each pipeline stage does to one item, in the configured
 // number format, by calling the blocks' algorithm cores. The reference
 // pipeline calls these in a loop; the SystemC stage modules call the same

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fidelity lt: a stage's results worked out ahead for a batch of the CPU's
 // vertices (LtFabric gathers the batch before it carries it), so that pure
 // arithmetic (the input converters, the matrix units) runs over the whole

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fidelity lt: the stages have no thread and the FIFOs carry nothing. The
 // CPU's writes are gathered into a batch (StageParams::lt_batch_tokens), and
 // the batch is carried through the chain token by token in the timestamp

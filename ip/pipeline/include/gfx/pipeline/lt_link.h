@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fidelity lt: the bound of one stage-to-stage FIFO in the timestamp algebra
 // (the TLM FIFO itself carries whole batches and bounds nothing in time).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What every pipeline stage module shares: the stage's work on one token
 // (on_item / on_frame_start / on_frame_end / on_fence, written once for
 // every level), called through process() by the fabric that links the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A stage's timing parameters (clock, latency, ii, FIFO), its counters, and
 // how its thread spends simulated time when the module runs alone as a
 // shell (stage_module.h; the platform's fabrics time the stages themselves:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The pipeline in the timestamp algebra, in plain C++ (no process, no wait):
 // what the lt and at fabrics compute. Each stage, for each token in order:
 //

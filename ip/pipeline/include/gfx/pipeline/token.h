@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What travels in a stage-to-stage TLM FIFO: a batch of tokens. A token is an
 // item or a frame marker, stamped with the time it is available to the next
 // stage. At fidelity `at` every batch holds one token (one item per FIFO

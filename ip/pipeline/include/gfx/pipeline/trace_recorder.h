@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Per-stage activity in the Chrome trace-event JSON format (chrome://tracing,
 // Perfetto's viewer): one track (tid) per stage with "X" complete events for
 // its busy and stalled intervals, one counter ("C") per FIFO for its level,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // draw_line: a whole Bresenham line at once, calling plot(x, y) per pixel in
 // drawing order (see line_drawer.h for the pixel set and the tie rule).
 #pragma once

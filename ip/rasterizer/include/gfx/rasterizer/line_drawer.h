@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Bresenham line drawer: the rasterizer's algorithm core (thesis 3.3.1),
 // all eight octants, one pixel per step() so a timed module can charge one
 // cycle per pixel.

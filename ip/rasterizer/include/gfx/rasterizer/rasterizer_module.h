@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Block 7, the rasterizer, as a SystemC stage (thesis Table 4.1): integer
 // lines in, pixels out into the ZBT frame buffer through the ZBT's rasterizer
 // port. A line costs `latency_cycles` of set-up (thesis: 10) and then

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The register bank's view of the accelerator: the abstract interface that
 // the platform implements to connect the bank to the pipeline, the ZBT
 // controller and the counters. The bank calls it from the bus initiator's

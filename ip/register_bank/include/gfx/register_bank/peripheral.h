@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Peripheral: the TLM-2.0 target plumbing of a memory-mapped register
 // block, for any model to derive from (as VCML's vcml::peripheral): the
 // target socket `bus`, the register map that its Register members fill by

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One 32-bit register of a peripheral (in the style of VCML's reg<u32>):
 // name, offset, access type, reset value and write mask, its stored value,
 // and optional read/write callbacks that give it behaviour. Counts its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The accelerator's memory-mapped register bank: a TLM-2.0 target
 // (b_transport, transport_dbg) at a configurable base address whose register
 // map is firmware_stubs/include/gfx3d_regs.h, the same header the C driver

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The ZBT SRAM with its controller as a SystemC module: storage + arbiter
 // behind one C++ function per port (not TLM sockets), timed by the ZBT clock.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The ZBT controller's arbiter: one access per ZBT clock, shared by four
 // ports (DVI scan-out reads, CPU window reads/writes, rasterizer pixel
 // writes, the rasterizer's frame clear). Plain C++, in ZBT cycles.

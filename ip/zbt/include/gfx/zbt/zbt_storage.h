@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ZBT SRAM contents: 36-bit words (256 K by default, `ip.zbt.words`) with
 // byte-lane write enables. Storage is allocated lazily, one page at a time,
 // when a page is first written; reads of untouched pages return 0.

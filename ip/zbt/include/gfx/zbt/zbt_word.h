@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The ZBT word and its byte lanes: 36-bit words held in std::uint64_t, four
 // 9-bit byte lanes (lane 3 = bits 35..27 ... lane 0 = bits 8..0). The frame
 // buffer stores two RGB 6:6:6 pixels per word: pixel index i = y * width + x

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The platform configuration: every key of a YAML platform config as a typed
 // member, with the defaults of the thesis's microarchitecture
 // (docs/design.md). A default-constructed Config is the default

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // InputError: bad input from the user (a config, a --set override, a scene,
 // an OBJ model), reported on one line that names where it came from:
 //

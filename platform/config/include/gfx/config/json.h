@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The effective config as JSON (for stats.json and debugging): every key of
 // the schema, nested by its dotted path.
 #pragma once

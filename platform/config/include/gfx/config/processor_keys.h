@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The processor's keys (platform.cpu.*) against the fidelity.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The config schema: one table with every key of a platform config (dotted
 // path, type, range or choices, one-line description) and how it maps onto
 // Config. The loader, the defaults check, the YAML/JSON dumps and the docs

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The MicroBlaze-like CPU: a TLM-2.0 initiator that runs one firmware on an
 // SC_THREAD. Host-compiled firmware calls the C HAL (firmware_stubs/hal/vp):
 // each Xil_In32 / Xil_Out32 becomes a b_transport on `bus` costing

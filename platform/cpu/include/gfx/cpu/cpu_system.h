@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The processor side of a platform run, behind one interface: from the
 // config and the firmware (firmware.h) it builds the CPU that runs it —
 // the host-code CPU with the example firmware linked into vp or a host .so,

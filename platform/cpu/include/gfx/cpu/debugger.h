@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Between the RV32 instruction-set simulator and a debugger (the GDB stub):
 // what the debugger may do to the stopped core, and how the core tells it
 // that it stopped, ended or goes on. Simulated time stands still while the

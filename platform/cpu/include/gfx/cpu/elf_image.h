@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // An RV32 firmware executable read with libelf: its loadable segments, its
 // entry point and its function symbols (to name the function a PC is in).
 //

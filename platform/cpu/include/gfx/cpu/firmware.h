@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Which firmware a run has, decided and checked before anything runs:
 //
 //   vp run --firmware FILE, else platform.cpu.firmware (a path relative to

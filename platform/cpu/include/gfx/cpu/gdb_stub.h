@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A GDB remote-serial-protocol stub for the RV32 instruction-set simulator,
 // on 127.0.0.1 (vp run --gdb PORT), enough for Debian's gdb-multiarch:
 // registers (g, G, p, P; x0-x31 and pc, with a target description),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The RV32 instruction-set simulator: Unicorn (QEMU's TCG, RISCV32 mode)
 // runs an ELF firmware (rv32imc) on the Cpu's SC_THREAD, in the platform's
 // memory map: local memory (code, data, stack; the ELF's segments), the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The scene image the firmware draws (firmware_stubs/include/gfx3d_scene.h),
 // built from a scene program: for host firmware with host pointers, for the
 // RV32 instruction-set simulator serialised in the target's layout (ILP32:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // PNG frames: 8-bit RGB, written and read with libpng.
 #pragma once
 

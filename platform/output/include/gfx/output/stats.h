@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a run counts, whatever its fidelity, and its stats.json form
 // (docs/stats.md names every field). Conservation: lines_in = lines_drawn +
 // lines_rejected, and every rejection is counted under its reason.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The elaboration plan: which pipeline units a run builds, decided in this
 // one place from the scene program and the config (platform.elaborate), and
 // followed by the accelerator (fidelity lt, at, cycle) and by the reference.

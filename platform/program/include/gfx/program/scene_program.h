@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The scene program: exactly what the host hands the accelerator, frame by
 // frame — four float32 matrices (world, view, projection, screen) written row
 // by row, the colours, the clip volume, and each object's edges whose

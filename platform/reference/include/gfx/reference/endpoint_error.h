@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a number format gets wrong geometrically: every line's screen-space
 // endpoints computed in the format and in double, through the same stage
 // kernels as the pipeline (before float to integer), compared in pixels.

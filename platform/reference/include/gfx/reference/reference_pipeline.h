@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fidelity `reference`: no SystemC and no time — the stage kernels called in
 // a loop, in the configured number format. In double it gives the golden
 // image; it is also the speed ceiling the timed levels are measured against.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Meshes for the wireframe pipeline: vertex positions and the UNIQUE edges
 // between them (an edge two faces share is drawn once). Loaded from OBJ files
 // through tinyobjloader, or built in (cube, grid, UV sphere), and picked by

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Metrics of a sweep point, taken from its stats.json (docs/stats.md):
 //
 // - any field by dotted path: `sim_time_ns`, `zbt.conflict_cycles`,

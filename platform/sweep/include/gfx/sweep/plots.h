@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Plots of a sweep with gnuplot (pngcairo): one PNG per metric, and one for
 // the points' wall time, against the first swept key, one line per
 // combination of the other dimensions' values, axes labelled with units and a

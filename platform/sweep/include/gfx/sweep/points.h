@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The points of a sweep: the cartesian product of its dimensions (a grid key,
 // or a zip group advancing together), the first dimension outermost and the
 // last varying fastest. The order and the ids depend only on the sweep file.

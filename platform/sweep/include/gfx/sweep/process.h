@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one child-process runner: a program (posix_spawnp) with stdin from
 // /dev/null, its stdout and stderr into files or captured together, an
 // optional time limit, and what it cost (wall and CPU time, peak memory).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The results of a sweep: one PointResult per point, kept as
 // DIR/points/<id>/result.json by whoever ran the point (vp sweep, or the
 // command --list printed), and gathered into DIR/results.csv:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Running one point of a sweep: `vp run BASE --set ... --out DIR/points/<id>`
 // as a child process, `repeat` times, each within the time limit; then, if
 // the metrics need them, the same point once at the timing reference

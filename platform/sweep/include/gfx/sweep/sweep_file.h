@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A sweep file: a base platform config, the keys to vary (grid: cartesian
 // product; zip: keys whose lists advance together), the metrics to collect
 // from each point's stats.json, and how to run the points.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The accelerator top (thesis Fig. 4.1 and 4.14): the ten blocks elaborated
 // from the config and joined by TLM FIFOs, behind the AcceleratorPort that the
 // register bank drives. Host vertices enter the input converter's FIFO; frame

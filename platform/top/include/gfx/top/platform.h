@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fidelity `lt`, `at` and `cycle`: the whole virtual platform elaborated from a config
 // — the MicroBlaze-like CPU running the firmware (platform/cpu: host code or
 // the RV32 instruction-set simulator), the register bank, the accelerator

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A stage's timing parameters from the config: its ip.<stage>.* keys
 // (config::StageConfig) as the pipeline::StageParams of the timing that the
 // accelerator top and the one-unit bench (unit_bench.h) give it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One unit alone at fidelity cycle, for `vp reproduce-thesis`: a single
 // stage module elaborated at its configured clock, latency and initiation
 // interval, fed back to back (its input FIFO is never empty after the first

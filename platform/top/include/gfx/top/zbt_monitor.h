@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fidelity cycle: the ZBT clock domain's view of the arbiter, cycle by
 // cycle. Each ZBT cycle is either granted to a port (booked in the
 // arbiter's calendar) or free; the monitor counts the granted cycles and

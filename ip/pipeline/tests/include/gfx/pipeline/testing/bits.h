@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Bit-for-bit comparison of values in the number formats, for the stage
 // test benches (double's == treats -0 and +0 alike and NaN unlike itself).
 #pragma once

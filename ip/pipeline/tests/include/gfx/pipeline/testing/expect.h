@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // GoogleTest checks the stage test benches share: a frame's markers around
 // its items, and the stamps of back-to-back items.
 #pragma once

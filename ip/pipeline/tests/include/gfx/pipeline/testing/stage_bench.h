@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The test bench every stage module's SystemC tests share: a driver thread
 // that puts a script of token batches into the stage's input TLM FIFO, and a
 // sink thread that takes the stage's output batches and records each token
