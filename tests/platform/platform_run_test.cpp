@@ -272,6 +272,24 @@ TEST(PlatformTest, InitiationIntervalsMoveTheBottleneck) {
   }
 }
 
+// vp run at lt (its progress line observes the register accesses): the
+// vertex writes still take the posted-write path, so the CPU syncs its
+// quantum keeper only at its interrupt waits and its end and runs ahead of
+// simulated time by more than the run loop's 1 ms slice; the slices it
+// skips make SystemC say nothing (no "no activity" warning).
+TEST(PlatformTest, LooselyTimedCpuRunsAheadQuietly) {
+  const fs::path dir = scratch_dir("lt_ahead");
+  const VpResult r = run_vp(fmt::format("run '{}' --set platform.fidelity=lt --out '{}'",
+                                        repo_path("configs/scenes/bunny.yaml"), (dir / "o").string()),
+                            dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err.find("SystemC"), std::string::npos) << r.err;
+  const json s = json::parse(slurp(dir / "o" / "stats.json"));
+  EXPECT_GT(s.at("sim_time_ps").get<std::uint64_t>(), 2'000'000'000u) << "more than one slice of 1 ms";
+  EXPECT_GT(s.at("cpu").at("writes").get<std::uint64_t>(), 40'000u);
+  EXPECT_LE(s.at("cpu").at("syncs").get<std::uint64_t>(), 10u) << "the vertex writes are posted, not transported";
+}
+
 TEST(PlatformTest, LogRegsPrintsOneLinePerAccess) {
   const fs::path dir = scratch_dir("logregs");
   const VpResult r = run_vp(fmt::format("run '{}' --set platform.fidelity=lt --log-regs --out '{}'",

@@ -112,5 +112,52 @@ TEST(Peripheral, DebugAccessRunsNoCallbackAndTellsTheModel) {
   EXPECT_EQ(p.kicks, 0u);
 }
 
+// A posted write has a bus write's effects without the payload: the value
+// through the write mask, the peripheral's delay and the register's, the
+// count, the callback, the observer's record; nothing for a read-only or
+// missing register or outside the span, nor while accesses are logged at
+// debug (b_transport writes those lines).
+TEST(Peripheral, APostedWriteIsABusWriteWithoutThePayload) {
+  Bench& b = bench();
+  ScratchPeripheral& p = b.scratch;
+  const std::uint64_t at = ScratchPeripheral::base_address;
+  p.counts = PeripheralStats{};
+  p.kicks = 0;
+  std::vector<AccessRecord> seen;
+  p.set_access_observer([&](const AccessRecord& r) { seen.push_back(r); });
+  const sc_time now = sc_core::sc_time_stamp();
+  sc_time delay(7, SC_NS);
+  EXPECT_TRUE(p.post_write(at + 0x0, 0x1234, delay));
+  EXPECT_EQ(p.value.value, 0x34u) << "the write mask";
+  EXPECT_EQ(delay, sc_time(12, SC_NS)) << "the peripheral's 5 ns";
+  delay = sc_time(2, SC_NS);
+  EXPECT_TRUE(p.post_write(at + 0x8, 4, delay));
+  EXPECT_EQ(p.kicks, 4u) << "KICK's write callback";
+  EXPECT_EQ(delay, sc_time(8, SC_NS)) << "5 ns the peripheral's, 1 ns KICK's";
+  sc_time untouched(3, SC_NS);
+  EXPECT_FALSE(p.post_write(at + 0x4, 1, untouched)) << "read-only";
+  EXPECT_FALSE(p.post_write(at + 0xC, 1, untouched)) << "no register";
+  EXPECT_FALSE(p.post_write(at + 0x100, 1, untouched)) << "outside";
+  EXPECT_FALSE(p.post_write(at - 4, 1, untouched)) << "below";
+  gfx::log::apply("regs=debug");
+  EXPECT_FALSE(p.post_write(at + 0x0, 0x99, untouched)) << "logged at debug";
+  gfx::log::apply("regs=warn");
+  EXPECT_EQ(untouched, sc_time(3, SC_NS));
+  EXPECT_EQ(p.value.value, 0x34u);
+  EXPECT_EQ(p.counts.writes, 2u);
+  EXPECT_EQ(p.counts.reads + p.counts.bus_errors + p.counts.ro_writes, 0u);
+  ASSERT_EQ(seen.size(), 2u);
+  EXPECT_EQ(seen[0].time, now + sc_time(7, SC_NS)) << "issued at the initiator's local time";
+  EXPECT_TRUE(seen[0].write);
+  EXPECT_EQ(seen[0].offset, 0x0u);
+  EXPECT_STREQ(seen[0].name, "VALUE");
+  EXPECT_EQ(seen[0].value, 0x1234u) << "the value written, as b_transport records it";
+  EXPECT_EQ(seen[1].time, now + sc_time(2, SC_NS));
+  EXPECT_EQ(seen[1].offset, 0x8u);
+  EXPECT_STREQ(seen[1].name, "KICK");
+  EXPECT_EQ(seen[1].value, 4u);
+  p.set_access_observer(nullptr);
+}
+
 }  // namespace
 }  // namespace gfx::register_bank::test

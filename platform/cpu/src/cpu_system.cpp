@@ -157,6 +157,15 @@ RunOutcome CpuSystem::run() {
       // time is that of the last event); else on to `end` itself (nothing
       // happens before it).
       const sc_core::sc_time end = now + std::min(slice, limit - now);
+      // Something is due, but not before `end` (a loosely timed CPU that ran
+      // ahead waits beyond it): on to `end` at once, as below. A run that
+      // could stop early would move neither time nor a delta, and SystemC
+      // would warn that it did nothing (W571).
+      if (sc_core::sc_get_status() == sc_core::SC_PAUSED && sc_core::sc_pending_activity() &&
+          !sc_core::sc_pending_activity_at_current_time() && sc_core::sc_time_to_pending_activity() > end - now) {
+        sc_core::sc_start(end - now);
+        continue;
+      }
       sc_core::sc_start(end - now, sc_core::SC_EXIT_ON_STARVATION);
       if (sc_core::sc_get_status() == sc_core::SC_STOPPED || cpu.stopped() || cpu.exit_code()) break;
       if (!sc_core::sc_pending_activity()) {

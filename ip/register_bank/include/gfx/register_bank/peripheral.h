@@ -70,10 +70,10 @@ class Peripheral : public sc_core::sc_module {
 
   // A posted write: a 4-byte write of the register at `addr` with the
   // effects of a bus write through b_transport (the peripheral's delay, the
-  // count, the register's callback), without decoding a generic payload.
-  // False, and nothing done, for anything but a write of a writable
-  // register, and while accesses are observed or logged at debug: those go
-  // through b_transport.
+  // count, the register's callback, the observer's record), without
+  // decoding a generic payload. False, and nothing done, for anything but a
+  // write of a writable register, and while accesses are logged at debug:
+  // those go through b_transport.
   bool post_write(std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay);
 
   const std::vector<Register*>& registers() const { return registers_; }  // declared order
