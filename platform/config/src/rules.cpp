@@ -52,6 +52,7 @@ std::vector<Rule> rules() {
   }
   // The frame buffer(s) live in the ZBT, two pixels a word (at every level:
   // the reference level has no ZBT but must not draw a frame that cannot fit).
+  // The one check of it: the accelerator top relies on it.
   r.push_back({{"ip.zbt.words", "platform.resolution.width", "platform.resolution.height", "display.double_buffer"},
                [](const Config& c) -> std::optional<std::string> {
                  const Resolution& res = c.platform.resolution;

@@ -82,9 +82,8 @@ Accelerator<T>::Accelerator(sc_core::sc_module_name name, const config::Config& 
   rasterizer_.width = cfg.platform.resolution.width;
   rasterizer_.height = cfg.platform.resolution.height;
   rasterizer_.cycles_per_pixel = static_cast<unsigned>(std::max(0, cfg.ip.stage("rasterizer").cycles_per_pixel));
-  const std::uint64_t buffers = cfg.display.double_buffer ? 2 : 1;
-  if (buffers * rasterizer_.words_per_frame() > cfg.ip.zbt.words)
-    throw cfg.error_at("ip.zbt.words", "the ZBT is too small for the frame buffer(s) at this resolution");
+  // The frame buffer(s) fit the ZBT: config::load_config's rule between
+  // ip.zbt.words, the resolution and display.double_buffer.
   rasterizer_.on_frame_done = [this] { frame_finished(); };
   rasterizer_.on_fence_done = [this] {
     drained_at_ = fence_at_;
