@@ -5,9 +5,9 @@
 // (stage modules on TLM FIFOs), the ZBT — run to the end of the firmware.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <optional>
-#include <stdexcept>
 #include <string>
 
 #include "gfx/config/config.h"
