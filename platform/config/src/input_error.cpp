@@ -6,7 +6,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -37,10 +36,17 @@ std::string read_input_file(const std::string& path, const std::string& what) {
   if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "", "cannot read " + what + ": is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "", "cannot open " + what + ": " + std::strerror(errno));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path, 0, "", "cannot read " + what);
-  return text.str();
+  // By read(), not `text << in.rdbuf()`: that swallows a read error (the
+  // file would read as empty); read() sets badbit.
+  std::string text;
+  std::vector<char> chunk(1 << 16);
+  errno = 0;
+  do {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+  } while (in);
+  if (in.bad()) throw InputError(path, 0, "", "cannot read " + what + ": " + std::strerror(errno != 0 ? errno : EIO));
+  return text;
 }
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {

@@ -310,6 +310,18 @@ TEST(FileErrors, MissingFileAndDirectory) {
   }
 }
 
+// A read that fails after the open is an error, not an empty config: Linux's
+// /proc/self/mem opens, and reading it at offset 0 (no page mapped there)
+// fails with EIO.
+TEST(FileErrors, AReadErrorIsReportedNotReadAsEmpty) {
+  try {
+    load_config("/proc/self/mem");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "/proc/self/mem: cannot read config: Input/output error");
+  }
+}
+
 // --- --set overrides -------------------------------------------------------
 
 struct SetCase {

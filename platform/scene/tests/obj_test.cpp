@@ -294,6 +294,8 @@ TEST(ObjErrors, UnknownStatementNamesItsLine) {
 TEST(ObjErrors, MissingFileOrDirectory) {
   EXPECT_EQ(error_of_file("/nonexistent/x.obj"), "/nonexistent/x.obj: cannot open OBJ file: No such file or directory");
   EXPECT_EQ(error_of_file(kData), kData + ": cannot read OBJ file: is a directory");
+  // It opens, and a read at offset 0 fails (EIO): an error, not an empty OBJ.
+  EXPECT_EQ(error_of_file("/proc/self/mem"), "/proc/self/mem: cannot read OBJ file: Input/output error");
 }
 
 TEST(ObjErrors, CrLfLineEndingsAreText) {

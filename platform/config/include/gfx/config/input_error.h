@@ -28,7 +28,8 @@ struct InputError : std::runtime_error {
 
 // The whole text of a file the user named, or an InputError naming it:
 // "cannot read WHAT: is a directory", "cannot open WHAT: <strerror>",
-// "cannot read WHAT" (WHAT: "config", "OBJ file", "sweep file").
+// "cannot read WHAT: <strerror>" (a read that failed, e.g. Input/output
+// error) (WHAT: "config", "OBJ file", "sweep file").
 std::string read_input_file(const std::string& path, const std::string& what);
 
 // Levenshtein distance, for the "did you mean" of an unknown key or metric.
