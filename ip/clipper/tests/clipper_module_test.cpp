@@ -6,9 +6,10 @@
 // (two endpoints per drawn line) is bit for bit what LineAssembler + clip
 // give, and its counts are lines in = drawn + rejected. A line-list frame
 // that ends on half a line counts vertices_unpaired and the next frame
-// starts afresh; line strip mode pairs v0 v1, v1 v2, ... Timing: a vertex
-// costs the ii, a line's endpoints are ready the latency after its second
-// vertex started (thesis: 30 cycles, not pipelined).
+// starts afresh; line strip mode pairs v0 v1, v1 v2, ... In 2D mode the
+// lines are clipped against the screen of the module's Params. Timing: a
+// vertex costs the ii, a line's endpoints are ready the latency after its
+// second vertex started (thesis: 30 cycles, not pipelined).
 #include <limits>
 #include <map>
 #include <string>
@@ -27,6 +28,7 @@ namespace {
 
 using numeric::Float18;
 using numeric::FloatFlags;
+using numeric::NumberFormat;
 using pipeline::Token;
 using pipeline::TokenKind;
 using pipeline::TimingLevel;
@@ -81,6 +83,24 @@ std::vector<Vertex<T>> inside_lines(int n) {
 }
 constexpr int kLines = 5;
 
+const ClipperParams kScreen{320, 240};
+const ClipperParams kSmall{16, 8};
+
+// Lines in screen coordinates for the 2D clipper: inside 16 x 8, across
+// its right edge, beyond it (all three inside 320 x 240).
+template <class T>
+std::vector<Vertex<T>> screen_lines() {
+  return {vtx<T>(1, 1, 0, 1), vtx<T>(10, 5, 0, 2), vtx<T>(8, 4, 0, 3), vtx<T>(30, 4, 0, 4),
+          vtx<T>(20, 1, 0, 5), vtx<T>(30, 2, 0, 6)};
+}
+// The parallel volume, as a frame start gives it (CLIP_ZMIN unused).
+ClipperMode parallel(bool line_strip) {
+  ClipperMode m;
+  m.line_strip = line_strip;
+  m.volume = Volume::parallel;
+  return m;
+}
+
 template <class T>
 std::vector<Token<Vertex<T>>> frames_script(const std::vector<std::vector<Vertex<T>>>& frames) {
   std::vector<Token<Vertex<T>>> s;
@@ -129,20 +149,32 @@ template <class T>
 struct Rigs {
   static constexpr int kOpen = Bench<T>::kUnbounded;
   ClipperRig<T> list_lt, list_at, strip_lt, lt_serial, lt_pipelined, at_serial, at_backpressure;
+  // 2D mode: the same lines against a 16 x 8 screen and a 320 x 240 one.
+  ClipperRig<T> small_2d, full_2d;
 
   explicit Rigs(const std::string& n)
-      : list_lt(n + "_list_lt", TimingLevel::lt, stage_params("clipper", kP, kLatency, kLatency, 5), 4, kOpen),
-        list_at(n + "_list_at", TimingLevel::at, stage_params("clipper", kP, kLatency, kLatency), 16, kOpen),
-        strip_lt(n + "_strip_lt", TimingLevel::lt, stage_params("clipper", kP, kLatency, kLatency), 4, kOpen),
-        lt_serial(n + "_lt_serial", TimingLevel::lt, stage_params("clipper", kP, kLatency, kLatency), 4, kOpen),
-        lt_pipelined(n + "_lt_pipelined", TimingLevel::lt, stage_params("clipper", kP, kLatency, 1), 4, kOpen),
-        at_serial(n + "_at_serial", TimingLevel::at, stage_params("clipper", kP, kLatency, kLatency), 16, kOpen),
-        at_backpressure(n + "_at_backpressure", TimingLevel::at, stage_params("clipper", kP, 1, 1), 16, 1) {
-    for (ClipperRig<T>* r : all()) r->stage.volume = parallel_volume<T>();
+      : list_lt(n + "_list_lt", TimingLevel::lt, stage_params("clipper", kP, kLatency, kLatency, 5), 4, kOpen, kScreen),
+        list_at(n + "_list_at", TimingLevel::at, stage_params("clipper", kP, kLatency, kLatency), 16, kOpen, kScreen),
+        strip_lt(n + "_strip_lt", TimingLevel::lt, stage_params("clipper", kP, kLatency, kLatency), 4, kOpen, kScreen),
+        lt_serial(n + "_lt_serial", TimingLevel::lt, stage_params("clipper", kP, kLatency, kLatency), 4, kOpen,
+                  kScreen),
+        lt_pipelined(n + "_lt_pipelined", TimingLevel::lt, stage_params("clipper", kP, kLatency, 1), 4, kOpen,
+                     kScreen),
+        at_serial(n + "_at_serial", TimingLevel::at, stage_params("clipper", kP, kLatency, kLatency), 16, kOpen,
+                  kScreen),
+        at_backpressure(n + "_at_backpressure", TimingLevel::at, stage_params("clipper", kP, 1, 1), 16, 1, kScreen),
+        small_2d(n + "_small_2d", TimingLevel::lt, stage_params("clipper", kP, 1, 1), 4, kOpen, kSmall),
+        full_2d(n + "_full_2d", TimingLevel::lt, stage_params("clipper", kP, 1, 1), 4, kOpen, kScreen) {
+    for (ClipperRig<T>* r : all()) r->stage.set_frame_mode(parallel(r == &strip_lt));
+    ClipperMode m2d;
+    m2d.mode_2d = true;
+    for (ClipperRig<T>* r : {&small_2d, &full_2d}) {
+      r->stage.set_frame_mode(m2d);
+      r->bench.script = pipeline::testing::transfers(pipeline::testing::frame(screen_lines<T>()), 64);
+    }
     const auto crafted = frames_script(crafted_frames<T>());
     list_lt.bench.script = pipeline::testing::transfers(crafted, 7);
     list_at.bench.script = pipeline::testing::transfers(crafted, 1);
-    strip_lt.stage.line_strip = true;
     strip_lt.bench.script = pipeline::testing::transfers(pipeline::testing::frame(strip<T>()), 64);
     const auto lines = pipeline::testing::frame(inside_lines<T>(kLines));
     lt_serial.bench.script = pipeline::testing::transfers(lines, lines.size());
@@ -198,7 +230,7 @@ TYPED_TEST(ClipperModuleTest, CraftedStreamIsClippedAsTheKernelDoesAndCountedByR
   const Expected<T> e = apply_kernels(crafted_frames<T>(), false);
   for (const ClipperRig<T>* r : {&rigs<T>().list_lt, &rigs<T>().list_at}) {
     expect_endpoints(*r, e.endpoints);
-    const ClipperCounters& c = r->stage.lines;
+    const ClipperCounters& c = r->stage.stats().lines;
     EXPECT_EQ(c.lines_in, 8u) << r->stage.name();  // 6 + 1 + 1
     EXPECT_EQ(c.lines_drawn, 5u) << r->stage.name();  // 3 + 1 + 1
     EXPECT_EQ(c.lines_clipped, 2u) << r->stage.name();
@@ -207,7 +239,7 @@ TYPED_TEST(ClipperModuleTest, CraftedStreamIsClippedAsTheKernelDoesAndCountedByR
     EXPECT_EQ(c.rejected_by_reason, reasons) << r->stage.name();
     EXPECT_EQ(c.lines_in, c.lines_drawn + rejected(c));
     EXPECT_EQ(c.rejected_by_reason, e.lines.rejected_by_reason);
-    EXPECT_EQ(r->stage.flags, e.flags) << r->stage.name();
+    EXPECT_EQ(r->stage.stats().flags, e.flags) << r->stage.name();
     // Every vertex in counted; two endpoints out per drawn line.
     EXPECT_EQ(r->stage.counters().items_in, 17u);
     EXPECT_EQ(r->stage.counters().items_out, 10u);
@@ -217,7 +249,7 @@ TYPED_TEST(ClipperModuleTest, CraftedStreamIsClippedAsTheKernelDoesAndCountedByR
 TYPED_TEST(ClipperModuleTest, AFrameEndingOnHalfALineCountsItAndTheNextFrameStartsAfresh) {
   using T = TypeParam;
   for (const ClipperRig<T>* r : {&rigs<T>().list_lt, &rigs<T>().list_at}) {
-    EXPECT_EQ(r->stage.lines.vertices_unpaired, 1u) << r->stage.name();
+    EXPECT_EQ(r->stage.stats().lines.vertices_unpaired, 1u) << r->stage.name();
     // Three frames' markers in order, the last frame's line (vertices 16
     // and 17, not 15 and 16) after the second frame_end.
     const auto kinds = r->bench.kinds();
@@ -239,10 +271,10 @@ TYPED_TEST(ClipperModuleTest, LineStripPairsEachVertexWithTheNext) {
   const auto& r = rigs<T>().strip_lt;
   const Expected<T> e = apply_kernels<T>({strip<T>()}, true);
   expect_endpoints(r, e.endpoints);
-  EXPECT_EQ(r.stage.lines.lines_in, 4u);  // five vertices, four lines
-  EXPECT_EQ(r.stage.lines.lines_drawn, 4u);
-  EXPECT_EQ(r.stage.lines.lines_clipped, 2u);  // v1 v2 and v2 v3 cross y = 1
-  EXPECT_EQ(r.stage.lines.vertices_unpaired, 0u);
+  EXPECT_EQ(r.stage.stats().lines.lines_in, 4u);  // five vertices, four lines
+  EXPECT_EQ(r.stage.stats().lines.lines_drawn, 4u);
+  EXPECT_EQ(r.stage.stats().lines.lines_clipped, 2u);  // v1 v2 and v2 v3 cross y = 1
+  EXPECT_EQ(r.stage.stats().lines.vertices_unpaired, 0u);
   EXPECT_EQ(r.stage.counters().items_out, 8u);
 }
 
@@ -279,10 +311,41 @@ TYPED_TEST(ClipperModuleTest, ASlowNextStageStallsTheClipperAndNothingIsLost) {
   using T = TypeParam;
   const auto& r = rigs<T>().at_backpressure;
   EXPECT_GT(r.stage.counters().stall_out_cycles, 0u);
-  EXPECT_EQ(r.stage.lines.lines_drawn, unsigned(kLines));
+  EXPECT_EQ(r.stage.stats().lines.lines_drawn, unsigned(kLines));
   expect_endpoints(r, apply_kernels<T>({inside_lines<T>(kLines)}, false).endpoints);
   const auto items = r.bench.items();
   for (std::size_t k = 0; k < items.size(); ++k) EXPECT_EQ(items[k]->when, ns(50.0 * double(k + 1)));
+}
+
+// In 2D mode the clipper clips x, y against the screen of its Params
+// (0 .. width, 0 .. height), as clip_2d does with that window.
+TYPED_TEST(ClipperModuleTest, TwoDModeClipsAgainstTheScreenOfItsParams) {
+  using T = TypeParam;
+  const auto v = screen_lines<T>();
+  for (const ClipperParams& screen : {kSmall, kScreen}) {
+    const ClipperRig<T>& r = screen.width == kSmall.width ? rigs<T>().small_2d : rigs<T>().full_2d;
+    FloatFlags f;
+    const ClipWindow<T> window{NumberFormat<T>::zero(), NumberFormat<T>::zero(),
+                               NumberFormat<T>::from_double(screen.width, f),
+                               NumberFormat<T>::from_double(screen.height, f)};
+    std::vector<Vertex<T>> expected;
+    for (std::size_t k = 0; k + 1 < v.size(); k += 2) {
+      const auto c = pipeline::clip_2d(window, pipeline::Line<T>{v[k].v, v[k + 1].v, v[k + 1].color}, f);
+      if (!c.line) continue;
+      expected.push_back({c.line->p0, c.line->color});
+      expected.push_back({c.line->p1, c.line->color});
+    }
+    expect_endpoints(r, expected);
+    const ClipperCounters& c = r.stage.stats().lines;
+    EXPECT_EQ(c.lines_in, 3u) << r.stage.name();
+    EXPECT_EQ(c.lines_drawn, screen.width == kSmall.width ? 2u : 3u) << r.stage.name();
+    EXPECT_EQ(c.lines_clipped, screen.width == kSmall.width ? 1u : 0u) << r.stage.name();
+    EXPECT_EQ(c.lines_in, c.lines_drawn + rejected(c)) << r.stage.name();
+  }
+  // The line across x = 16 ends there on the small screen.
+  const auto items = rigs<T>().small_2d.bench.items();
+  ASSERT_EQ(items.size(), 4u);
+  EXPECT_EQ(NumberFormat<T>::to_double(items[3]->token.item.v.x), 16.0);
 }
 
 }  // namespace

@@ -49,6 +49,7 @@ std::vector<Vertex<T>> endpoints() {
   };
 }
 constexpr std::size_t kLines = 4;
+const FloatToIntParams kScreen{Resolution{320, 240, 9, 8}};
 
 template <class T>
 using F2iRig = pipeline::testing::Rig<FloatToIntModule<T>, Vertex<T>, ScreenLine>;
@@ -62,15 +63,18 @@ struct Rigs {
 
   explicit Rigs(const std::string& n)
       : lt_serial(n + "_lt_serial", TimingLevel::lt, stage_params("float_to_int", kP, kLatency, kLatency, 3), 4,
-                  kOpen),
-        lt_pipelined(n + "_lt_pipelined", TimingLevel::lt, stage_params("float_to_int", kP, kLatency, 1), 4, kOpen),
-        at_serial(n + "_at_serial", TimingLevel::at, stage_params("float_to_int", kP, kLatency, kLatency), 16, kOpen),
-        at_small_screen(n + "_at_small", TimingLevel::at, stage_params("float_to_int", kP, 1, 1), 16, kOpen),
-        at_backpressure(n + "_at_backpressure", TimingLevel::at, stage_params("float_to_int", kP, 1, 1), 16, 1) {
+                  kOpen, kScreen),
+        lt_pipelined(n + "_lt_pipelined", TimingLevel::lt, stage_params("float_to_int", kP, kLatency, 1), 4, kOpen,
+                     kScreen),
+        at_serial(n + "_at_serial", TimingLevel::at, stage_params("float_to_int", kP, kLatency, kLatency), 16, kOpen,
+                  kScreen),
+        at_small_screen(n + "_at_small", TimingLevel::at, stage_params("float_to_int", kP, 1, 1), 16, kOpen,
+                        FloatToIntParams{Resolution{64, 48, 6, 6}}),
+        at_backpressure(n + "_at_backpressure", TimingLevel::at, stage_params("float_to_int", kP, 1, 1), 16, 1,
+                        kScreen) {
     const auto f = pipeline::testing::frame(endpoints<T>());
     for (F2iRig<T>* r : {&lt_serial, &lt_pipelined, &at_serial, &at_small_screen, &at_backpressure})
       r->bench.script = pipeline::testing::transfers(f, r->stage.timing().batch_tokens());
-    at_small_screen.stage.resolution = Resolution{64, 48, 6, 6};
     at_backpressure.bench.sink_time_per_token = ns(50);
   }
   std::vector<F2iRig<T>*> full_screen() { return {&lt_serial, &lt_pipelined, &at_serial, &at_backpressure}; }
@@ -109,11 +113,11 @@ TYPED_TEST(FloatToIntModuleTest, PairsEndpointsIntoLinesAsTheKernelDoes) {
     const auto items = r->bench.items();
     ASSERT_EQ(items.size(), kLines) << r->stage.name();
     for (std::size_t j = 0; j < kLines; ++j) {
-      const ScreenLine e =
-          pipeline::to_screen_line(Resolution{}, pipeline::Line<T>{v[2 * j].v, v[2 * j + 1].v, v[2 * j].color}, sat, flags);
+      const pipeline::Line<T> l{v[2 * j].v, v[2 * j + 1].v, v[2 * j].color};
+      const ScreenLine e = pipeline::to_screen_line(kScreen.resolution, l, sat, flags);
       EXPECT_TRUE(same(items[j]->token.item, e)) << r->stage.name() << " line " << j;
     }
-    EXPECT_EQ(r->stage.flags, flags) << r->stage.name();
+    EXPECT_EQ(r->stage.stats().flags, flags) << r->stage.name();
     EXPECT_EQ(r->stage.counters().items_in, 2 * kLines);
     EXPECT_EQ(r->stage.counters().items_out, kLines);
     pipeline::testing::expect_one_frame(r->bench.tokens(), kLines);
@@ -139,13 +143,13 @@ TYPED_TEST(FloatToIntModuleTest, PixelsAreTheFloorSaturatedAndSaturationsCounted
   EXPECT_EQ(line(3).y1, 0);    // -inf
   EXPECT_EQ(line(3).color, 4u);
   for (const F2iRig<T>* r : rigs<T>().full_screen()) {
-    const SaturationCounts& s = r->stage.saturation;
+    const SaturationCounts& s = r->stage.stats().saturation;
     EXPECT_EQ(s.x_low, 1u) << r->stage.name();
     EXPECT_EQ(s.x_high, 1u) << r->stage.name();
     EXPECT_EQ(s.y_low, 1u) << r->stage.name();
     EXPECT_EQ(s.y_high, 0u) << r->stage.name();
     EXPECT_EQ(s.non_finite, 3u) << r->stage.name();
-    EXPECT_EQ(r->stage.flags.invalid, 3u) << r->stage.name();  // the floor of NaN and +-inf
+    EXPECT_EQ(r->stage.stats().flags.invalid, 3u) << r->stage.name();  // the floor of NaN and +-inf
   }
 }
 
@@ -158,8 +162,8 @@ TYPED_TEST(FloatToIntModuleTest, UsesItsOwnResolution) {
   EXPECT_EQ(items[0]->token.item.x1, 63);  // 300.99 on a 64-wide screen
   EXPECT_EQ(items[0]->token.item.y1, 47);
   EXPECT_EQ(items[2]->token.item.x0, 63);  // 320 > 64: counted now
-  EXPECT_EQ(r.stage.saturation.x_high, 3u);  // 300.99, 400, 320
-  EXPECT_EQ(r.stage.saturation.y_high, 2u);  // 239.5, 240
+  EXPECT_EQ(r.stage.stats().saturation.x_high, 3u);  // 300.99, 400, 320
+  EXPECT_EQ(r.stage.stats().saturation.y_high, 2u);  // 239.5, 240
 }
 
 // Line j is ready L cycles after its second endpoint (2j + 1) started.

@@ -111,7 +111,7 @@ TYPED_TEST(InputConverterModuleTest, OutputsAreTheKernelBitForBitWithItsFlags) {
           << r->stage.name() << " vertex " << k;
       EXPECT_EQ(items[k]->token.item.color, in[k].color) << r->stage.name() << " vertex " << k;
     }
-    EXPECT_EQ(r->stage.flags, expected_flags) << r->stage.name();
+    EXPECT_EQ(r->stage.stats().flags, expected_flags) << r->stage.name();
     EXPECT_EQ(r->stage.counters().items_in, in.size()) << r->stage.name();
     EXPECT_EQ(r->stage.counters().items_out, in.size()) << r->stage.name();
     pipeline::testing::expect_one_frame(r->bench.tokens(), in.size());

@@ -37,6 +37,8 @@ using pipeline::testing::stage_params;
 const sc_core::sc_time kP = ns(10);
 constexpr unsigned kLatency = 26;  // multiplier 23 + FIFO 3
 constexpr unsigned kDivide = 16;   // the divider's LATENCY generic
+// Every unit's: the divide adds its latency only where normalisation is on.
+const MatrixUnitParams kParams{kDivide};
 
 // A rotation about z by about 30 degrees, a scale and a translation, and a
 // perspective w row (w = -z), as float32 rows from the host.
@@ -72,34 +74,43 @@ struct Rigs {
   static constexpr int kOpen = Bench<T>::kUnbounded;
   UnitRig<T> lt_serial, lt_normalize, lt_pipelined, at_normalize, at_backpressure, identity;
   // Driven by the test cases through process(), not by a bench: one with a
-  // batch prepared ahead (look_ahead), one that computes every token.
-  MatrixUnitModule<T> ahead, plain;
+  // batch prepared ahead (look_ahead), one that computes every token; one
+  // pair without and one with the divide by w.
+  MatrixUnitModule<T> ahead, plain, ahead_normalize, plain_normalize;
   FloatFlags conversion_flags;  // the 32-to-18-bit converters' flags of every load_row
 
+  static MatrixUnitModule<T> unit(const std::string& name) {
+    return MatrixUnitModule<T>(name.c_str(),
+                               pipeline::make_stage_timing(TimingLevel::lt, stage_params("view", kP, kLatency, 1)),
+                               kParams);
+  }
+
   explicit Rigs(const std::string& n)
-      : lt_serial(n + "_lt_serial", TimingLevel::lt, stage_params("world", kP, kLatency, kLatency, 4), 4, kOpen),
+      : lt_serial(n + "_lt_serial", TimingLevel::lt, stage_params("world", kP, kLatency, kLatency, 4), 4, kOpen,
+                  kParams),
         lt_normalize(n + "_lt_normalize", TimingLevel::lt, stage_params("projection", kP, kLatency, kLatency), 4,
-                     kOpen),
-        lt_pipelined(n + "_lt_pipelined", TimingLevel::lt, stage_params("view", kP, kLatency, 1), 4, kOpen),
+                     kOpen, kParams),
+        lt_pipelined(n + "_lt_pipelined", TimingLevel::lt, stage_params("view", kP, kLatency, 1), 4, kOpen,
+                     kParams),
         at_normalize(n + "_at_normalize", TimingLevel::at, stage_params("projection", kP, kLatency, kLatency), 16,
-                     kOpen),
-        at_backpressure(n + "_at_backpressure", TimingLevel::at, stage_params("screen", kP, 1, 1), 16, 1),
-        identity(n + "_identity", TimingLevel::lt, stage_params("world", kP, 1, 1), 4, kOpen),
-        ahead((n + "_ahead").c_str(), pipeline::make_stage_timing(TimingLevel::lt, stage_params("view", kP, kLatency, 1))),
-        plain((n + "_plain").c_str(), pipeline::make_stage_timing(TimingLevel::lt, stage_params("view", kP, kLatency, 1))) {
-    for (unsigned row = 0; row < 4; ++row) {
-      ahead.load_row(row, kRows[row], conversion_flags);
-      plain.load_row(row, kRows[row], conversion_flags);
-    }
+                     kOpen, kParams),
+        at_backpressure(n + "_at_backpressure", TimingLevel::at, stage_params("screen", kP, 1, 1), 16, 1, kParams),
+        identity(n + "_identity", TimingLevel::lt, stage_params("world", kP, 1, 1), 4, kOpen, kParams),
+        ahead(unit(n + "_ahead")),
+        plain(unit(n + "_plain")),
+        ahead_normalize(unit(n + "_ahead_normalize")),
+        plain_normalize(unit(n + "_plain_normalize")) {
+    for (MatrixUnitModule<T>* u : {&ahead, &plain, &ahead_normalize, &plain_normalize})
+      for (unsigned row = 0; row < 4; ++row) u->load_row(row, kRows[row], conversion_flags);
+    ahead_normalize.set_mode({true, false});
+    plain_normalize.set_mode({true, false});
     const auto f = pipeline::testing::frame(vertices<T>());
     for (UnitRig<T>* r : {&lt_serial, &lt_normalize, &lt_pipelined, &at_normalize, &at_backpressure}) {
       for (unsigned row = 0; row < 4; ++row) r->stage.load_row(row, kRows[row], conversion_flags);
       r->bench.script = pipeline::testing::transfers(f, r->stage.timing().batch_tokens());
     }
-    lt_normalize.stage.normalize = true;
-    at_normalize.stage.normalize = true;
-    lt_normalize.stage.divide_latency_cycles = kDivide;
-    at_normalize.stage.divide_latency_cycles = kDivide;
+    lt_normalize.stage.set_mode({true, false});
+    at_normalize.stage.set_mode({true, false});
     at_backpressure.bench.sink_time_per_token = ns(40);
     identity.bench.script = pipeline::testing::transfers(f, 3);  // the matrix as constructed
   }
@@ -133,22 +144,29 @@ TYPED_TEST(MatrixUnitModuleTest, LoadRowConvertsEachRowThroughTheInputConverters
   for (UnitRig<T>* r : rigs<T>().loaded())
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j)
-        EXPECT_EQ(pipeline::testing::bits_of(r->stage.matrix[i][j]), pipeline::testing::bits_of(expected[i][j]))
+        EXPECT_EQ(pipeline::testing::bits_of(r->stage.matrix()[i][j]), pipeline::testing::bits_of(expected[i][j]))
             << r->stage.name() << " m[" << i << "][" << j << "]";
-  // Seven units loaded, four rows each: the flags of seven conversions of kRows.
-  EXPECT_EQ(rigs<T>().conversion_flags.total(), 7 * f.total());
+  // Nine units loaded, four rows each: the flags of nine conversions of kRows.
+  EXPECT_EQ(rigs<T>().conversion_flags.total(), 9 * f.total());
 }
 
 TYPED_TEST(MatrixUnitModuleTest, LoadRowFlagsOverflowAndSelectsTheRowModuloFour) {
   using T = TypeParam;
   MatrixUnitModule<T>& unit = rigs<T>().identity.stage;  // not loaded before the run: identity
-  const Mat4<T> before = unit.matrix;
+  const Mat4<T> before = unit.matrix();
   FloatFlags f;
   unit.load_row(6, {1e6f, 2.0f, 3.0f, 4.0f}, f);  // row 6 is row 2
-  EXPECT_EQ(pipeline::testing::bits_of(unit.matrix[2][1]), pipeline::testing::bits_of(NumberFormat<T>::from_double(2.0, f)));
-  EXPECT_EQ(pipeline::testing::bits_of(unit.matrix[1][1]), pipeline::testing::bits_of(before[1][1]));
+  EXPECT_EQ(pipeline::testing::bits_of(unit.matrix()[2][1]),
+            pipeline::testing::bits_of(NumberFormat<T>::from_double(2.0, f)));
+  EXPECT_EQ(pipeline::testing::bits_of(unit.matrix()[1][1]), pipeline::testing::bits_of(before[1][1]));
   EXPECT_EQ(f.overflow, (std::is_same_v<T, Float18> ? 1u : 0u));  // 1e6 is beyond 65528
-  unit.matrix = before;
+  // A soft reset loads the identity again and turns the divide off.
+  unit.set_mode({true, false});
+  unit.soft_reset();
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      EXPECT_EQ(pipeline::testing::bits_of(unit.matrix()[i][j]), pipeline::testing::bits_of(before[i][j]));
+  EXPECT_FALSE(unit.mode().normalize);
 }
 
 TYPED_TEST(MatrixUnitModuleTest, OutputsAreTheKernelBitForBitWithItsFlags) {
@@ -159,12 +177,13 @@ TYPED_TEST(MatrixUnitModuleTest, OutputsAreTheKernelBitForBitWithItsFlags) {
     const auto items = r->bench.items();
     ASSERT_EQ(items.size(), in.size()) << r->stage.name();
     for (std::size_t k = 0; k < in.size(); ++k) {
-      const Vertex<T> e = pipeline::transform_vertex(r->stage.matrix, r->stage.normalize, in[k], expected_flags);
+      const Vertex<T> e =
+          pipeline::transform_vertex(r->stage.matrix(), r->stage.mode().normalize, in[k], expected_flags);
       EXPECT_TRUE(pipeline::testing::same_bits(items[k]->token.item.v, e.v)) << r->stage.name() << " vertex " << k;
       EXPECT_EQ(items[k]->token.item.color, in[k].color);
     }
-    EXPECT_EQ(r->stage.flags, expected_flags) << r->stage.name();
-    if (r->stage.normalize) {
+    EXPECT_EQ(r->stage.stats().flags, expected_flags) << r->stage.name();
+    if (r->stage.mode().normalize) {
       EXPECT_GT(expected_flags.div_by_zero, 0u);  // the w = 0 vertex
     }
     EXPECT_EQ(r->stage.counters().items_in, in.size());
@@ -243,11 +262,15 @@ TYPED_TEST(MatrixUnitModuleTest, LookedAheadResultsAreThePerTokenResults) {
   in.push_back({vertex_from_float<T>(100.0f, 200.0f, -50000.0f, 1.0f, f), 99});  // z * 1.5: float18 overflows
   in.push_back({vertex_from_float<T>(-0.0f, 0.0f, 0.0f, 0.0f, f), 98});           // w = 0
   const std::size_t n = in.size();
-  for (bool normalize : {false, true}) {
-    r.ahead.normalize = r.plain.normalize = normalize;
-    r.ahead.flags = r.plain.flags = FloatFlags{};
+  struct Pair {
+    MatrixUnitModule<T>& ahead;  // takes the batch prepared in the batch kernel
+    MatrixUnitModule<T>& plain;  // computes every token
+  };
+  for (const Pair& u : {Pair{r.ahead, r.plain}, Pair{r.ahead_normalize, r.plain_normalize}}) {
+    const bool normalize = u.plain.mode().normalize;
+    ASSERT_EQ(u.ahead.mode().normalize, normalize);
     std::vector<Vertex<T>> guess(n);
-    ASSERT_TRUE(r.ahead.look_ahead(in.data(), n, guess.data()));
+    ASSERT_TRUE(u.ahead.look_ahead(in.data(), n, guess.data()));
     auto token = [](const Vertex<T>& v, std::size_t seq) {
       pipeline::Token<Vertex<T>> t = pipeline::testing::item(v, ns(5));
       t.seq = static_cast<std::uint32_t>(seq);
@@ -255,7 +278,7 @@ TYPED_TEST(MatrixUnitModuleTest, LookedAheadResultsAreThePerTokenResults) {
     };
     auto both = [&](const pipeline::Token<Vertex<T>>& t, const std::string& what) {
       pipeline::Batch<Vertex<T>> a, p;
-      EXPECT_EQ(r.ahead.process(t, t.t, a), r.plain.process(t, t.t, p)) << what;
+      EXPECT_EQ(u.ahead.process(t, t.t, a), u.plain.process(t, t.t, p)) << what;
       EXPECT_EQ(a.size(), 1u) << what;
       EXPECT_EQ(p.size(), 1u) << what;
       if (a.size() != 1 || p.size() != 1) return p.empty() ? Vertex<T>{} : p[0].item;
@@ -270,28 +293,26 @@ TYPED_TEST(MatrixUnitModuleTest, LookedAheadResultsAreThePerTokenResults) {
       EXPECT_TRUE(pipeline::testing::same_bits(guess[k].v, e.v)) << what;
     }
     both(token(in[n - 1], 3), "an item not prepared for its seq");
-    EXPECT_EQ(r.ahead.flags, r.plain.flags) << "normalize " << normalize;
+    EXPECT_EQ(u.ahead.stats().flags, u.plain.stats().flags) << "normalize " << normalize;
     if (std::is_same_v<T, Float18>) {
-      EXPECT_GT(r.plain.flags.overflow, 0u);
+      EXPECT_GT(u.plain.stats().flags.overflow, 0u);
     }
     if (normalize) {
-      EXPECT_GT(r.plain.flags.div_by_zero, 0u);
+      EXPECT_GT(u.plain.stats().flags.div_by_zero, 0u);
     }
-    // The prepared results are the ones taken: with the matrix changed behind
-    // the unit's back (the platform never does so within a batch) the
+    // The prepared results are the ones taken: with the matrix changed after
+    // the batch was prepared (the platform never does so within a batch) the
     // prepared vertex still comes out; once forgotten, the new matrix's.
-    const Mat4<T> m = r.ahead.matrix;
-    r.ahead.matrix[0][3] = NumberFormat<T>::from_double(7.0, f);
+    u.ahead.load_row(0, {kRows[0][0], kRows[0][1], kRows[0][2], 7.0f}, f);
     pipeline::Batch<Vertex<T>> out;
-    r.ahead.process(token(in[0], 0), ns(5), out);
+    u.ahead.process(token(in[0], 0), ns(5), out);
     ASSERT_EQ(out.size(), 1u);
     EXPECT_TRUE(pipeline::testing::same_bits(out[0].item.v, guess[0].v));
-    r.ahead.look_ahead(nullptr, 0, nullptr);
+    u.ahead.look_ahead(nullptr, 0, nullptr);
     out.clear();
-    r.ahead.process(token(in[0], 0), ns(5), out);
+    u.ahead.process(token(in[0], 0), ns(5), out);
     ASSERT_EQ(out.size(), 1u);
     EXPECT_FALSE(pipeline::testing::same_bits(out[0].item.v, guess[0].v));
-    r.ahead.matrix = m;
   }
 }
 

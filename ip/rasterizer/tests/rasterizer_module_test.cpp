@@ -56,10 +56,8 @@ struct Station {
   Station(const std::string& name, TimingLevel level, sc_time zbt_period, unsigned cycles_per_pixel,
           const std::vector<Token<ScreenLine>>& script)
       : zbt((name + "_zbt").c_str(), zbt_config(zbt_period)),
-        rig(name, level, stage_params("rasterizer", kP, kSetup, kSetup), 16, Bench::kNoOutput, zbt) {
-    rig.stage.width = kW;
-    rig.stage.height = kH;
-    rig.stage.cycles_per_pixel = cycles_per_pixel;
+        rig(name, level, stage_params("rasterizer", kP, kSetup, kSetup), 16, Bench::kNoOutput, zbt,
+            RasterizerModule::Params{kW, kH, cycles_per_pixel}) {
     rig.stage.on_frame_done = [this] { frames_done.push_back(sc_core::sc_time_stamp()); };
     rig.bench.script = pipeline::testing::transfers(script, rig.stage.timing().batch_tokens());
   }
@@ -97,7 +95,7 @@ struct World {
   Station busy_zbt_at{"busy_zbt_at", TimingLevel::at, ns(5), 1, lines_then_end({kLines[0]})};
 
   World() {
-    clear_at.stage().frame_base_word = kWords;
+    clear_at.stage().set_frame_base(kWords);
     for (std::uint32_t a = 0; a < kWords; ++a) clear_at.zbt.storage().write_word(a, 0x123456789ull + a);
     busy_zbt_at.zbt.reserve(zbt::Port::dvi, zbt::Access::read, 100, sc_core::SC_ZERO_TIME);
   }
@@ -126,8 +124,8 @@ TEST(RasterizerModule, PixelsLandInTheirWordsAndHalves) {
     EXPECT_EQ(s->word(17), zbt::pack_pixels(kC1, kC1));
     EXPECT_EQ(s->word(59), zbt::pack_pixels(kBg, kC4));
     EXPECT_EQ(s->word(kWords), 0u);  // nothing beyond the frame
-    EXPECT_EQ(s->stage().pixels_written, 16u);
-    EXPECT_EQ(s->stage().lines_drawn, 4u);
+    EXPECT_EQ(s->stage().stats().pixels_written, 16u);
+    EXPECT_EQ(s->stage().stats().lines_drawn, 4u);
     EXPECT_EQ(s->stage().counters().items_in, 4u);
     EXPECT_EQ(s->stage().counters().items_out, 16u);  // a pixel is the rasterizer's output item
     EXPECT_EQ(s->zbt.stats().ports[std::size_t(zbt::Port::rasterizer)].writes, 16u);
@@ -136,6 +134,8 @@ TEST(RasterizerModule, PixelsLandInTheirWordsAndHalves) {
 
 TEST(RasterizerModule, FrameStartClearsTheFrameForTheZbtsClearTime) {
   Station& s = world().clear_at;
+  EXPECT_EQ(s.stage().words_per_frame(), kWords);  // from its Params: 16 x 8, two pixels a word
+  EXPECT_EQ(s.stage().frame_base_word(), kWords);
   for (std::uint32_t a = 0; a < kWords; ++a) EXPECT_EQ(s.word(a), 0x123456789ull + a) << "front buffer word " << a;
   for (std::uint32_t a = kWords; a < 2 * kWords; ++a) EXPECT_EQ(s.word(a), kBgWord) << "word " << a;
   EXPECT_EQ(s.word(2 * kWords), 0u);

@@ -5,7 +5,6 @@
 // instantiates it (accelerator_<format>.cpp).
 #pragma once
 
-#include <algorithm>
 #include <stdexcept>
 
 #include "gfx/top/accelerator.h"
@@ -24,16 +23,10 @@ Accelerator<T>::Accelerator(sc_core::sc_module_name name, const config::Config& 
                             const AcceleratorOptions& options)
     : sc_core::sc_module(name),
       cfg_(cfg),
-      zbt_("zbt",
-           [&] {
-             zbt::ZbtConfig z;
-             z.words = cfg.ip.zbt.words;
-             z.clock_period = detail::period_of(cfg.platform.clocks.zbt_mhz);
-             return z;
-           }()),
+      zbt_("zbt", detail::zbt_config(cfg)),
       input_("input", timing(level, "input")),
-      float_to_int_("float_to_int", timing(level, "float_to_int")),
-      rasterizer_("rasterizer", timing(level, "rasterizer"), zbt_) {
+      float_to_int_("float_to_int", timing(level, "float_to_int"), detail::float_to_int_params(cfg)),
+      rasterizer_("rasterizer", timing(level, "rasterizer"), zbt_, detail::rasterizer_params(cfg)) {
   // The units between the input converter and float_to_int, in pipeline
   // order (thesis Fig. 4.1); matrix < 0 is the clipper.
   struct Unit {
@@ -50,22 +43,23 @@ Accelerator<T>::Accelerator(sc_core::sc_module_name name, const config::Config& 
                                     {"screen", &Plan::screen, static_cast<int>(MatrixSel::screen)}};
   // Elaborate the units of the plan; the fabric chains them (each one's
   // output is the input FIFO of the next unit elaborated).
-  add_stage(input_, {&input_.flags, &matrix_conversion_flags_});
+  add_stage(input_, {&input_.stats().flags, &matrix_conversion_flags_});
   for (const Unit& u : kUnits) {
     if (!(options.plan.*u.on)) continue;
     if (u.matrix < 0) {
-      clipper_ = std::make_unique<clipper::ClipperModule<T>>(u.name, timing(level, u.name));
-      add_stage(*clipper_, {&clipper_->flags});
+      clipper_ =
+          std::make_unique<clipper::ClipperModule<T>>(u.name, timing(level, u.name), detail::clipper_params(cfg));
+      add_stage(*clipper_, {&clipper_->stats().flags});
       chain_.units.push_back(clipper_.get());
       continue;
     }
     auto& m = matrix_[static_cast<std::size_t>(u.matrix)];
-    m = std::make_unique<matrix_transform::MatrixUnitModule<T>>(u.name, timing(level, u.name));
-    m->divide_latency_cycles = static_cast<unsigned>(cfg.ip.stage(u.name).divide_latency_cycles);
-    add_stage(*m, {&m->flags});
+    m = std::make_unique<matrix_transform::MatrixUnitModule<T>>(u.name, timing(level, u.name),
+                                                                detail::matrix_unit_params(cfg, u.name));
+    add_stage(*m, {&m->stats().flags});
     chain_.units.push_back(m.get());
   }
-  add_stage(float_to_int_, {&float_to_int_.flags});
+  add_stage(float_to_int_, {&float_to_int_.stats().flags});
   add_stage(rasterizer_, {});
   chain_.input = &input_;
   chain_.float_to_int = &float_to_int_;
@@ -78,10 +72,6 @@ Accelerator<T>::Accelerator(sc_core::sc_module_name name, const config::Config& 
     fabric_->add_observer(*zbt_monitor_);
   }
 
-  float_to_int_.resolution = float_to_int::Resolution{cfg.platform.resolution.width, cfg.platform.resolution.height};
-  rasterizer_.width = cfg.platform.resolution.width;
-  rasterizer_.height = cfg.platform.resolution.height;
-  rasterizer_.cycles_per_pixel = static_cast<unsigned>(std::max(0, cfg.ip.stage("rasterizer").cycles_per_pixel));
   // The frame buffer(s) fit the ZBT: config::load_config's rule between
   // ip.zbt.words, the resolution and display.double_buffer.
   rasterizer_.on_frame_done = [this] { frame_finished(); };
@@ -125,11 +115,7 @@ std::vector<matrix_transform::MatrixUnitModule<T>*> Accelerator<T>::matrix_units
 template <class T>
 void Accelerator<T>::soft_reset() {
   fabric_->settle(nullptr);
-  for (auto* unit : matrix_units()) {
-    unit->matrix = {};
-    for (int r = 0; r < 4; ++r) unit->matrix[r][r] = numeric::NumberFormat<T>::one();
-    unit->normalize = false;
-  }
+  for (auto* unit : matrix_units()) unit->soft_reset();
 }
 
 template <class T>
@@ -147,40 +133,38 @@ template <class T>
 void Accelerator<T>::set_matrix_unit_modes(const register_bank::FrameConfig& c) {
   for (std::size_t i = 0; i < matrix_.size(); ++i) {
     if (!matrix_[i]) continue;
-    matrix_[i]->normalize = c.normalize[i];  // by MatrixSel
-    matrix_[i]->bypass = c.mode_2d;          // 2D mode bypasses the 3D units
+    // normalize by MatrixSel; 2D mode bypasses the 3D units
+    matrix_[i]->set_mode({c.normalize[i], c.mode_2d});
   }
 }
 
 template <class T>
 void Accelerator<T>::frame_start(const register_bank::FrameConfig& c) {
-  using N = numeric::NumberFormat<T>;
   fabric_->settle(nullptr);
   set_matrix_unit_modes(c);
   if (clipper_) {
-    clipper_->line_strip = c.line_strip;
-    clipper_->mode_2d = c.mode_2d;
-    numeric::FloatFlags window_flags;  // exact constants
-    clipper_->window = {N::zero(), N::zero(), N::from_double(cfg_.platform.resolution.width, window_flags),
-                        N::from_double(cfg_.platform.resolution.height, window_flags)};
+    clipper::ClipperMode m;
+    m.line_strip = c.line_strip;
+    m.mode_2d = c.mode_2d;
     switch (c.clip_volume) {
-      case register_bank::ClipVolume::parallel: clipper_->volume.kind = clipper::Volume::parallel; break;
-      case register_bank::ClipVolume::perspective: clipper_->volume.kind = clipper::Volume::perspective; break;
-      case register_bank::ClipVolume::homogeneous: clipper_->volume.kind = clipper::Volume::homogeneous; break;
+      case register_bank::ClipVolume::parallel: m.volume = clipper::Volume::parallel; break;
+      case register_bank::ClipVolume::perspective: m.volume = clipper::Volume::perspective; break;
+      case register_bank::ClipVolume::homogeneous: m.volume = clipper::Volume::homogeneous; break;
     }
-    clipper_->volume.z_min = N::from_float(c.clip_zmin, clipper_->flags);
+    m.z_min = c.clip_zmin;
+    clipper_->set_frame_mode(m);
   }
   const bool back = cfg_.display.double_buffer && (frames_done_ % 2 == 1);
-  rasterizer_.frame_base_word = back ? rasterizer_.words_per_frame() : 0;
+  rasterizer_.set_frame_base(back ? rasterizer_.words_per_frame() : 0);
   // A timed double-buffered display: the frame may not be drawn into the
   // buffer still on the screen, so FRAME_START waits (the bus access
   // stalls) until the display has swapped to the last finished frame, which
   // it does as its next frame begins (vsync): the frame rate is then capped
   // by the display's.
   if (dvi_ && cfg_.display.double_buffer) {
-    while (dvi_->scan_base() == rasterizer_.frame_base_word) {
+    while (dvi_->scan_base() == rasterizer_.frame_base_word()) {
       sc_core::wait(dvi_->vsync_event());
-      while (dvi_->scan_base() == rasterizer_.frame_base_word) {  // the swap latches at the first row fetch
+      while (dvi_->scan_base() == rasterizer_.frame_base_word()) {  // the swap latches at the first row fetch
         sc_core::wait(sc_core::sc_time(1, sc_core::SC_US));
       }
     }
@@ -227,10 +211,7 @@ template <class T>
 void Accelerator<T>::set_frame_mode(const register_bank::FrameConfig& c) {
   fabric_->settle(nullptr);
   set_matrix_unit_modes(c);
-  if (clipper_) {
-    clipper_->set_line_strip_now(c.line_strip);
-    clipper_->mode_2d = c.mode_2d;
-  }
+  if (clipper_) clipper_->set_mode_in_frame(c.line_strip, c.mode_2d);
 }
 
 template <class T>
@@ -248,10 +229,10 @@ void Accelerator<T>::frame_end(sc_core::sc_time& delay) {
 template <class T>
 void Accelerator<T>::frame_finished() {
   DrawnFrame f;
-  f.width = rasterizer_.width;
-  f.height = rasterizer_.height;
+  f.width = rasterizer_.params().width;
+  f.height = rasterizer_.params().height;
   f.rgb666.resize(static_cast<std::size_t>(f.width) * f.height);
-  const std::uint32_t base = rasterizer_.frame_base_word;
+  const std::uint32_t base = rasterizer_.frame_base_word();
   for (std::size_t i = 0; i < f.rgb666.size(); ++i) {
     const std::uint64_t word = zbt_.storage().read_word(base + i / 2);
     f.rgb666[i] = (i % 2 == 0) ? zbt::even_pixel(word) : zbt::odd_pixel(word);
@@ -285,7 +266,7 @@ register_bank::Counters Accelerator<T>::counters() const {
   c.lines_drawn = l.lines_drawn;
   c.lines_clipped = l.lines_clipped;
   for (const auto& [reason, n] : l.rejected_by_reason) c.lines_rejected += n;
-  c.pixels_written = rasterizer_.pixels_written;
+  c.pixels_written = rasterizer_.stats().pixels_written;
   numeric::FloatFlags all;
   for (const StageRow& st : stages_) all += st.float_exceptions();
   c.float_overflow = all.overflow;
@@ -320,7 +301,7 @@ void Accelerator<T>::zbt_write(std::uint32_t addr, std::uint64_t data, unsigned 
 
 template <class T>
 clipper::ClipperCounters Accelerator<T>::line_counts() const {
-  if (clipper_) return clipper_->lines;
+  if (clipper_) return clipper_->stats().lines;
   // No clipper: every line the input forms is drawn as it is (the plan
   // elaborates none only where no line can leave the volume).
   clipper::ClipperCounters l;

@@ -74,8 +74,8 @@ void Accelerator<T>::fill_stats(output::RunStats& s) const {
   s.lines_drawn = l.lines_drawn;
   s.lines_clipped = l.lines_clipped;
   for (const auto& [reason, n] : l.rejected_by_reason) s.count_rejection(reason, n);
-  s.pixels_written = rasterizer_.pixels_written;
-  s.coordinates_saturated = float_to_int_.saturation.total();
+  s.pixels_written = rasterizer_.stats().pixels_written;
+  s.coordinates_saturated = float_to_int_.stats().saturation.total();
   if (l.vertices_unpaired) s.extra["vertices_unpaired"] = l.vertices_unpaired;
   if (fences_) s.extra["drain_checks"] = fences_;
   if (strip_restarts_) s.extra["strip_restarts"] = strip_restarts_;

@@ -82,41 +82,35 @@ UnitThroughput measure(const config::Config& cfg, const std::string& stage, std:
     });
   }
   if (stage == "world" || stage == "view" || stage == "projection" || stage == "screen") {
-    matrix_transform::MatrixUnitModule<T> m(stage.c_str(), timing());  // identity, no divide
-    m.divide_latency_cycles = static_cast<unsigned>(cfg.ip.stage(stage).divide_latency_cycles);
+    // identity, no divide
+    matrix_transform::MatrixUnitModule<T> m(stage.c_str(), timing(), detail::matrix_unit_params(cfg, stage));
     return run_alone<Vertex<T>, Vertex<T>>(m, cfg, stage, items, [&](std::size_t k) {
       return vertex(0.1f * static_cast<float>(k % 8), -0.2f, -0.5f);
     });
   }
   if (stage == "clipper") {
-    clipper::ClipperModule<T> m("clipper", timing());  // perspective volume: |x|, |y| <= -z, -1 <= z <= 0
+    // perspective volume: |x|, |y| <= -z, -1 <= z <= 0
+    clipper::ClipperModule<T> m("clipper", timing(), detail::clipper_params(cfg));
     return run_alone<Vertex<T>, Vertex<T>>(m, cfg, stage, items, [&](std::size_t k) {
       return vertex(k % 2 == 0 ? -0.2f : 0.2f, 0.1f, -0.5f);
     });
   }
   if (stage == "float_to_int") {
-    float_to_int::FloatToIntModule<T> m("float_to_int", timing());
-    m.resolution = float_to_int::Resolution{cfg.platform.resolution.width, cfg.platform.resolution.height};
+    float_to_int::FloatToIntModule<T> m("float_to_int", timing(), detail::float_to_int_params(cfg));
     return run_alone<Vertex<T>, ScreenLine>(m, cfg, stage, items, [&](std::size_t k) {
       return vertex(static_cast<float>(k % 300), static_cast<float>(k % 200), 0.5f);
     });
   }
   // The rasterizer, writing through the ZBT's rasterizer port.
-  zbt::ZbtConfig z;
-  z.words = cfg.ip.zbt.words;
-  z.clock_period = detail::period_of(cfg.platform.clocks.zbt_mhz);
-  zbt::Zbt ram("zbt", z);
-  rasterizer::RasterizerModule m("rasterizer", timing(), ram);
-  m.width = cfg.platform.resolution.width;
-  m.height = cfg.platform.resolution.height;
-  m.cycles_per_pixel = static_cast<unsigned>(std::max(0, cfg.ip.stage("rasterizer").cycles_per_pixel));
-  const int w = m.width, h = m.height;
+  zbt::Zbt ram("zbt", detail::zbt_config(cfg));
+  rasterizer::RasterizerModule m("rasterizer", timing(), ram, detail::rasterizer_params(cfg));
+  const int w = m.params().width, h = m.params().height;
   UnitThroughput u = run_alone<ScreenLine, int>(m, cfg, stage, items, [&](std::size_t k) {
     const int y = static_cast<int>(k % static_cast<std::size_t>(h));
     const int x = line_pixels == 1 ? static_cast<int>(k % static_cast<std::size_t>(w)) : 0;
     return item_token(ScreenLine{x, y, x + line_pixels - 1, y, 0x3ffffu});
   });
-  u.pixels = m.pixels_written;
+  u.pixels = m.stats().pixels_written;
   return u;
 }
 

@@ -27,37 +27,68 @@ struct ClipperCounters {
   std::uint64_t vertices_unpaired = 0;  // a line-list frame that ended on half a line
 };
 
+// Fixed at elaboration: the screen, the window of the 2D clipper.
+struct ClipperParams {
+  int width = 320;
+  int height = 240;
+};
+// The frame mode, from CONTROL, CLIP_VOLUME and CLIP_ZMIN at a frame start.
+struct ClipperMode {
+  bool line_strip = false;
+  // 2D mode (CONTROL.MODE_2D): lines clipped against the screen window
+  // with the 2D Cohen-Sutherland clipper instead of the volume.
+  bool mode_2d = false;
+  Volume volume = Volume::perspective;
+  float z_min = 0.0f;  // the host's float32, through the 32-to-18-bit converter
+};
+
 template <class T>
 class ClipperModule : public pipeline::StageModule<pipeline::Vertex<T>, pipeline::Vertex<T>> {
   using Base = pipeline::StageModule<pipeline::Vertex<T>, pipeline::Vertex<T>>;
+  using N = numeric::NumberFormat<T>;
 
  public:
-  numeric::FloatFlags flags;
-  ClipVolume<T> volume{Volume::perspective, numeric::NumberFormat<T>::zero()};
-  bool line_strip = false;
-  // 2D mode (CONTROL.MODE_2D): lines clipped against `window` (the screen)
-  // with the 2D Cohen-Sutherland clipper instead of the volume.
-  bool mode_2d = false;
-  ClipWindow<T> window{};
-  ClipperCounters lines;
+  using Params = ClipperParams;
+  using Mode = ClipperMode;
+  struct Stats {
+    numeric::FloatFlags flags;  // the clip arithmetic's and CLIP_ZMIN's conversion
+    ClipperCounters lines;
+  };
 
-  ClipperModule(sc_core::sc_module_name name, std::unique_ptr<pipeline::StageTiming> timing)
-      : Base(name, std::move(timing)) {}
+  ClipperModule(sc_core::sc_module_name name, std::unique_ptr<pipeline::StageTiming> timing, const Params& params)
+      : Base(name, std::move(timing)), params_(params) {
+    numeric::FloatFlags exact;  // small integers: no flag
+    window_ = {N::zero(), N::zero(), N::from_double(params.width, exact), N::from_double(params.height, exact)};
+  }
 
-  // CONTROL.LINE_STRIP written inside a frame while the pipeline is drained
-  // (no vertex in flight): the frame goes on in the new primitive mode.
-  void set_line_strip_now(bool strip) {
-    if (assembler_.pending()) ++lines.vertices_unpaired;
-    line_strip = strip;
-    assembler_ = pipeline::LineAssembler<T>(strip);
+  const Params& params() const { return params_; }
+  const Stats& stats() const { return stats_; }
+
+  // The next frame's mode (before its frame start reaches the clipper).
+  void set_frame_mode(const Mode& m) {
+    line_strip_ = m.line_strip;
+    mode_2d_ = m.mode_2d;
+    volume_.kind = m.volume;
+    volume_.z_min = N::from_float(m.z_min, stats_.flags);
+  }
+  // CONTROL written inside a frame while the pipeline is drained (no vertex
+  // in flight): the frame goes on in the new primitive and 2D modes; the
+  // volume stays the frame's.
+  void set_mode_in_frame(bool line_strip, bool mode_2d) {
+    if (assembler_.pending()) ++stats_.lines.vertices_unpaired;
+    line_strip_ = line_strip;
+    assembler_ = pipeline::LineAssembler<T>(line_strip);
+    mode_2d_ = mode_2d;
   }
 
  protected:
   sc_core::sc_time on_item(const pipeline::Token<pipeline::Vertex<T>>& token, const sc_core::sc_time& start) override {
     const auto line = assembler_.push(token.item);
     if (line) {
+      ClipperCounters& lines = stats_.lines;
       ++lines.lines_in;
-      const auto c = mode_2d ? pipeline::clip_2d(window, *line, flags) : pipeline::clip(volume, *line, flags);
+      const auto c =
+          mode_2d_ ? pipeline::clip_2d(window_, *line, stats_.flags) : pipeline::clip(volume_, *line, stats_.flags);
       if (c.line) {
         ++lines.lines_drawn;
         if (c.clipped) ++lines.lines_clipped;
@@ -72,7 +103,7 @@ class ClipperModule : public pipeline::StageModule<pipeline::Vertex<T>, pipeline
   }
   sc_core::sc_time on_frame_start(const pipeline::Token<pipeline::Vertex<T>>& token,
                                   const sc_core::sc_time& start) override {
-    assembler_ = pipeline::LineAssembler<T>(line_strip);
+    assembler_ = pipeline::LineAssembler<T>(line_strip_);
     return Base::on_frame_start(token, start);
   }
   // STRIP_RESTART: the next vertex starts a new strip; not passed on.
@@ -83,12 +114,18 @@ class ClipperModule : public pipeline::StageModule<pipeline::Vertex<T>, pipeline
   }
   sc_core::sc_time on_frame_end(const pipeline::Token<pipeline::Vertex<T>>& token,
                                 const sc_core::sc_time& start) override {
-    if (assembler_.pending()) ++lines.vertices_unpaired;
+    if (assembler_.pending()) ++stats_.lines.vertices_unpaired;
     assembler_.reset();
     return Base::on_frame_end(token, start);
   }
 
  private:
+  const Params params_;
+  Stats stats_;
+  ClipWindow<T> window_{};
+  ClipVolume<T> volume_{Volume::perspective, N::zero()};
+  bool line_strip_ = false;
+  bool mode_2d_ = false;
   pipeline::LineAssembler<T> assembler_{false};
 };
 

@@ -14,17 +14,27 @@
 
 namespace gfx::float_to_int {
 
+// Fixed at elaboration: the screen the coordinates saturate to.
+struct FloatToIntParams {
+  Resolution resolution;
+};
+
 template <class T>
 class FloatToIntModule : public pipeline::StageModule<pipeline::Vertex<T>, pipeline::ScreenLine> {
   using Base = pipeline::StageModule<pipeline::Vertex<T>, pipeline::ScreenLine>;
 
  public:
-  numeric::FloatFlags flags;
-  Resolution resolution;
-  SaturationCounts saturation;
+  using Params = FloatToIntParams;
+  struct Stats {
+    numeric::FloatFlags flags;  // the floor's (invalid for NaN and +-inf)
+    SaturationCounts saturation;
+  };
 
-  FloatToIntModule(sc_core::sc_module_name name, std::unique_ptr<pipeline::StageTiming> timing)
-      : Base(name, std::move(timing)) {}
+  FloatToIntModule(sc_core::sc_module_name name, std::unique_ptr<pipeline::StageTiming> timing, const Params& params)
+      : Base(name, std::move(timing)), params_(params) {}
+
+  const Params& params() const { return params_; }
+  const Stats& stats() const { return stats_; }
 
  protected:
   sc_core::sc_time on_item(const pipeline::Token<pipeline::Vertex<T>>& token, const sc_core::sc_time& start) override {
@@ -33,12 +43,15 @@ class FloatToIntModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
     } else {
       const pipeline::Line<T> line{first_->v, token.item.v, first_->color};
       first_.reset();
-      this->emit(pipeline::to_screen_line(resolution, line, saturation, flags), this->ready_after_latency(start));
+      this->emit(pipeline::to_screen_line(params_.resolution, line, stats_.saturation, stats_.flags),
+                 this->ready_after_latency(start));
     }
     return this->busy_ii(start);
   }
 
  private:
+  const Params params_;
+  Stats stats_;
   std::optional<pipeline::Vertex<T>> first_;
 };
 

@@ -16,10 +16,14 @@ class InputConverterModule : public pipeline::StageModule<pipeline::HostVertex, 
   using Base = pipeline::StageModule<pipeline::HostVertex, pipeline::Vertex<T>>;
 
  public:
-  numeric::FloatFlags flags;
+  struct Stats {
+    numeric::FloatFlags flags;  // the 32-to-18-bit converters'
+  };
 
   InputConverterModule(sc_core::sc_module_name name, std::unique_ptr<pipeline::StageTiming> timing)
       : Base(name, std::move(timing)) {}
+
+  const Stats& stats() const { return stats_; }
 
   // lt: the batch converted ahead, so that the matrix units can prepare
   // theirs from it (look_ahead.h).
@@ -37,15 +41,16 @@ class InputConverterModule : public pipeline::StageModule<pipeline::HostVertex, 
 
  protected:
   sc_core::sc_time on_item(const pipeline::Token<pipeline::HostVertex>& token, const sc_core::sc_time& start) override {
-    if (const pipeline::Vertex<T>* r = ahead_.find(token.item, token.seq, flags)) {
+    if (const pipeline::Vertex<T>* r = ahead_.find(token.item, token.seq, stats_.flags)) {
       this->emit(*r, this->ready_after_latency(start));
     } else {
-      this->emit(pipeline::convert_input<T>(token.item, flags), this->ready_after_latency(start));
+      this->emit(pipeline::convert_input<T>(token.item, stats_.flags), this->ready_after_latency(start));
     }
     return this->busy_ii(start);
   }
 
  private:
+  Stats stats_;
   pipeline::LookAhead<pipeline::HostVertex, pipeline::Vertex<T>> ahead_;
 };
 

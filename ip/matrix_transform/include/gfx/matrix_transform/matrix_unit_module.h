@@ -18,41 +18,65 @@
 
 namespace gfx::matrix_transform {
 
+// Fixed at elaboration (no template parameter: the top and the one-unit
+// bench make them from the config for every number format).
+struct MatrixUnitParams {
+  unsigned divide_latency_cycles = 16;  // the divider's LATENCY generic
+};
+// The frame mode, from CONTROL.
+struct MatrixUnitMode {
+  bool normalize = false;  // divide by w (CONTROL.NORM_*)
+  // 2D mode (CONTROL.MODE_2D): the unit is bypassed; a vertex passes
+  // untouched, one cycle through the bypass multiplexer.
+  bool bypass = false;
+};
+
 template <class T>
 class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipeline::Vertex<T>> {
   using Base = pipeline::StageModule<pipeline::Vertex<T>, pipeline::Vertex<T>>;
 
  public:
-  numeric::FloatFlags flags;
-  Mat4<T> matrix{};
-  bool normalize = false;
-  unsigned divide_latency_cycles = 16;
-  // 2D mode (CONTROL.MODE_2D): the unit is bypassed; a vertex passes
-  // untouched, one cycle through the bypass multiplexer.
-  bool bypass = false;
+  using Params = MatrixUnitParams;
+  using Mode = MatrixUnitMode;
+  struct Stats {
+    numeric::FloatFlags flags;  // what its multipliers, adders and divider raised
+  };
 
-  MatrixUnitModule(sc_core::sc_module_name name, std::unique_ptr<pipeline::StageTiming> timing)
-      : Base(name, std::move(timing)) {
-    for (int r = 0; r < 4; ++r) matrix[r][r] = numeric::NumberFormat<T>::one();
+  MatrixUnitModule(sc_core::sc_module_name name, std::unique_ptr<pipeline::StageTiming> timing, const Params& params)
+      : Base(name, std::move(timing)), params_(params) {
+    soft_reset();
+  }
+
+  const Params& params() const { return params_; }
+  const Stats& stats() const { return stats_; }
+  const Mat4<T>& matrix() const { return matrix_; }
+  const Mode& mode() const { return mode_; }
+  // At a frame start, and at a mode change inside a drained frame.
+  void set_mode(const Mode& mode) { mode_ = mode; }
+  // CONTROL.SOFT_RESET: the identity matrix, no divide by w.
+  void soft_reset() {
+    matrix_ = {};
+    for (int r = 0; r < 4; ++r) matrix_[r][r] = numeric::NumberFormat<T>::one();
+    mode_.normalize = false;
   }
 
   // One row from the host (float32), through the 32-to-18-bit converters;
   // their flags go to `conversion_flags` (the input stage's, as in reference).
   void load_row(unsigned row, const std::array<float, 4>& values, numeric::FloatFlags& conversion_flags) {
-    for (int c = 0; c < 4; ++c) matrix[row & 3u][c] = numeric::NumberFormat<T>::from_float(values[c], conversion_flags);
+    for (int c = 0; c < 4; ++c) matrix_[row & 3u][c] = numeric::NumberFormat<T>::from_float(values[c], conversion_flags);
   }
 
   // lt: the batch through this unit in the batch kernel (matrix_batch.h),
   // bit and flag for flag what on_item computes item by item.
   bool look_ahead(const pipeline::Vertex<T>* in, std::size_t n, pipeline::Vertex<T>* out) override {
-    if (bypass || n == 0) {
+    if (mode_.bypass || n == 0) {
       ahead_.reset(0);
       return Base::look_ahead(in, n, out);
     }
     ahead_.reset(n);
     numeric::Vec4<T>* v = ahead_.inputs();
     for (std::size_t k = 0; k < n; ++k) v[k] = in[k].v;
-    const BatchUnit<T> unit(matrix, normalize);
+    const BatchUnit<T> unit(matrix_, mode_.normalize);
     numeric::FloatFlags sum;
     const BatchStage<T> stage{&unit, &sum};
     cols_.resize(8 * n);
@@ -77,22 +101,26 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
 
  protected:
   sc_core::sc_time on_item(const pipeline::Token<pipeline::Vertex<T>>& token, const sc_core::sc_time& start) override {
-    if (bypass) {
+    if (mode_.bypass) {
       const sc_core::sc_time next = start + this->timing().cycles(1);
       this->emit(token.item, next);
       return next;
     }
-    const unsigned extra = normalize ? divide_latency_cycles : 0;
+    const unsigned extra = mode_.normalize ? params_.divide_latency_cycles : 0;
     const sc_core::sc_time ready = this->ready_after_latency(start) + this->timing().cycles(extra);
-    if (const numeric::Vec4<T>* r = ahead_.find(token.item.v, token.seq, flags)) {
+    if (const numeric::Vec4<T>* r = ahead_.find(token.item.v, token.seq, stats_.flags)) {
       this->emit(pipeline::Vertex<T>{*r, token.item.color}, ready);
     } else {
-      this->emit(pipeline::transform_vertex(matrix, normalize, token.item, flags), ready);
+      this->emit(pipeline::transform_vertex(matrix_, mode_.normalize, token.item, stats_.flags), ready);
     }
     return this->busy_ii(start);
   }
 
  private:
+  const Params params_;
+  Stats stats_;
+  Mat4<T> matrix_{};
+  Mode mode_;
   pipeline::LookAhead<numeric::Vec4<T>, numeric::Vec4<T>> ahead_;
   std::vector<T> cols_;
   std::vector<FlaggedVertex> flagged_;

@@ -22,24 +22,39 @@ class RasterizerModule : public pipeline::StageModule<pipeline::ScreenLine, int>
   using Base = pipeline::StageModule<pipeline::ScreenLine, int>;
 
  public:
-  int width = 320;
-  int height = 240;
-  unsigned cycles_per_pixel = 1;
-  std::uint32_t frame_base_word = 0;  // where the frame being drawn starts in the ZBT
-  std::uint64_t pixels_written = 0;
-  std::uint64_t lines_drawn = 0;
+  // Fixed at elaboration: the frame's size and the pixel rate.
+  struct Params {
+    int width = 320;
+    int height = 240;
+    unsigned cycles_per_pixel = 1;
+  };
+  // What it drew, for stats.json and the STATUS counters.
+  struct Stats {
+    std::uint64_t pixels_written = 0;
+    std::uint64_t lines_drawn = 0;
+  };
+
+  // Set once by the owner after construction, as it binds the ports: they
+  // are where the rasterizer reports to it, not how it draws.
   // Called at the simulated time the frame's last pixel landed.
   std::function<void()> on_frame_done;
   // Called at the simulated time a fence arrives, i.e. every line sent before
   // it is in the frame buffer (the pipeline is drained up to the fence).
   std::function<void()> on_fence_done;
 
-  RasterizerModule(sc_core::sc_module_name name, std::unique_ptr<pipeline::StageTiming> timing, zbt::Zbt& zbt)
-      : Base(name, std::move(timing)), zbt_(zbt) {}
+  RasterizerModule(sc_core::sc_module_name name, std::unique_ptr<pipeline::StageTiming> timing, zbt::Zbt& zbt,
+                   const Params& params)
+      : Base(name, std::move(timing)), params_(params), zbt_(zbt) {}
 
+  const Params& params() const { return params_; }
+  const Stats& stats() const { return stats_; }
   std::uint32_t words_per_frame() const {
-    return static_cast<std::uint32_t>((static_cast<std::uint64_t>(width) * height + 1) / 2);
+    return static_cast<std::uint32_t>((static_cast<std::uint64_t>(params_.width) * params_.height + 1) / 2);
   }
+  // The frame mode: where the next frame (its clear at frame start, its
+  // pixels) starts in the ZBT; 0, or words_per_frame() for the second buffer.
+  void set_frame_base(std::uint32_t word) { frame_base_word_ = word; }
+  std::uint32_t frame_base_word() const { return frame_base_word_; }
 
  protected:
   sc_core::sc_time on_item(const pipeline::Token<pipeline::ScreenLine>& token, const sc_core::sc_time& start) override {
@@ -49,22 +64,22 @@ class RasterizerModule : public pipeline::StageModule<pipeline::ScreenLine, int>
     d.start(l.x0, l.y0, l.x1, l.y1);
     for (; !d.done(); d.step()) {
       const Pixel p = d.pixel();
-      const std::uint32_t index = static_cast<std::uint32_t>(p.y) * static_cast<std::uint32_t>(width) +
+      const std::uint32_t index = static_cast<std::uint32_t>(p.y) * static_cast<std::uint32_t>(params_.width) +
                                   static_cast<std::uint32_t>(p.x);
-      pixels_.push_back(zbt::PixelWrite{frame_base_word * 2 + index, l.color});
+      pixels_.push_back(zbt::PixelWrite{frame_base_word_ * 2 + index, l.color});
     }
-    ++lines_drawn;
-    pixels_written += pixels_.size();
+    ++stats_.lines_drawn;
+    stats_.pixels_written += pixels_.size();
     this->timing().counters.items_out += pixels_.size();
     const sc_core::sc_time setup_done = this->ready_after_latency(start);
     const sc_core::sc_time drawn =
-        setup_done + this->timing().cycles(static_cast<std::uint64_t>(pixels_.size()) * cycles_per_pixel);
+        setup_done + this->timing().cycles(static_cast<std::uint64_t>(pixels_.size()) * params_.cycles_per_pixel);
     const sc_core::sc_time landed = zbt_.write_pixels(zbt::Port::rasterizer, pixels_.data(), pixels_.size(), setup_done);
     return std::max(drawn, landed);
   }
   sc_core::sc_time on_frame_start(const pipeline::Token<pipeline::ScreenLine>& token,
                                   const sc_core::sc_time& start) override {
-    return zbt_.clear(token.background_word, words_per_frame(), start, frame_base_word);
+    return zbt_.clear(token.background_word, words_per_frame(), start, frame_base_word_);
   }
   sc_core::sc_time on_frame_end(const pipeline::Token<pipeline::ScreenLine>&, const sc_core::sc_time& start) override {
     if (on_frame_done) this->timing().call_at(start, on_frame_done);  // at the frame's end in simulated time
@@ -76,6 +91,9 @@ class RasterizerModule : public pipeline::StageModule<pipeline::ScreenLine, int>
   }
 
  private:
+  const Params params_;
+  Stats stats_;
+  std::uint32_t frame_base_word_ = 0;
   zbt::Zbt& zbt_;
   std::vector<zbt::PixelWrite> pixels_;
 };

@@ -112,7 +112,8 @@ class StageBench : public sc_core::sc_module {
   }
 };
 
-// A stage module and its bench, wired.
+// A stage module and its bench, wired. `extra` goes to the module's
+// constructor after its timing (the rasterizer's ZBT, a module's Params).
 template <class Stage, class In, class Out>
 struct Rig {
   Stage stage;
@@ -120,8 +121,8 @@ struct Rig {
 
   template <class... Extra>
   Rig(const std::string& name, TimingLevel level, const StageParams& p, int in_depth, int out_depth,
-      Extra&... extra)
-      : stage(name.c_str(), make_stage_timing(level, p), extra...),
+      Extra&&... extra)
+      : stage(name.c_str(), make_stage_timing(level, p), std::forward<Extra>(extra)...),
         bench((name + "_bench").c_str(), in_depth, out_depth) {
     bench.attach(stage);
   }
