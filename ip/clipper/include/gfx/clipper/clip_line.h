@@ -34,12 +34,7 @@
 namespace gfx::clipper {
 
 template <class T>
-struct ClipResult {
-  ClipStatus status;
-  Vec4<T> p0, p1;  // the clipped segment (the inputs when rejected)
-  std::uint8_t outcode0, outcode1;  // initial outcodes (0 for non-finite input)
-  int planes_clipped;  // endpoint-plane intersections computed, <= 6
-};
+using ClipResult = ClipResultOf<Vec4<T>>;
 
 namespace detail {
 
@@ -90,9 +85,7 @@ struct VolumeGeometry {
 
 template <class T>
 ClipResult<T> clip_line(const Vec4<T>& p0, const Vec4<T>& p1, const ClipVolume<T>& vol, FloatFlags& flags) {
-  const detail::VolumeGeometry<T> g{vol};
-  const auto o = detail::cohen_sutherland(g, p0, p1, flags);
-  return {o.status, o.p0, o.p1, o.outcode0, o.outcode1, o.planes_clipped};
+  return detail::cohen_sutherland(detail::VolumeGeometry<T>{vol}, p0, p1, flags);
 }
 
 }  // namespace gfx::clipper

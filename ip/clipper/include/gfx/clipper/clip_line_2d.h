@@ -46,12 +46,7 @@ struct ClipWindow {
 };
 
 template <class T>
-struct ClipResult2d {
-  ClipStatus status;
-  Vec2<T> p0, p1;                   // the clipped segment (the inputs when rejected)
-  std::uint8_t outcode0, outcode1;  // initial outcodes (0 for non-finite input)
-  int planes_clipped;               // endpoint-edge intersections computed, <= 4
-};
+using ClipResult2d = ClipResultOf<Vec2<T>>;
 
 template <class T>
 std::uint8_t outcode_2d(const Vec2<T>& p, const ClipWindow<T>& w, FloatFlags& f) {
@@ -109,9 +104,7 @@ struct WindowGeometry {
 
 template <class T>
 ClipResult2d<T> clip_line_2d(const Vec2<T>& p0, const Vec2<T>& p1, const ClipWindow<T>& window, FloatFlags& flags) {
-  const detail::WindowGeometry<T> g{window};
-  const auto o = detail::cohen_sutherland(g, p0, p1, flags);
-  return {o.status, o.p0, o.p1, o.outcode0, o.outcode1, o.planes_clipped};
+  return detail::cohen_sutherland(detail::WindowGeometry<T>{window}, p0, p1, flags);
 }
 
 }  // namespace gfx::clipper

@@ -37,15 +37,21 @@
 #include "gfx/clipper/clip_status.h"
 #include "gfx/numeric/float_flags.h"
 
-namespace gfx::clipper::detail {
+namespace gfx::clipper {
 
+// What a clip gives, in 3D (ClipResult, clip_line.h) and 2D (ClipResult2d,
+// clip_line_2d.h).
 template <class Point>
-struct ClipOutcome {
+struct ClipResultOf {
   ClipStatus status;
-  Point p0, p1;
-  std::uint8_t outcode0, outcode1;
-  int planes_clipped;
+  Point p0, p1;                     // the clipped segment (the inputs when rejected)
+  std::uint8_t outcode0, outcode1;  // initial outcodes (0 for non-finite input)
+  int planes_clipped;               // endpoint-plane intersections computed, <= 6 (3D) or 4 (2D)
 };
+
+}  // namespace gfx::clipper
+
+namespace gfx::clipper::detail {
 
 inline int lowest_bit(std::uint8_t bits) {
   int i = 0;
@@ -54,9 +60,9 @@ inline int lowest_bit(std::uint8_t bits) {
 }
 
 template <class Point, class Geometry>
-ClipOutcome<Point> cohen_sutherland(const Geometry& g, const Point& p0, const Point& p1,
-                                    numeric::FloatFlags& f) {
-  ClipOutcome<Point> r{ClipStatus::accepted, p0, p1, 0, 0, 0};
+ClipResultOf<Point> cohen_sutherland(const Geometry& g, const Point& p0, const Point& p1,
+                                     numeric::FloatFlags& f) {
+  ClipResultOf<Point> r{ClipStatus::accepted, p0, p1, 0, 0, 0};
   if (!g.finite(p0) || !g.finite(p1)) {
     r.status = ClipStatus::rejected_non_finite;
     return r;
