@@ -81,6 +81,15 @@ function(gfx_add_test name)
 endfunction()
 add_subdirectory(tests/support)
 
+# gfx_add_stage_module(NAME [LIBS...]): a block's SystemC stage, header only
+# (include/gfx/<block>/<block>_module.h), on the pipeline's StageModule and
+# the block's core (LIBS).
+function(gfx_add_stage_module name)
+  add_library(${name} INTERFACE)
+  target_include_directories(${name} INTERFACE include)
+  target_link_libraries(${name} INTERFACE ${ARGN} gfx_pipeline gfx_pipeline_stage)
+endfunction()
+
 # One folder per hardware block (algorithm core + SystemC module + tests).
 set(GFX_IP_BLOCKS log numeric matrix_transform clipper float_to_int rasterizer
     frame_buffer pipeline input_converter zbt dvi register_bank)

@@ -9,9 +9,7 @@ target_link_libraries(gfx_clipper INTERFACE gfx_numeric)
 add_subdirectory(tests)
 
 # The clipper's SystemC stage.
-add_library(gfx_clipper_module INTERFACE)
-target_include_directories(gfx_clipper_module INTERFACE include)
-target_link_libraries(gfx_clipper_module INTERFACE gfx_clipper gfx_pipeline gfx_pipeline_stage)
+gfx_add_stage_module(gfx_clipper_module gfx_clipper)
 
 # Google Benchmark of the core per number format (built when Google Benchmark is found).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)

@@ -10,6 +10,4 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
 endif()
 
 # The float-to-integer SystemC stage.
-add_library(gfx_float_to_int_module INTERFACE)
-target_include_directories(gfx_float_to_int_module INTERFACE include)
-target_link_libraries(gfx_float_to_int_module INTERFACE gfx_float_to_int gfx_pipeline gfx_pipeline_stage)
+gfx_add_stage_module(gfx_float_to_int_module gfx_float_to_int)

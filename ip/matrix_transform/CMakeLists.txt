@@ -15,9 +15,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
 endif()
 
 # The unit's SystemC stage (world, view, projection, screen).
-add_library(gfx_matrix_unit_module INTERFACE)
-target_include_directories(gfx_matrix_unit_module INTERFACE include)
-target_link_libraries(gfx_matrix_unit_module INTERFACE gfx_matrix_transform gfx_pipeline gfx_pipeline_stage)
+gfx_add_stage_module(gfx_matrix_unit_module gfx_matrix_transform)
 
 # Google Benchmark of the core per number format (built when Google Benchmark is found).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)

@@ -9,9 +9,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
 endif()
 
 # The rasterizer's SystemC stage (writes the ZBT frame buffer).
-add_library(gfx_rasterizer_module INTERFACE)
-target_include_directories(gfx_rasterizer_module INTERFACE include)
-target_link_libraries(gfx_rasterizer_module INTERFACE gfx_rasterizer gfx_pipeline gfx_pipeline_stage gfx_zbt)
+gfx_add_stage_module(gfx_rasterizer_module gfx_rasterizer gfx_zbt)
 
 # Google Benchmark of the core per number format (built when Google Benchmark is found).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
