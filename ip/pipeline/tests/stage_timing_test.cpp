@@ -183,6 +183,40 @@ TEST(StampLink, RoomTakeAndLevel) {
   EXPECT_EQ(link.level_at(ns(100)), 1u);
 }
 
+// A capacity that is not a power of two (its ring has more slots than the
+// capacity), over many wraps: token n enters when n - 3 was taken, the
+// level counts only the last three put.
+TEST(StampLink, ACapacityOfThreeOverManyTokens) {
+  StampLink link(3);
+  for (int n = 0; n < 40; ++n) {
+    ASSERT_TRUE(link.room_known()) << n;
+    EXPECT_EQ(link.room(), n < 3 ? ns(0) : ns(100 * (n - 3) + 50)) << n;
+    link.put(ns(100 * n));
+    if (n >= 2) {
+      EXPECT_EQ(link.take(ns(100 * (n - 2) + 50)), ns(100 * (n - 2) + 50)) << n;
+      EXPECT_EQ(link.level_at(ns(100 * n)), 2u) << n;
+    }
+    EXPECT_EQ(link.produced(), static_cast<std::uint64_t>(n + 1));
+  }
+  ASSERT_TRUE(link.room_known());
+  link.put(ns(4000));
+  EXPECT_FALSE(link.room_known()) << "three in the FIFO, none of them taken";
+}
+
+// A stage's token queue keeps its order through wraps and growth.
+TEST(TokenRing, OrderThroughWrapsAndGrowth) {
+  TokenRing<int> ring(3);
+  int next_in = 0, next_out = 0;
+  for (int round = 0; round < 10; ++round) {
+    for (int k = 0; k < round % 7 + 1; ++k) ring.push_back(int(next_in++));
+    while (ring.size() > static_cast<std::size_t>(round % 3)) {
+      EXPECT_EQ(ring.front(), next_out++);
+      ring.pop_front();
+    }
+  }
+  EXPECT_EQ(ring.size(), static_cast<std::size_t>(next_in - next_out));
+}
+
 // A CPU write whose bus access ends at t crosses into the input's clock at
 // the first edge strictly after t (as cycle's CycleSource offers it).
 TEST(StampLink, TheBusCrossesIntoTheClockAtTheNextEdge) {

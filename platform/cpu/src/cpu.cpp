@@ -202,8 +202,9 @@ bool Cpu::post(std::uint64_t addr, std::uint32_t value) {
   } else {
     pending_compute_ = delay;
   }
+  const sc_core::sc_time end = local_time();
   const sc_core::sc_time nominal_end = issued + access_time_;
-  if (local_time() > nominal_end) stats_.bus_wait_time += local_time() - nominal_end;
+  if (end > nominal_end) stats_.bus_wait_time += end - nominal_end;
   rebind();
   return true;
 }

@@ -106,8 +106,8 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
       this->emit(token.item, next);
       return next;
     }
-    const unsigned extra = mode_.normalize ? params_.divide_latency_cycles : 0;
-    const sc_core::sc_time ready = this->ready_after_latency(start) + this->timing().cycles(extra);
+    sc_core::sc_time ready = this->ready_after_latency(start);
+    if (mode_.normalize) ready += this->timing().cycles(params_.divide_latency_cycles);
     if (const numeric::Vec4<T>* r = ahead_.find(token.item.v, token.seq, stats_.flags)) {
       this->emit(pipeline::Vertex<T>{*r, token.item.color}, ready);
     } else {

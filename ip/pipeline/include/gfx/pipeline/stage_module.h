@@ -121,10 +121,10 @@ class StageModule : public sc_core::sc_module {
   }
 
   sc_core::sc_time busy_ii(const sc_core::sc_time& start) const {
-    return start + timing_->cycles(timing_->params().ii_cycles);
+    return start + timing_->ii();
   }
   sc_core::sc_time ready_after_latency(const sc_core::sc_time& start) const {
-    return start + timing_->cycles(timing_->params().latency_cycles);
+    return start + timing_->latency();
   }
 
   void emit(const Out& item, const sc_core::sc_time& ready) {

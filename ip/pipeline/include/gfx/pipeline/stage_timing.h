@@ -57,12 +57,16 @@ struct StageCounters {
 
 class StageTiming {
  public:
-  explicit StageTiming(const StageParams& p) : params_(p) {}
+  explicit StageTiming(const StageParams& p)
+      : params_(p), latency_(cycles(p.latency_cycles)), ii_(cycles(p.ii_cycles)) {}
   virtual ~StageTiming() = default;
 
   const StageParams& params() const { return params_; }
   sc_core::sc_time cycles(std::uint64_t n) const { return params_.period * static_cast<double>(n); }
   std::uint64_t to_cycles(const sc_core::sc_time& t) const;
+  // cycles(latency_cycles) and cycles(ii_cycles), worked out once.
+  const sc_core::sc_time& latency() const { return latency_; }
+  const sc_core::sc_time& ii() const { return ii_; }
 
   virtual TimingLevel level() const = 0;
   // Tokens per FIFO transfer (1 at `at`).
@@ -102,6 +106,7 @@ class StageTiming {
 
  protected:
   StageParams params_;
+  sc_core::sc_time latency_, ii_;
   Scheduler scheduler_;
 };
 

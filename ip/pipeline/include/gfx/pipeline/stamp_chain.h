@@ -37,13 +37,22 @@ inline sc_core::sc_time edge_after(const sc_core::sc_time& t, const sc_core::sc_
   return sc_core::sc_time::from_value((t.value() / p + 1) * p);
 }
 
+// The storage of a ring of at least n slots: a power of two, so that a slot
+// is an index masked, not divided.
+inline std::uint64_t ring_slots(std::uint64_t n) {
+  std::uint64_t r = 1;
+  while (r < n) r *= 2;
+  return r;
+}
+
 // The FIFO into a stage: put and take times of the tokens still in it or
 // taken lately (token n + capacity cannot be put before n is taken, so a
-// ring of `capacity` is enough).
+// ring of `capacity` slots or more is enough).
 class StampLink {
  public:
   explicit StampLink(unsigned capacity)
-      : cap_(std::max(1u, capacity)), put_(cap_, sc_core::SC_ZERO_TIME), taken_(cap_, sc_core::SC_ZERO_TIME) {}
+      : cap_(std::max(1u, capacity)), mask_(ring_slots(cap_) - 1), put_(mask_ + 1, sc_core::SC_ZERO_TIME),
+        taken_(mask_ + 1, sc_core::SC_ZERO_TIME) {}
 
   unsigned capacity() const { return static_cast<unsigned>(cap_); }
   std::uint64_t produced() const { return produced_; }
@@ -52,12 +61,12 @@ class StampLink {
   bool room_known() const { return produced_ < cap_ || consumed_ > produced_ - cap_; }
   // Producer: the earliest time the next token may enter (room_known()).
   sc_core::sc_time room() const {
-    return produced_ < cap_ ? sc_core::SC_ZERO_TIME : taken_[(produced_ - cap_) % cap_];
+    return produced_ < cap_ ? sc_core::SC_ZERO_TIME : taken_[(produced_ - cap_) & mask_];
   }
-  void put(const sc_core::sc_time& t) { put_[produced_++ % cap_] = t; }
+  void put(const sc_core::sc_time& t) { put_[produced_++ & mask_] = t; }
   // Consumer: takes its next token when free from `free`; returns the take time.
   sc_core::sc_time take(const sc_core::sc_time& free) {
-    const std::uint64_t k = consumed_++ % cap_;
+    const std::uint64_t k = consumed_++ & mask_;
     taken_[k] = std::max(free, put_[k]);
     return taken_[k];
   }
@@ -65,12 +74,12 @@ class StampLink {
   unsigned level_at(const sc_core::sc_time& t) const {
     unsigned n = 0;
     for (std::uint64_t k = produced_ > cap_ ? produced_ - cap_ : 0; k < produced_; ++k)
-      if (put_[k % cap_] <= t && (k >= consumed_ || taken_[k % cap_] > t)) ++n;
+      if (put_[k & mask_] <= t && (k >= consumed_ || taken_[k & mask_] > t)) ++n;
     return n;
   }
 
  private:
-  std::uint64_t cap_;
+  std::uint64_t cap_, mask_;  // mask_ + 1 slots
   std::vector<sc_core::sc_time> put_, taken_;
   std::uint64_t produced_ = 0, consumed_ = 0;
 };
@@ -80,28 +89,28 @@ class StampLink {
 template <class Tok>
 class TokenRing {
  public:
-  explicit TokenRing(std::size_t capacity) : buf_(std::max<std::size_t>(1, capacity)) {}
+  explicit TokenRing(std::size_t capacity) : buf_(ring_slots(capacity)) {}
   bool empty() const { return size_ == 0; }
   std::size_t size() const { return size_; }
   Tok& front() { return buf_[head_]; }
   const Tok& front() const { return buf_[head_]; }
   void push_back(Tok&& t) {
     if (size_ == buf_.size()) grow();
-    buf_[(head_ + size_++) % buf_.size()] = std::move(t);
+    buf_[(head_ + size_++) & (buf_.size() - 1)] = std::move(t);
   }
   void pop_front() {
-    head_ = (head_ + 1) % buf_.size();
+    head_ = (head_ + 1) & (buf_.size() - 1);
     --size_;
   }
 
  private:
   void grow() {
     std::vector<Tok> b(buf_.size() * 2);
-    for (std::size_t k = 0; k < size_; ++k) b[k] = std::move(buf_[(head_ + k) % buf_.size()]);
+    for (std::size_t k = 0; k < size_; ++k) b[k] = std::move(buf_[(head_ + k) & (buf_.size() - 1)]);
     buf_.swap(b);
     head_ = 0;
   }
-  std::vector<Tok> buf_;
+  std::vector<Tok> buf_;  // a power of two slots
   std::size_t head_ = 0, size_ = 0;
 };
 
@@ -121,7 +130,7 @@ class StampStage {
  public:
   StampStage(StageModule<In, Out>* m, std::size_t index)
       : module(m), in(m->timing().params().almost_full), queue(in.capacity() + 1), index_(index),
-        starts_(in.capacity() + 2, sc_core::SC_ZERO_TIME) {}
+        window_(in.capacity() + 2), starts_(ring_slots(window_), sc_core::SC_ZERO_TIME) {}
 
   StageModule<In, Out>* module;
   StampLink in;               // the FIFO into this stage
@@ -179,11 +188,11 @@ class StampStage {
     if (start > free_) stall_in_ += start - free_;
     // Tokens that arrived before this one and had not started by its
     // arrival (starts and arrivals both grow: a sliding window).
-    const std::uint64_t ring = starts_.size();
-    while (oldest_ < started_ && starts_[oldest_ % ring] <= tok.t) ++oldest_;
-    if (started_ - oldest_ > ring - 2) oldest_ = started_ - (ring - 2);
+    const std::uint64_t mask = starts_.size() - 1;
+    while (oldest_ < started_ && starts_[oldest_ & mask] <= tok.t) ++oldest_;
+    if (started_ - oldest_ > window_ - 2) oldest_ = started_ - (window_ - 2);
     max_occupancy_ = std::max<std::uint64_t>(max_occupancy_, started_ - oldest_ + 1);
-    starts_[started_++ % ring] = start;
+    starts_[started_++ & mask] = start;
     out_.clear();
     next_out_ = 0;
     const sc_core::sc_time until = module->process(tok, start, out_);
@@ -196,7 +205,8 @@ class StampStage {
   sc_core::sc_time free_ = sc_core::SC_ZERO_TIME;
   sc_core::sc_time busy_ = sc_core::SC_ZERO_TIME, stall_in_ = sc_core::SC_ZERO_TIME,
                    stall_out_ = sc_core::SC_ZERO_TIME;
-  std::vector<sc_core::sc_time> starts_;  // ring of the latest starts (FIFO occupancy)
+  std::uint64_t window_;                  // the latest starts that count (FIFO occupancy)
+  std::vector<sc_core::sc_time> starts_;  // ring of them (a power of two slots)
   std::uint64_t started_ = 0, oldest_ = 0, max_occupancy_ = 0;
   Batch<Out> out_;  // the results of the token taken last
   std::size_t next_out_ = 0;
@@ -233,16 +243,18 @@ class StampChain {
     const auto always = [](const sc_core::sc_time&) { return true; };
     bool any = false;
     for (bool moved = true; moved;) {
+      // An idle stage has nothing to move (step() would return false).
+      moved = false;
       if (units.empty()) {
-        moved = input.step(&float_to_int.in, &float_to_int.queue, observer, always);
+        if (!input.idle()) moved = input.step(&float_to_int.in, &float_to_int.queue, observer, always);
       } else {
-        moved = input.step(&units.front().in, &units.front().queue, observer, always);
+        if (!input.idle()) moved = input.step(&units.front().in, &units.front().queue, observer, always);
         for (std::size_t k = 0; k + 1 < units.size(); ++k)
-          moved |= units[k].step(&units[k + 1].in, &units[k + 1].queue, observer, always);
-        moved |= units.back().step(&float_to_int.in, &float_to_int.queue, observer, always);
+          if (!units[k].idle()) moved |= units[k].step(&units[k + 1].in, &units[k + 1].queue, observer, always);
+        if (!units.back().idle()) moved |= units.back().step(&float_to_int.in, &float_to_int.queue, observer, always);
       }
-      moved |= float_to_int.step(&rasterizer.in, &rasterizer.queue, observer, always);
-      moved |= rasterizer.template step<int>(nullptr, nullptr, observer, gate);
+      if (!float_to_int.idle()) moved |= float_to_int.step(&rasterizer.in, &rasterizer.queue, observer, always);
+      if (!rasterizer.idle()) moved |= rasterizer.template step<int>(nullptr, nullptr, observer, gate);
       any |= moved;
     }
     return any;
