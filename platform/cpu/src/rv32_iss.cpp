@@ -3,8 +3,6 @@
 // run loop (wfi, _exit, faults, the debugger's stops).
 #include "gfx/cpu/rv32_iss.h"
 
-#include <unicorn/unicorn.h>
-
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
@@ -13,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "rv32_decode.h"
+#include "unicorn_api.h"
 
 namespace gfx::cpu {
 
@@ -28,7 +27,7 @@ std::uint32_t pages(std::size_t bytes) {
 }
 
 void check(uc_err e, const char* what) {
-  if (e != UC_ERR_OK) throw std::runtime_error(std::string("Unicorn: ") + what + ": " + uc_strerror(e));
+  if (e != UC_ERR_OK) throw std::runtime_error(std::string("Unicorn: ") + what + ": " + unicorn::api().strerror(e));
 }
 
 }  // namespace
@@ -36,37 +35,37 @@ void check(uc_err e, const char* what) {
 Rv32Iss::Rv32Iss(Cpu& cpu, const ElfImage& elf, const Rv32MemoryMap& map, std::vector<std::uint8_t> scene_bytes,
                  double cpi)
     : cpu_(cpu), elf_(elf), map_(map), ns_per_instruction_(cpi * 1000.0 / cpu.options().clock_mhz) {
-  check(uc_open(UC_ARCH_RISCV, UC_MODE_RISCV32, &uc_), "open RISCV32");
+  check(unicorn::api().open(UC_ARCH_RISCV, UC_MODE_RISCV32, &uc_), "open RISCV32");
   memory_.assign(map.memory_bytes, 0);
   block_counts_.assign(map.memory_bytes / 2, 0);
   scene_ = std::move(scene_bytes);
   scene_.resize(pages(scene_.size()), 0);
-  check(uc_mem_map_ptr(uc_, map.memory_base, map.memory_bytes, UC_PROT_ALL, memory_.data()), "map local memory");
-  check(uc_mem_map_ptr(uc_, map.scene_base, static_cast<std::size_t>(scene_.size()), UC_PROT_READ | UC_PROT_WRITE,
+  check(unicorn::api().mem_map_ptr(uc_, map.memory_base, map.memory_bytes, UC_PROT_ALL, memory_.data()), "map local memory");
+  check(unicorn::api().mem_map_ptr(uc_, map.scene_base, static_cast<std::size_t>(scene_.size()), UC_PROT_READ | UC_PROT_WRITE,
                        scene_.data()),
         "map the scene image");
-  check(uc_mmio_map(uc_, map.register_base, map.register_bytes, &Rv32Iss::on_mmio_read, this, &Rv32Iss::on_mmio_write,
+  check(unicorn::api().mmio_map(uc_, map.register_base, map.register_bytes, &Rv32Iss::on_mmio_read, this, &Rv32Iss::on_mmio_write,
                     this),
         "map the register bank");
   for (const ElfSegment& s : elf.segments()) {
     std::memcpy(&memory_[s.addr - map.memory_base], s.bytes.data(), s.bytes.size());  // the factory checked the fit
   }
   uc_hook h;
-  check(uc_hook_add(uc_, &h, UC_HOOK_BLOCK, reinterpret_cast<void*>(&Rv32Iss::on_block), this, 1, 0), "block hook");
-  check(uc_hook_add(uc_, &h, UC_HOOK_INTR, reinterpret_cast<void*>(&Rv32Iss::on_exception), this, 1, 0), "exceptions");
-  check(uc_hook_add(uc_, &h, UC_HOOK_MEM_INVALID, reinterpret_cast<void*>(&Rv32Iss::on_invalid), this, 1, 0),
+  check(unicorn::api().hook_add(uc_, &h, UC_HOOK_BLOCK, reinterpret_cast<void*>(&Rv32Iss::on_block), this, 1, 0), "block hook");
+  check(unicorn::api().hook_add(uc_, &h, UC_HOOK_INTR, reinterpret_cast<void*>(&Rv32Iss::on_exception), this, 1, 0), "exceptions");
+  check(unicorn::api().hook_add(uc_, &h, UC_HOOK_MEM_INVALID, reinterpret_cast<void*>(&Rv32Iss::on_invalid), this, 1, 0),
         "invalid accesses");
   if (const auto exit = elf.symbol("_exit"))
-    check(uc_hook_add(uc_, &h, UC_HOOK_CODE, reinterpret_cast<void*>(&Rv32Iss::on_exit), this, *exit, *exit), "_exit");
+    check(unicorn::api().hook_add(uc_, &h, UC_HOOK_CODE, reinterpret_cast<void*>(&Rv32Iss::on_exit), this, *exit, *exit), "_exit");
   const std::uint32_t pc = elf.entry();
-  check(uc_reg_write(uc_, UC_RISCV_REG_PC, &pc), "entry");
+  check(unicorn::api().reg_write(uc_, UC_RISCV_REG_PC, &pc), "entry");
   last_pc_ = pc;
   cpu_.set_returns_after_stop(true);
   cpu_.set_describer([this] { return "the CPU (rv32) is at " + where(); });
 }
 
 Rv32Iss::~Rv32Iss() {
-  if (uc_) uc_close(uc_);
+  if (uc_) unicorn::api().close(uc_);
 }
 
 // Hooks ----------------------------------------------------------------------
@@ -79,16 +78,16 @@ void Rv32Iss::on_block(uc_struct* uc, std::uint64_t addr, std::uint32_t size, vo
   s.block_n_ = s.count_block(s.block_start_, size);
   s.last_pc_ = s.block_start_;
   if (s.completed_ - s.charged_ >= kChargeBatch) s.charge();
-  if (s.cpu_.stopped()) uc_emu_stop(uc);
+  if (s.cpu_.stopped()) unicorn::api().emu_stop(uc);
 }
 
 void Rv32Iss::on_exit(uc_struct* uc, std::uint64_t, std::uint32_t, void* self) {
   auto& s = *static_cast<Rv32Iss*>(self);
   std::uint32_t a0 = 0;
-  uc_reg_read(uc, UC_RISCV_REG_A0, &a0);
+  unicorn::api().reg_read(uc, UC_RISCV_REG_A0, &a0);
   s.exit_code_ = static_cast<std::int32_t>(a0);
   s.cause_ = Cause::exit;
-  uc_emu_stop(uc);
+  unicorn::api().emu_stop(uc);
 }
 
 void Rv32Iss::on_breakpoint(uc_struct* uc, std::uint64_t addr, std::uint32_t, void* self) {
@@ -98,14 +97,14 @@ void Rv32Iss::on_breakpoint(uc_struct* uc, std::uint64_t addr, std::uint32_t, vo
     return;
   }
   s.cause_ = Cause::breakpoint;
-  uc_emu_stop(uc);
+  unicorn::api().emu_stop(uc);
 }
 
 void Rv32Iss::on_exception(uc_struct* uc, std::uint32_t cause, void* self) {
   auto& s = *static_cast<Rv32Iss*>(self);
   s.cause_ = Cause::exception;
   s.exception_ = cause;
-  uc_emu_stop(uc);
+  unicorn::api().emu_stop(uc);
 }
 
 bool Rv32Iss::on_invalid(uc_struct*, int type, std::uint64_t addr, int size, std::int64_t, void* self) {
@@ -138,7 +137,7 @@ std::uint16_t Rv32Iss::half(std::uint32_t addr) const {
   if (at + 2 <= memory_.size()) {
     std::memcpy(&h, &memory_[at], 2);
   } else {
-    uc_mem_read(uc_, addr, &h, 2);
+    unicorn::api().mem_read(uc_, addr, &h, 2);
   }
   return h;
 }
@@ -202,7 +201,7 @@ int Rv32Iss::run() {
   for (;;) {
     cause_ = Cause::none;
     fault_ = Fault{};
-    const uc_err e = uc_emu_start(uc_, pc, kNever, 0, stepping_ ? 1 : 0);
+    const uc_err e = unicorn::api().emu_start(uc_, pc, kNever, 0, stepping_ ? 1 : 0);
     pc = reg(kPc);
     if (e != UC_ERR_OK && fault_.valid) {
       const std::uint32_t at = fault_.fetch ? fault_.addr : fault_pc();
@@ -218,7 +217,7 @@ int Rv32Iss::run() {
     }
     if (e != UC_ERR_OK) {
       account_stop(pc, true);
-      fail(StopReason::illegal_instruction, 4, fmt::format("the emulation failed at {}: {}", where(), uc_strerror(e)));
+      fail(StopReason::illegal_instruction, 4, fmt::format("the emulation failed at {}: {}", where(), unicorn::api().strerror(e)));
       return -1;
     }
     // Unicorn reports an exception with the pc 4 past the instruction that
@@ -307,20 +306,20 @@ std::string Rv32Iss::region_list() const {
 std::uint32_t Rv32Iss::reg(unsigned n) const {
   std::uint32_t v = 0;
   if (n == 0) return 0;
-  uc_reg_read(uc_, n == kPc ? UC_RISCV_REG_PC : UC_RISCV_REG_X0 + static_cast<int>(n), &v);
+  unicorn::api().reg_read(uc_, n == kPc ? UC_RISCV_REG_PC : UC_RISCV_REG_X0 + static_cast<int>(n), &v);
   return v;
 }
 
 void Rv32Iss::set_reg(unsigned n, std::uint32_t value) {
   if (n == 0 || n > kPc) return;
-  uc_reg_write(uc_, n == kPc ? UC_RISCV_REG_PC : UC_RISCV_REG_X0 + static_cast<int>(n), &value);
+  unicorn::api().reg_write(uc_, n == kPc ? UC_RISCV_REG_PC : UC_RISCV_REG_X0 + static_cast<int>(n), &value);
   if (n == kPc) last_pc_ = value;
 }
 
 bool Rv32Iss::read_memory(std::uint32_t addr, std::uint8_t* out, std::size_t n) {
   if (addr >= map_.register_base && addr - map_.register_base < map_.register_bytes)
     return cpu_.debug_access(false, addr, out, static_cast<unsigned>(n)) == n;
-  return uc_mem_read(uc_, addr, out, n) == UC_ERR_OK;
+  return unicorn::api().mem_read(uc_, addr, out, n) == UC_ERR_OK;
 }
 
 bool Rv32Iss::write_memory(std::uint32_t addr, const std::uint8_t* in, std::size_t n) {
@@ -328,9 +327,9 @@ bool Rv32Iss::write_memory(std::uint32_t addr, const std::uint8_t* in, std::size
     std::vector<std::uint8_t> copy(in, in + n);
     return cpu_.debug_access(true, addr, copy.data(), static_cast<unsigned>(n)) == n;
   }
-  if (uc_mem_write(uc_, addr, in, n) != UC_ERR_OK) return false;
+  if (unicorn::api().mem_write(uc_, addr, in, n) != UC_ERR_OK) return false;
   std::fill(block_counts_.begin(), block_counts_.end(), 0);
-  uc_ctl_remove_cache(uc_, addr, addr + static_cast<std::uint64_t>(n));  // code may have changed
+  unicorn::api().ctl(uc_, UC_CTL_WRITE(UC_CTL_TB_REMOVE_CACHE, 2), addr, addr + static_cast<std::uint64_t>(n));  // code may have changed
   return true;
 }
 
@@ -338,17 +337,17 @@ void Rv32Iss::set_breakpoint(std::uint32_t addr, bool on) {
   const auto it = breakpoints_.find(addr);
   if (on && it == breakpoints_.end()) {
     uc_hook h = 0;
-    if (uc_hook_add(uc_, &h, UC_HOOK_CODE, reinterpret_cast<void*>(&Rv32Iss::on_breakpoint), this, addr, addr) !=
+    if (unicorn::api().hook_add(uc_, &h, UC_HOOK_CODE, reinterpret_cast<void*>(&Rv32Iss::on_breakpoint), this, addr, addr) !=
         UC_ERR_OK)
       return;
     breakpoints_[addr] = h;
   } else if (!on && it != breakpoints_.end()) {
-    uc_hook_del(uc_, it->second);
+    unicorn::api().hook_del(uc_, it->second);
     breakpoints_.erase(it);
   } else {
     return;
   }
-  uc_ctl_remove_cache(uc_, addr, addr + 4);  // translated code learns of the change
+  unicorn::api().ctl(uc_, UC_CTL_WRITE(UC_CTL_TB_REMOVE_CACHE, 2), addr, addr + 4);  // translated code learns of the change
 }
 
 }  // namespace gfx::cpu

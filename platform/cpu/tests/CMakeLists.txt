@@ -31,3 +31,7 @@ gfx_add_test(firmware_misuse_test SYSTEMC
 # SYSTEMC: gfx_cpu pulls in libsystemc.so, which needs an sc_main where the
 # linker keeps every library (the sanitizer build).
 gfx_add_test(rv32_parts_test SYSTEMC SOURCES rv32_parts_test.cpp LIBS gfx_cpu)
+
+# Unicorn is loaded when the simulator is first made, not at start: its own
+# executable, so no earlier test in the process has loaded it.
+gfx_add_test(unicorn_load_test SYSTEMC SOURCES unicorn_load_test.cpp LIBS gfx_cpu)
