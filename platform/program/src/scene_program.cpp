@@ -113,7 +113,7 @@ std::vector<std::vector<std::uint32_t>> strips_from_edges(std::size_t vertex_cou
   return strips;
 }
 
-SceneProgram build_program(const config::Config& cfg, const std::vector<scene::Mesh>& meshes) {
+SceneProgram build_program(const config::Config& cfg, std::vector<scene::Mesh>&& meshes) {
   namespace mt = matrix_transform;
   const auto& s = cfg.scene;
   const std::vector<config::Object> objects = s.objects();
@@ -121,8 +121,8 @@ SceneProgram build_program(const config::Config& cfg, const std::vector<scene::M
   p.primitive = s.primitive == config::Primitive::line_strip ? Primitive::line_strip : Primitive::line_list;
   for (std::size_t o = 0; o < meshes.size() && o < objects.size(); ++o) {
     SceneObject obj;
-    obj.positions = meshes[o].positions;
-    obj.edges = meshes[o].edges;
+    obj.positions = std::move(meshes[o].positions);  // moved: the sphere's edges are 0.8 MB
+    obj.edges = std::move(meshes[o].edges);
     if (p.primitive == Primitive::line_strip) obj.strips = strips_from_edges(obj.positions.size(), obj.edges);
     p.objects.push_back(std::move(obj));
   }
@@ -181,6 +181,10 @@ SceneProgram build_program(const config::Config& cfg, const std::vector<scene::M
     p.lines_2d.push_back(Line2d{static_cast<float>(l[0]), static_cast<float>(l[1]), static_cast<float>(l[2]),
                                 static_cast<float>(l[3])});
   return p;
+}
+
+SceneProgram build_program(const config::Config& cfg, const std::vector<scene::Mesh>& meshes) {
+  return build_program(cfg, std::vector<scene::Mesh>(meshes));
 }
 
 SceneProgram build_program(const config::Config& cfg, const scene::Mesh& mesh) {

@@ -12,11 +12,12 @@
 #include "gfx/config/config.h"
 #include "gfx/program/scene_program.h"
 #include "gfx/scene/mesh.h"
+#include "gfx/testing/source_dir.h"
 
 namespace gfx::program {
 namespace {
 
-const std::string kConfigs = std::string(GFX_SOURCE_DIR) + "/configs/scenes/";
+const std::string kConfigs = gfx::testing::source_dir() + "/configs/scenes/";
 
 // Every edge exactly once, walked a -> b as the line list sends it.
 void expect_exact_cover(const scene::Mesh& m, const std::vector<std::vector<std::uint32_t>>& strips) {
@@ -38,8 +39,8 @@ TEST(Strips, CoverEveryEdgeOnceInItsDirectionAndSendFewerVertices) {
   const Case cases[] = {
       {"cube", scene::make_cube(), 0.9},
       {"grid", scene::make_grid(10), 0.7},
-      {"bunny", scene::load_obj(std::string(GFX_SOURCE_DIR) + "/configs/models/bunny.obj"), 0.75},
-      {"teapot", scene::load_obj(std::string(GFX_SOURCE_DIR) + "/configs/models/teapot.obj"), 0.75},
+      {"bunny", scene::load_obj(gfx::testing::source_dir() + "/configs/models/bunny.obj"), 0.75},
+      {"teapot", scene::load_obj(gfx::testing::source_dir() + "/configs/models/teapot.obj"), 0.75},
       {"sphere70k", scene::make_sphere(70000), 0.75},
   };
   for (const Case& c : cases) {
@@ -87,6 +88,27 @@ TEST(Program, TheShortFormIsOneObjectAndStripsAreBuiltOnlyWhenAsked) {
   EXPECT_FALSE(strip.objects[0].strips.empty());
   EXPECT_LT(strip.vertices_per_frame(), list.vertices_per_frame());
   EXPECT_EQ(strip.frames[1].objects[0].world, list.frames[1].objects[0].world);
+}
+
+// Building from meshes the caller keeps (copied) and from meshes handed
+// over (moved, as build_scene_program does) gives the same program, and the
+// kept meshes are left as they were.
+TEST(Program, MeshesKeptOrHandedOverGiveTheSameProgram) {
+  config::Config cfg = config::load_config(kConfigs + "objects.yaml");
+  cfg.scene.primitive = config::Primitive::line_strip;
+  const std::vector<scene::Mesh> kept = scene::load_scene_meshes(cfg);
+  const SceneProgram copied = build_program(cfg, kept);
+  const SceneProgram moved = build_program(cfg, scene::load_scene_meshes(cfg));
+  ASSERT_EQ(copied.objects.size(), 3u);
+  ASSERT_EQ(moved.objects.size(), copied.objects.size());
+  for (std::size_t o = 0; o < copied.objects.size(); ++o) {
+    EXPECT_EQ(moved.objects[o].positions, copied.objects[o].positions) << o;
+    EXPECT_EQ(moved.objects[o].edges, copied.objects[o].edges) << o;
+    EXPECT_EQ(moved.objects[o].strips, copied.objects[o].strips) << o;
+    EXPECT_EQ(kept[o].positions, copied.objects[o].positions) << o;
+    EXPECT_EQ(kept[o].edges, copied.objects[o].edges) << o;
+  }
+  EXPECT_EQ(moved.vertices_per_frame(), copied.vertices_per_frame());
 }
 
 }  // namespace

@@ -42,8 +42,11 @@ Mesh load_scene_mesh(const config::Config& c) {
 }
 
 std::vector<Mesh> load_scene_meshes(const config::Config& c) {
-  if (c.scene.object_list.empty()) return {load_scene_mesh(c)};
   std::vector<Mesh> meshes;
+  if (c.scene.object_list.empty()) {
+    meshes.push_back(load_scene_mesh(c));  // moved in, where {load_scene_mesh(c)} copies it
+    return meshes;
+  }
   std::map<std::string, std::size_t> loaded;  // model -> first index
   for (std::size_t i = 0; i < c.scene.object_list.size(); ++i) {
     const std::string& model = c.scene.object_list[i].model;

@@ -98,6 +98,8 @@ std::vector<std::vector<std::uint32_t>> strips_from_edges(std::size_t vertex_cou
 // frame k, if it has one); projection = Foley's M (perspective to parallel
 // volume, with the divide by w); screen = the viewport matrix.
 SceneProgram build_program(const config::Config& config, const std::vector<scene::Mesh>& meshes);
+// The same, taking the meshes' positions and edges rather than copying them.
+SceneProgram build_program(const config::Config& config, std::vector<scene::Mesh>&& meshes);
 // A one-object scene.
 SceneProgram build_program(const config::Config& config, const scene::Mesh& mesh);
 // Loads the scene's meshes (scene::load_scene_meshes) and builds it.
