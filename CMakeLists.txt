@@ -74,8 +74,8 @@ function(gfx_add_test name)
   else()
     set(main GTest::gtest_main)
   endif()
-  target_link_libraries(${name} PRIVATE ${T_LIBS} ${main} GTest::gtest GTest::gmock)
-  target_compile_definitions(${name} PRIVATE GFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # gfx_test_source_dir: the repository's path (gfx/testing/source_dir.h).
+  target_link_libraries(${name} PRIVATE ${T_LIBS} ${main} GTest::gtest GTest::gmock gfx_test_source_dir)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "GFX_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()

@@ -9,8 +9,8 @@ gfx_add_test(reference_pipeline_test
 
 add_library(gfx_vp_runner STATIC vp/vp_runner.cpp)
 target_include_directories(gfx_vp_runner PUBLIC vp)
-target_link_libraries(gfx_vp_runner PUBLIC fmt::fmt)
-target_compile_definitions(gfx_vp_runner PRIVATE VP_BINARY="$<TARGET_FILE:vp>" GFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(gfx_vp_runner PUBLIC fmt::fmt gfx_test_source_dir)
+target_compile_definitions(gfx_vp_runner PRIVATE VP_BINARY="$<TARGET_FILE:vp>")
 add_dependencies(gfx_vp_runner vp)
 
 gfx_add_test(vp_cli_test SOURCES vp/vp_cli_test.cpp LIBS gfx_vp_runner gfx_config nlohmann_json::nlohmann_json fmt::fmt)

@@ -107,7 +107,7 @@ void write_tables(const fs::path& out, const std::vector<Row>& rows, const std::
 std::string repo_file(const std::string& relative) {
   if (fs::exists(relative)) return relative;
   const fs::path self = fs::path(self_path()).parent_path();
-  for (const fs::path& root : {self.parent_path(), self, fs::path(GFX_SOURCE_DIR)})
+  for (const fs::path& root : {self.parent_path(), self, fs::path(source_dir())})
     if (fs::exists(root / relative)) return (root / relative).string();
   return relative;  // not found: load_config names it
 }

@@ -17,10 +17,6 @@
 #include "gfx/scene/mesh.h"
 #include "gfx/sweep/metrics.h"
 
-#ifndef GFX_VERSION
-#error "GFX_VERSION is defined by platform/vp/CMakeLists.txt"
-#endif
-
 namespace gfx::vp {
 
 bool load_config_and_scene(const std::string& config, const std::vector<std::string>& overrides, config::Config& cfg,
@@ -36,8 +32,6 @@ bool load_config_and_scene(const std::string& config, const std::vector<std::str
 }
 
 namespace fs = std::filesystem;
-
-const char* version() { return GFX_VERSION; }
 
 std::string prepare_out_dir(const std::string& dir) {
   std::error_code ec, ec_dir;

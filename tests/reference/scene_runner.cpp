@@ -6,12 +6,13 @@
 #include "gfx/config/config.h"
 #include "gfx/reference/reference_pipeline.h"
 #include "gfx/scene/mesh.h"
+#include "gfx/testing/source_dir.h"
 
 namespace gfx::test {
 
 std::string source_path(const std::string& relative) {
   const char* env = std::getenv("GFX_SOURCE_DIR");
-  return std::string(env ? env : GFX_SOURCE_DIR) + "/" + relative;
+  return (env ? std::string(env) : gfx::testing::source_dir()) + "/" + relative;
 }
 
 SceneRun run_scene(const std::string& config_relative, numeric::Format format,

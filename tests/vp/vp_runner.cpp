@@ -9,12 +9,13 @@
 #include <iterator>
 
 #include <fmt/format.h>
+#include "gfx/testing/source_dir.h"
 
 namespace gfx::test {
 
 namespace fs = std::filesystem;
 
-std::string repo_path(const std::string& rel) { return std::string(GFX_SOURCE_DIR) + "/" + rel; }
+std::string repo_path(const std::string& rel) { return gfx::testing::source_dir() + "/" + rel; }
 
 fs::path scratch_dir(const std::string& name) {
   fs::path p = fs::temp_directory_path() / fmt::format("gfx_test_{}_{}", name, ::getpid());

@@ -10,13 +10,14 @@
 
 #include "gfx/config/config.h"
 #include "gfx/config/schema.h"
+#include "gfx/testing/source_dir.h"
 
 namespace gfx::config {
 namespace {
 
 namespace fs = std::filesystem;
 
-const fs::path kConfigs = fs::path(GFX_SOURCE_DIR) / "configs";
+const fs::path kConfigs = fs::path(gfx::testing::source_dir()) / "configs";
 
 TEST(Configs, EveryPlatformConfigLoads) {
   int loaded = 0;

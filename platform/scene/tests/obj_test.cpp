@@ -13,6 +13,7 @@
 
 #include "gfx/scene/mesh.h"
 #include "mesh_checks.h"
+#include "gfx/testing/source_dir.h"
 
 namespace gfx::scene {
 namespace {
@@ -20,7 +21,7 @@ namespace {
 using testing::euler;
 using testing::expect_well_formed;
 
-const std::string kSource = GFX_SOURCE_DIR;
+const std::string kSource = gfx::testing::source_dir();
 const std::string kData = kSource + "/platform/scene/tests/data/";
 const std::string kModels = kSource + "/configs/models/";
 

@@ -5,11 +5,12 @@
 
 #include "gfx/config/config.h"
 #include "gfx/scene/mesh.h"
+#include "gfx/testing/source_dir.h"
 
 namespace gfx::scene {
 namespace {
 
-const std::string kConfigs = std::string(GFX_SOURCE_DIR) + "/configs/";
+const std::string kConfigs = gfx::testing::source_dir() + "/configs/";
 
 TEST(SceneMesh, BuiltinsTakeTheirParameters) {
   EXPECT_EQ(load_scene_mesh(config::Config{}).edges.size(), 12u);  // the default model is the cube
@@ -80,7 +81,7 @@ TEST(SceneMesh, ObjErrorsNameTheObjFile) {
     load_scene_mesh(c);
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.file, std::string(GFX_SOURCE_DIR) + "/platform/scene/tests/data/missing_vertex.obj");
+    EXPECT_EQ(e.file, gfx::testing::source_dir() + "/platform/scene/tests/data/missing_vertex.obj");
     EXPECT_EQ(e.line, 7);
   }
 }

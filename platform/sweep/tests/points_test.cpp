@@ -4,11 +4,12 @@
 #include <gtest/gtest.h>
 
 #include "gfx/sweep/points.h"
+#include "gfx/testing/source_dir.h"
 
 namespace gfx::sweep {
 namespace {
 
-const std::string kBase = std::string(GFX_SOURCE_DIR) + "/configs/scenes/cube.yaml";
+const std::string kBase = gfx::testing::source_dir() + "/configs/scenes/cube.yaml";
 
 std::vector<std::string> rows(const std::vector<Point>& points) {
   std::vector<std::string> out;

@@ -6,11 +6,12 @@
 #include <gtest/gtest.h>
 
 #include "gfx/sweep/results.h"
+#include "gfx/testing/source_dir.h"
 
 namespace gfx::sweep {
 namespace {
 
-const std::string kBase = std::string(GFX_SOURCE_DIR) + "/configs/scenes/cube.yaml";
+const std::string kBase = gfx::testing::source_dir() + "/configs/scenes/cube.yaml";
 
 SweepFile sweep() {
   return parse_sweep("base: " + kBase + "\nmetrics: [frames_per_s, bounding_stage]\n"

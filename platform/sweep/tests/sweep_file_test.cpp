@@ -8,13 +8,14 @@
 #include <gtest/gtest.h>
 
 #include "gfx/sweep/sweep_file.h"
+#include "gfx/testing/source_dir.h"
 
 namespace gfx::sweep {
 namespace {
 
 using ::testing::HasSubstr;
 
-const std::string kBase = std::string(GFX_SOURCE_DIR) + "/configs/scenes/cube.yaml";
+const std::string kBase = gfx::testing::source_dir() + "/configs/scenes/cube.yaml";
 const std::string kFile = "sweeps/test.yaml";
 
 // The head of a sweep file: base and metrics on lines 1 and 2.
@@ -42,8 +43,8 @@ TEST(SweepFile, ValidFileGivesDimensionsInFileOrder) {
                                   "repeat: 3\n"
                                   "time_limit_s: 2.5\n"
                                   "timing_reference: at\n",
-                                  std::string(GFX_SOURCE_DIR) + "/sweeps/x.yaml");
-  EXPECT_EQ(s.base, std::string(GFX_SOURCE_DIR) + "/configs/scenes/cube.yaml");
+                                  gfx::testing::source_dir() + "/sweeps/x.yaml");
+  EXPECT_EQ(s.base, gfx::testing::source_dir() + "/configs/scenes/cube.yaml");
   ASSERT_EQ(s.set.size(), 1u);
   EXPECT_EQ(s.set[0].key, "platform.fidelity");
   EXPECT_EQ(s.set[0].value, "lt");

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "gfx/sweep/results.h"
+#include "gfx/testing/source_dir.h"
 
 namespace gfx::sweep {
 namespace {
@@ -23,7 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-const std::string kCube = std::string(GFX_SOURCE_DIR) + "/configs/scenes/cube.yaml";
+const std::string kCube = gfx::testing::source_dir() + "/configs/scenes/cube.yaml";
 
 fs::path scratch(const std::string& name) {
   const fs::path p = fs::temp_directory_path() / fmt::format("gfx_vp_sweep_test_{}_{}", name, ::getpid());
