@@ -37,6 +37,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "bench_point.h"
 #include "bench_util.h"
 #include "child_run.h"
 #include "softpipe_bench.h"
@@ -49,51 +50,8 @@ namespace gfx::vp {
 
 namespace {
 
-namespace fs = std::filesystem;
 using namespace bench_util;
-using Json = nlohmann::ordered_json;
-
-struct BenchOptions {
-  std::string out_dir = "out/bench";
-  int repeat = 5;
-  std::vector<std::string> levels = {"reference", "lt", "at", "cycle"};
-  std::vector<std::string> formats = {"float18", "float32"};
-  std::vector<std::string> scenes = {"cube", "teapot", "bunny", "sphere70k"};
-  std::vector<std::string> isas = {"host", "rv32"};  // platform.cpu.isa at the timed levels
-  std::vector<std::string> overrides;  // --set, passed to every run
-};
-
-struct Point {
-  std::string scene, level, format, isa = "host";
-  fs::path config, dir;
-  double sys_mhz = 0;
-  std::vector<double> wall_s, process_wall_s, process_cpu_s;
-  double sim_time_ns = 0;
-  int frames = 0;
-  std::uint64_t lines_in = 0, pixels_written = 0;
-  long max_rss_kb = 0;
-  std::string failure;  // non-empty: a run failed (first line of its output)
-  std::optional<bool> frames_equal_reference;
-
-  bool timed() const { return level != "reference"; }
-  double wall() const { return median(wall_s); }
-  double cpu() const { return median(process_cpu_s); }
-  std::optional<double> speed_ratio() const {
-    if (!timed() || wall() <= 0) return std::nullopt;
-    return sim_time_ns * 1e-9 / wall();
-  }
-  std::optional<double> cycles_per_s() const {
-    if (!timed() || wall() <= 0) return std::nullopt;
-    return sim_time_ns * sys_mhz / 1000.0 / wall();
-  }
-  // Frames per wall-clock second of the run (not the simulated frames/s).
-  std::optional<double> wall_frames_per_s() const {
-    if (wall() <= 0) return std::nullopt;
-    return frames / wall();
-  }
-};
-
-Json opt_json(const std::optional<double>& v) { return v ? Json(*v) : Json(nullptr); }
+using namespace bench_data;  // BenchOptions, Point, the reports (bench_point.h)
 
 int bench(const BenchOptions& o) {
   static const std::vector<std::string> known_levels = {"reference", "lt", "at", "cycle"};
@@ -322,145 +280,10 @@ int bench(const BenchOptions& o) {
     }
   }
 
-  // bench.json
-  Json j;
-  j["machine"] = machine;
-  j["repeat"] = o.repeat;
-  j["total_s"] = total_s;
-  j["overrides"] = o.overrides;
-  j["wall_time"] =
-      "wall_s: the pipeline run as vp run measures it (stats.json wall_s: elaboration, simulation and PNG writing; "
-      "config and mesh loading excluded); the goals use it. process_wall_s: the child vp run process, spawn to exit; "
-      "process_cpu_s: its user + system CPU time (robust against other load). Medians over the repeats.";
-  Json absent_j = Json::array();
-  for (const auto& [level, why] : absent) absent_j.push_back({{"level", level}, {"vp_run_said", why}});
-  j["levels_absent"] = absent_j;
-  Json results = Json::array();
-  for (const auto& p : points) {
-    if (absent.count(p.level)) continue;
-    Json r;
-    r["scene"] = p.scene;
-    r["config"] = p.config.string();
-    r["fidelity"] = p.level;
-    r["number_format"] = p.format;
-    r["cpu_isa"] = p.isa;
-    if (!p.failure.empty()) r["failure"] = p.failure;
-    r["runs"] = p.wall_s.size();
-    r["frames"] = p.frames;
-    r["lines_in"] = p.lines_in;
-    r["pixels_written"] = p.pixels_written;
-    r["sys_mhz"] = p.sys_mhz;
-    r["wall_s"] = p.wall();
-    r["process_wall_s"] = median(p.process_wall_s);
-    r["process_cpu_s"] = p.cpu();
-    r["sim_time_ns"] = p.sim_time_ns;
-    r["speed_ratio"] = opt_json(p.speed_ratio());
-    r["sim_cycles_per_s"] = opt_json(p.cycles_per_s());
-    r["wall_frames_per_s"] = opt_json(p.wall_frames_per_s());
-    r["max_rss_kb"] = p.max_rss_kb;
-    r["frames_equal_reference"] = p.frames_equal_reference ? Json(*p.frames_equal_reference) : Json(nullptr);
-    r["wall_s_runs"] = p.wall_s;
-    r["process_wall_s_runs"] = p.process_wall_s;
-    r["process_cpu_s_runs"] = p.process_cpu_s;
-    results.push_back(r);
-  }
-  j["results"] = results;
-  j["softpipe"] = softpipe.by_scene;
-  if (!softpipe.note.empty()) j["softpipe_note"] = softpipe.note;
-  Json goals_j = Json::array();
-  for (const auto& g : goals) {
-    Json gj;
-    gj["goal"] = g.name;
-    gj["number_format"] = g.format;
-    gj["unit"] = g.unit;
-    gj["target"] = Json(g.comparison + " " + sig3(g.target));
-    Json by = Json::object(), by_cpu = Json::object();
-    for (const auto& [s, v] : g.by_scene) by[s] = opt_json(v);
-    for (const auto& [s, v] : g.by_scene_cpu) by_cpu[s] = opt_json(v);
-    gj["by_scene"] = by;
-    gj["by_scene_from_process_cpu"] = by_cpu;
-    gj["worst"] = opt_json(g.worst());
-    gj["met"] = g.met() ? Json(*g.met()) : Json(nullptr);
-    if (!g.note.empty()) gj["note"] = g.note;
-    goals_j.push_back(gj);
-  }
-  j["goals"] = goals_j;
-  std::ofstream(out / "bench.json") << j.dump(2) << "\n";
-
-  // bench.md
-  std::ofstream md(out / "bench.md");
-  md << fmt::format("Machine: {} x {}, {} (load average {} at the start, {} at the end). {} repeat(s) a point, "
-                    "interleaved; medians; {:.0f} s in all.\n\n",
-                    machine["nproc"].get<int>(), machine["cpu_model"].get<std::string>(),
-                    machine["date"].get<std::string>(), machine["load_average_start"].get<std::string>(),
-                    machine["load_average_end"].get<std::string>(), o.repeat, total_s);
-  md << "| scene | fidelity | format | CPU | frames | wall s | process s | CPU s | sim. time ms | speed ratio | "
-        "sim. Mcycles/s | frames per wall s | = reference |\n"
-        "|---|---|---|---|--:|--:|--:|--:|--:|--:|--:|--:|:-:|\n";
-  for (const auto& p : points) {
-    if (absent.count(p.level)) continue;
-    if (!p.failure.empty()) {
-      md << fmt::format("| {} | {} | {} | {} | failed: {} |||||||||\n", p.scene, p.level, p.format, p.isa, p.failure);
-      continue;
-    }
-    const auto cps = p.cycles_per_s();
-    md << fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |\n", p.scene, p.level,
-                      p.format, p.isa, p.frames, sig3(p.wall()), sig3(median(p.process_wall_s)), sig3(p.cpu()),
-                      p.timed() ? sig3(p.sim_time_ns * 1e-6) : "-", p.timed() ? sig3_opt(p.speed_ratio()) : "-",
-                      p.timed() ? sig3_opt(cps ? std::optional<double>(*cps * 1e-6) : std::nullopt) : "-",
-                      sig3_opt(p.wall_frames_per_s()),
-                      p.frames_equal_reference ? (*p.frames_equal_reference ? "yes" : "**no**") : "-");
-  }
-  for (const auto& [level, why] : absent)
-    md << fmt::format("\nLevel `{}` is absent: `vp run` said \"{}\".\n", level, why);
-  if (!softpipe.by_scene.empty())
-    md << "\nMesa drawing the same edges (vp-softpipe: OSMesa, GL_LINES; median frame: clear, draw, glFinish):\n\n"
-          "| scene | renderer | lines | frame ms | reference float32 frame ms | softpipe / reference |\n"
-          "|---|---|--:|--:|--:|--:|\n";
-  for (const auto& [s, sp] : softpipe.by_scene) {
-    const Point* ref = find(s, "reference", "float32");
-    const double frame = sp.at("frame_s").get<double>();
-    const double ref_frame = ref && ref->frames > 0 ? ref->wall() / ref->frames : 0;
-    md << fmt::format("| {} | {} | {} | {} | {} | {} |\n", s, sp.at("renderer").get<std::string>(),
-                      sp.at("lines").get<std::uint64_t>(), sig3(frame * 1e3), ref ? sig3(ref_frame * 1e3) : "-",
-                      ref_frame > 0 ? sig3(frame / ref_frame) : "-");
-  }
-  if (!softpipe.note.empty()) md << "\nsoftpipe: " << softpipe.note << ".\n";
-
-  md << "\nGoals, from the wall times above; in brackets the same from the child process's CPU time.\n\n"
-        "| goal | format | target |";
-  for (const auto& s : o.scenes) md << " " << s << " |";
-  md << " met |\n|---|---|---|";
-  for (std::size_t i = 0; i < o.scenes.size(); ++i) md << "--:|";
-  md << ":-:|\n";
-  for (const auto& g : goals) {
-    const bool cycles = g.unit == "cycles/s";
-    auto show = [&](const std::optional<double>& v) {
-      return v ? (cycles ? sig3(*v * 1e-6) + " M" : sig3(*v)) : std::string("n/a");
-    };
-    md << fmt::format("| {} | {} | {} {} |", g.name, g.format, g.comparison,
-                      cycles ? sig3(g.target * 1e-6) + " M" : sig3(g.target));
-    for (const auto& s : o.scenes) {
-      const auto it = g.by_scene.find(s);
-      const auto ic = g.by_scene_cpu.find(s);
-      if (it == g.by_scene.end()) {
-        md << " |";
-        continue;
-      }
-      md << " " << show(it->second);
-      if (ic != g.by_scene_cpu.end() && ic->second) md << " (" << show(ic->second) << ")";
-      md << " |";
-    }
-    const auto met = g.met();
-    md << " " << (met ? (*met ? "yes" : "**no**") : "n/a" + (g.note.empty() ? "" : ": " + g.note)) << " |\n";
-  }
-  md << "\nCPU: the processor of the example firmware (host: host code; rv32: its RV32 build on the instruction-set "
-        "simulator; - at reference, where no firmware runs). wall s: the pipeline run as `vp run` measures it (stats.json `wall_s`: elaboration, simulation, PNG "
-        "writing; config and mesh loading excluded). process s / CPU s: the child `vp run` process's wall time and "
-        "CPU time (user + system). speed ratio = simulated seconds per wall second; sim. Mcycles/s = simulated "
-        "sys-clock cycles (sim. time x sys_mhz) per wall second; = reference: the frames are byte-identical to "
-        "`reference`'s in the same format.\n";
-  md.close();
+  // bench.json and bench.md (bench_report.cpp)
+  const BenchReport report{o, points, goals, absent, softpipe, machine, total_s};
+  write_bench_json(report, out / "bench.json");
+  write_bench_md(report, out / "bench.md");
 
   std::printf("vp bench: %zu point(s), %d repeat(s); wrote %s and %s\n", points.size(), o.repeat,
               (out / "bench.json").string().c_str(), (out / "bench.md").string().c_str());
