@@ -23,59 +23,52 @@ const Point* find_reference(const std::vector<Point>& points, const std::string&
 }  // namespace
 
 void write_bench_json(const BenchReport& r, const fs::path& file) {
-  const BenchOptions& o = r.options;
-  const std::vector<Point>& points = r.points;
-  const std::vector<Goal>& goals = r.goals;
-  const auto& absent = r.absent;
-  const SoftpipeRuns& softpipe = r.softpipe;
-  const Json& machine = r.machine;
-  const double total_s = r.total_s;
   Json j;
-  j["machine"] = machine;
-  j["repeat"] = o.repeat;
-  j["total_s"] = total_s;
-  j["overrides"] = o.overrides;
+  j["machine"] = r.machine;
+  j["repeat"] = r.options.repeat;
+  j["total_s"] = r.total_s;
+  j["overrides"] = r.options.overrides;
   j["wall_time"] =
       "wall_s: the pipeline run as vp run measures it (stats.json wall_s: elaboration, simulation and PNG writing; "
       "config and mesh loading excluded); the goals use it. process_wall_s: the child vp run process, spawn to exit; "
       "process_cpu_s: its user + system CPU time (robust against other load). Medians over the repeats.";
   Json absent_j = Json::array();
-  for (const auto& [level, why] : absent) absent_j.push_back({{"level", level}, {"vp_run_said", why}});
+  for (const auto& [level, why] : r.absent) absent_j.push_back({{"level", level}, {"vp_run_said", why}});
   j["levels_absent"] = absent_j;
   Json results = Json::array();
-  for (const auto& p : points) {
-    if (absent.count(p.level)) continue;
-    Json r;
-    r["scene"] = p.scene;
-    r["config"] = p.config.string();
-    r["fidelity"] = p.level;
-    r["number_format"] = p.format;
-    r["cpu_isa"] = p.isa;
-    if (!p.failure.empty()) r["failure"] = p.failure;
-    r["runs"] = p.wall_s.size();
-    r["frames"] = p.frames;
-    r["lines_in"] = p.lines_in;
-    r["pixels_written"] = p.pixels_written;
-    r["sys_mhz"] = p.sys_mhz;
-    r["wall_s"] = p.wall();
-    r["process_wall_s"] = median(p.process_wall_s);
-    r["process_cpu_s"] = p.cpu();
-    r["sim_time_ns"] = p.sim_time_ns;
-    r["speed_ratio"] = opt_json(p.speed_ratio());
-    r["sim_cycles_per_s"] = opt_json(p.cycles_per_s());
-    r["wall_frames_per_s"] = opt_json(p.wall_frames_per_s());
-    r["max_rss_kb"] = p.max_rss_kb;
-    r["frames_equal_reference"] = p.frames_equal_reference ? Json(*p.frames_equal_reference) : Json(nullptr);
-    r["wall_s_runs"] = p.wall_s;
-    r["process_wall_s_runs"] = p.process_wall_s;
-    r["process_cpu_s_runs"] = p.process_cpu_s;
-    results.push_back(r);
+  for (const auto& p : r.points) {
+    if (r.absent.count(p.level)) continue;
+    Json row;
+    row["scene"] = p.scene;
+    row["config"] = p.config.string();
+    row["fidelity"] = p.level;
+    row["number_format"] = p.format;
+    row["cpu_isa"] = p.isa;
+    if (!p.failure.empty()) row["failure"] = p.failure;
+    row["runs"] = p.wall_s.size();
+    row["frames"] = p.frames;
+    row["lines_in"] = p.lines_in;
+    row["pixels_written"] = p.pixels_written;
+    row["sys_mhz"] = p.sys_mhz;
+    row["wall_s"] = p.wall();
+    row["process_wall_s"] = median(p.process_wall_s);
+    row["process_cpu_s"] = p.cpu();
+    row["sim_time_ns"] = p.sim_time_ns;
+    row["speed_ratio"] = opt_json(p.speed_ratio());
+    row["sim_cycles_per_s"] = opt_json(p.cycles_per_s());
+    row["wall_frames_per_s"] = opt_json(p.wall_frames_per_s());
+    row["max_rss_kb"] = p.max_rss_kb;
+    row["frames_equal_reference"] = p.frames_equal_reference ? Json(*p.frames_equal_reference) : Json(nullptr);
+    row["wall_s_runs"] = p.wall_s;
+    row["process_wall_s_runs"] = p.process_wall_s;
+    row["process_cpu_s_runs"] = p.process_cpu_s;
+    results.push_back(row);
   }
   j["results"] = results;
-  j["softpipe"] = softpipe.by_scene;
-  if (!softpipe.note.empty()) j["softpipe_note"] = softpipe.note;
+  j["softpipe"] = r.softpipe.by_scene;
+  if (!r.softpipe.note.empty()) j["softpipe_note"] = r.softpipe.note;
   Json goals_j = Json::array();
-  for (const auto& g : goals) {
+  for (const auto& g : r.goals) {
     Json gj;
     gj["goal"] = g.name;
     gj["number_format"] = g.format;
@@ -93,28 +86,21 @@ void write_bench_json(const BenchReport& r, const fs::path& file) {
   }
   j["goals"] = goals_j;
   std::ofstream(file) << j.dump(2) << "\n";
-
 }
 
 void write_bench_md(const BenchReport& r, const fs::path& file) {
-  const BenchOptions& o = r.options;
-  const std::vector<Point>& points = r.points;
-  const std::vector<Goal>& goals = r.goals;
-  const auto& absent = r.absent;
-  const SoftpipeRuns& softpipe = r.softpipe;
   const Json& machine = r.machine;
-  const double total_s = r.total_s;
   std::ofstream md(file);
   md << fmt::format("Machine: {} x {}, {} (load average {} at the start, {} at the end). {} repeat(s) a point, "
                     "interleaved; medians; {:.0f} s in all.\n\n",
                     machine["nproc"].get<int>(), machine["cpu_model"].get<std::string>(),
                     machine["date"].get<std::string>(), machine["load_average_start"].get<std::string>(),
-                    machine["load_average_end"].get<std::string>(), o.repeat, total_s);
+                    machine["load_average_end"].get<std::string>(), r.options.repeat, r.total_s);
   md << "| scene | fidelity | format | CPU | frames | wall s | process s | CPU s | sim. time ms | speed ratio | "
         "sim. Mcycles/s | frames per wall s | = reference |\n"
         "|---|---|---|---|--:|--:|--:|--:|--:|--:|--:|--:|:-:|\n";
-  for (const auto& p : points) {
-    if (absent.count(p.level)) continue;
+  for (const auto& p : r.points) {
+    if (r.absent.count(p.level)) continue;
     if (!p.failure.empty()) {
       md << fmt::format("| {} | {} | {} | {} | failed: {} |||||||||\n", p.scene, p.level, p.format, p.isa, p.failure);
       continue;
@@ -127,36 +113,36 @@ void write_bench_md(const BenchReport& r, const fs::path& file) {
                       sig3_opt(p.wall_frames_per_s()),
                       p.frames_equal_reference ? (*p.frames_equal_reference ? "yes" : "**no**") : "-");
   }
-  for (const auto& [level, why] : absent)
+  for (const auto& [level, why] : r.absent)
     md << fmt::format("\nLevel `{}` is absent: `vp run` said \"{}\".\n", level, why);
-  if (!softpipe.by_scene.empty())
+  if (!r.softpipe.by_scene.empty())
     md << "\nMesa drawing the same edges (vp-softpipe: OSMesa, GL_LINES; median frame: clear, draw, glFinish):\n\n"
           "| scene | renderer | lines | frame ms | reference float32 frame ms | softpipe / reference |\n"
           "|---|---|--:|--:|--:|--:|\n";
-  for (const auto& [s, sp] : softpipe.by_scene) {
-    const Point* ref = find_reference(points, s, "float32");
+  for (const auto& [s, sp] : r.softpipe.by_scene) {
+    const Point* ref = find_reference(r.points, s, "float32");
     const double frame = sp.at("frame_s").get<double>();
     const double ref_frame = ref && ref->frames > 0 ? ref->wall() / ref->frames : 0;
     md << fmt::format("| {} | {} | {} | {} | {} | {} |\n", s, sp.at("renderer").get<std::string>(),
                       sp.at("lines").get<std::uint64_t>(), sig3(frame * 1e3), ref ? sig3(ref_frame * 1e3) : "-",
                       ref_frame > 0 ? sig3(frame / ref_frame) : "-");
   }
-  if (!softpipe.note.empty()) md << "\nsoftpipe: " << softpipe.note << ".\n";
+  if (!r.softpipe.note.empty()) md << "\nsoftpipe: " << r.softpipe.note << ".\n";
 
   md << "\nGoals, from the wall times above; in brackets the same from the child process's CPU time.\n\n"
         "| goal | format | target |";
-  for (const auto& s : o.scenes) md << " " << s << " |";
+  for (const auto& s : r.options.scenes) md << " " << s << " |";
   md << " met |\n|---|---|---|";
-  for (std::size_t i = 0; i < o.scenes.size(); ++i) md << "--:|";
+  for (std::size_t i = 0; i < r.options.scenes.size(); ++i) md << "--:|";
   md << ":-:|\n";
-  for (const auto& g : goals) {
+  for (const auto& g : r.goals) {
     const bool cycles = g.unit == "cycles/s";
     auto show = [&](const std::optional<double>& v) {
       return v ? (cycles ? sig3(*v * 1e-6) + " M" : sig3(*v)) : std::string("n/a");
     };
     md << fmt::format("| {} | {} | {} {} |", g.name, g.format, g.comparison,
                       cycles ? sig3(g.target * 1e-6) + " M" : sig3(g.target));
-    for (const auto& s : o.scenes) {
+    for (const auto& s : r.options.scenes) {
       const auto it = g.by_scene.find(s);
       const auto ic = g.by_scene_cpu.find(s);
       if (it == g.by_scene.end()) {
