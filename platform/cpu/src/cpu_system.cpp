@@ -153,20 +153,19 @@ RunOutcome CpuSystem::run() {
                              now.to_string(), limit_ms, cpu.describe_state()));
         break;
       }
-      // Up to `end`, stopping early if nothing is left to happen (then the
-      // time is that of the last event); else on to `end` itself (nothing
-      // happens before it).
+      // One step to the next stop, `end`: the next slice or the limit.
       const sc_core::sc_time end = now + std::min(slice, limit - now);
       // Something is due, but not before `end` (a loosely timed CPU that ran
-      // ahead waits beyond it): on to `end` at once, as below. A run that
-      // could stop early would move neither time nor a delta, and SystemC
-      // would warn that it did nothing (W571).
-      if (sc_core::sc_get_status() == sc_core::SC_PAUSED && sc_core::sc_pending_activity() &&
-          !sc_core::sc_pending_activity_at_current_time() && sc_core::sc_time_to_pending_activity() > end - now) {
-        sc_core::sc_start(end - now);
-        continue;
-      }
-      sc_core::sc_start(end - now, sc_core::SC_EXIT_ON_STARVATION);
+      // ahead waits beyond it): straight on to `end`. A step that could stop
+      // early would move neither time nor a delta, and SystemC would warn
+      // that it did nothing (W571).
+      const bool nothing_due_before_end =
+          sc_core::sc_get_status() == sc_core::SC_PAUSED && sc_core::sc_pending_activity() &&
+          !sc_core::sc_pending_activity_at_current_time() && sc_core::sc_time_to_pending_activity() > end - now;
+      // Otherwise up to `end`, stopping early if nothing is left to happen
+      // (then the time is that of the last event).
+      sc_core::sc_start(end - now, nothing_due_before_end ? sc_core::SC_RUN_TO_TIME : sc_core::SC_EXIT_ON_STARVATION);
+      if (nothing_due_before_end) continue;
       if (sc_core::sc_get_status() == sc_core::SC_STOPPED || cpu.stopped() || cpu.exit_code()) break;
       if (!sc_core::sc_pending_activity()) {
         cpu.stop(StopReason::deadlock,

@@ -10,18 +10,27 @@ namespace gfx::cpu::unicorn {
 
 namespace {
 
+// What the dynamic loader said about its last failure; dlerror() is NULL
+// when it recorded none (a symbol whose value is NULL, for one).
+std::string loader_error() {
+  const char* e = dlerror();
+  return e != nullptr ? e : "no error recorded by the dynamic loader";
+}
+
 template <class F>
 void resolve(void* lib, const char* name, F& f) {
+  dlerror();  // clears an earlier error, so that the one read below is dlsym's
   void* p = dlsym(lib, name);
   if (p == nullptr)
-    throw std::runtime_error(std::string("Unicorn: ") + library_name() + " has no " + name + " (" + dlerror() + ")");
+    throw std::runtime_error(std::string("Unicorn: ") + library_name() + " has no " + name + " (" + loader_error() +
+                             ")");
   f = reinterpret_cast<F>(p);
 }
 
 Api load() {
   void* lib = dlopen(library_name(), RTLD_NOW | RTLD_LOCAL);  // kept open: the process's engines use it to the end
   if (lib == nullptr)
-    throw std::runtime_error(std::string("Unicorn: cannot load ") + library_name() + " (" + dlerror() +
+    throw std::runtime_error(std::string("Unicorn: cannot load ") + library_name() + " (" + loader_error() +
                              "; Debian package libunicorn2, installed by scripts/install-deps)");
   Api a{};
   resolve(lib, "uc_open", a.open);
