@@ -120,13 +120,15 @@ std::vector<std::string> pipeline_timing(const config::Config& cfg) {
                                   fmt::format("platform.clocks.zbt_mhz={}", cfg.platform.clocks.zbt_mhz)};
   for (const std::string& name : config::stage_names()) {
     const config::StageConfig& t = cfg.ip.stage(name);
-    for (const auto& [key, value] : {std::pair{"latency_cycles", t.latency_cycles}, {"ii_cycles", t.ii_cycles},
-                                     {"fifo_depth", t.fifo_depth}, {"almost_full", t.almost_full}})
-      set.push_back(fmt::format("ip.{}.{}={}", name, key, value));
+    // The keys of every stage, its clock, then the keys of some stages only.
+    auto add = [&](bool every_stage) {
+      for (const config::StageKey& k : config::stage_keys())
+        if ((k.stages == config::StageSet::every_stage) == every_stage && config::stage_in(k.stages, name))
+          set.push_back(fmt::format("ip.{}.{}={}", name, k.name, t.*k.member));
+    };
+    add(true);
     set.push_back(fmt::format("ip.{}.clock=sys", name));
-    if (name == "world" || name == "view" || name == "projection" || name == "screen")
-      set.push_back(fmt::format("ip.{}.divide_latency_cycles={}", name, t.divide_latency_cycles));
-    if (name == "rasterizer") set.push_back(fmt::format("ip.{}.cycles_per_pixel={}", name, t.cycles_per_pixel));
+    add(false);
   }
   return set;
 }

@@ -23,6 +23,24 @@ const std::vector<std::string>& stage_names() {
   return names;
 }
 
+bool stage_in(StageSet set, const std::string& stage) {
+  switch (set) {
+    case StageSet::every_stage: return true;
+    case StageSet::matrix_units: return stage == "world" || stage == "view" || stage == "projection" || stage == "screen";
+    case StageSet::rasterizer_only: break;
+  }
+  return stage == "rasterizer";
+}
+
+const std::vector<StageKey>& stage_keys() {
+  static const std::vector<StageKey> keys = {
+#define GFX_STAGE_ROW(key, default_value, lo, hi, set, doc) {#key, &StageConfig::key, lo, hi, StageSet::set, doc},
+      GFX_STAGE_KEYS(GFX_STAGE_ROW)
+#undef GFX_STAGE_ROW
+  };
+  return keys;
+}
+
 std::map<std::string, StageConfig> default_stages() {
   // A matrix transformation unit: multiplier 23 cycles + input FIFO 3 = 26,
   // plus 16 for the optional divide by w; not pipelined (ii = latency).

@@ -117,10 +117,6 @@ KeySpec& choices(KeySpec& k, std::vector<std::string> names) {
 
 const std::vector<std::string> kClockDomains = {"sys", "zbt", "vga", "cpu", "matrix", "clipper", "raster"};
 
-bool is_matrix_unit(const std::string& s) {
-  return s == "world" || s == "view" || s == "projection" || s == "screen";
-}
-
 std::vector<KeySpec> build() {
   Table t;
   constexpr double kMaxCycles = 1e6;
@@ -220,27 +216,11 @@ std::vector<KeySpec> build() {
     choices(t.add(p + "clock", KeyType::choice, "clock domain (platform.clocks.<name>_mhz)",
                   [s](auto& c) -> auto& { return c.ip.stage(s).clock; }),
             kClockDomains);
-    between(t.add(p + "latency_cycles", KeyType::integer, "cycles from an item in to its result out",
-                  [s](auto& c) -> auto& { return c.ip.stage(s).latency_cycles; }),
-            1, kMaxCycles);
-    between(t.add(p + "ii_cycles", KeyType::integer, "initiation interval: 1 = pipelined, = latency = not",
-                  [s](auto& c) -> auto& { return c.ip.stage(s).ii_cycles; }),
-            1, kMaxCycles);
-    if (is_matrix_unit(s))
-      between(t.add(p + "divide_latency_cycles", KeyType::integer,
-                    "normalisation x/w, y/w, z/w (the VHDL LATENCY generic)",
-                    [s](auto& c) -> auto& { return c.ip.stage(s).divide_latency_cycles; }),
-              1, kMaxCycles);
-    if (s == "rasterizer")
-      between(t.add(p + "cycles_per_pixel", KeyType::integer, "cycles per pixel after the set-up",
-                    [s](auto& c) -> auto& { return c.ip.stage(s).cycles_per_pixel; }),
-              1, kMaxCycles);
-    between(t.add(p + "fifo_depth", KeyType::integer, "entries in the stage's input FIFO",
-                  [s](auto& c) -> auto& { return c.ip.stage(s).fifo_depth; }),
-            1, 65536);
-    between(t.add(p + "almost_full", KeyType::integer, "FIFO level that drops pix_ready (<= fifo_depth)",
-                  [s](auto& c) -> auto& { return c.ip.stage(s).almost_full; }),
-            1, 65536);
+    for (const StageKey& key : stage_keys())
+      if (stage_in(key.stages, s))
+        between(t.add(p + key.name, KeyType::integer, key.doc,
+                      [s, m = key.member](auto& c) -> auto& { return c.ip.stage(s).*m; }),
+                key.min, key.max);
   }
   between(t.add("ip.zbt.words", KeyType::integer, "ZBT SRAM size in 36-bit words",
                 [](auto& c) -> auto& { return c.ip.zbt.words; }),

@@ -2,6 +2,7 @@
 // Every platform config in configs/ loads; default.yaml is complete and
 // holds the defaults; thesis_virtex5.yaml puts each unit on its own clock.
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -42,7 +43,11 @@ TEST(Configs, DefaultYamlSetsEveryKeyToItsDefaultWithAComment) {
   }
   const Config defaults;
   for (const KeySpec& k : schema()) {
-    ASSERT_TRUE(c.origins.count(k.path)) << k.path << " missing from default.yaml";
+    // A key added to the schema (a stage key: one row of GFX_STAGE_KEYS)
+    // is added here too, under its section, as this line says.
+    ASSERT_TRUE(c.origins.count(k.path))
+        << k.path << " missing from default.yaml: add '" << split_path(k.path).back() << ": "
+        << value_text(k, k.get(defaults)) << "  # " << k.doc << "'";
     const int line = c.origins.at(k.path).line;
     ASSERT_GE(line, 1);
     EXPECT_NE(lines[line - 1].find('#'), std::string::npos) << k.path << " has no comment";
@@ -61,6 +66,34 @@ TEST(Configs, DefaultYamlSetsEveryKeyToItsDefaultWithAComment) {
   EXPECT_EQ(c.scene.frames, 2);
   EXPECT_EQ(c.scene.animation.rotate_deg_per_frame.x, 0.0);
   EXPECT_NE(c.scene.animation.rotate_deg_per_frame.y, 0.0);
+}
+
+// A row of GFX_STAGE_KEYS is a key of exactly the stages it names, read and
+// written through its member, with its default where no stage's differs.
+TEST(Configs, StageKeysAreSchemaKeysOfTheirStages) {
+  const std::map<std::string, std::set<std::string>> stages_of = {
+      {"divide_latency_cycles", {"world", "view", "projection", "screen"}}, {"cycles_per_pixel", {"rasterizer"}}};
+  ASSERT_EQ(stage_keys().size(), 6u);
+  for (const StageKey& key : stage_keys())
+    for (const std::string& s : stage_names()) {
+      const std::string path = "ip." + s + "." + key.name;
+      const auto only = stages_of.find(key.name);
+      const bool has = only == stages_of.end() || only->second.count(s);
+      EXPECT_EQ(stage_in(key.stages, s), has) << path;
+      const KeySpec* k = find_key(path);
+      ASSERT_EQ(k != nullptr, has) << path;
+      if (!k) continue;
+      EXPECT_EQ(k->doc, key.doc);
+      Config c;
+      k->set(c, Value(7LL));
+      EXPECT_EQ(c.ip.stage(s).*key.member, 7) << path;
+      EXPECT_EQ(k->get(c), Value(7LL)) << path;
+    }
+  const StageConfig plain;
+  EXPECT_EQ(plain.latency_cycles, 1);
+  EXPECT_EQ(plain.fifo_depth, 16);
+  EXPECT_EQ(plain.almost_full, 14);
+  EXPECT_EQ(Config().ip.stage("input").*stage_keys().front().member, 1);
 }
 
 TEST(Configs, ThesisVirtex5RunsEachUnitAtItsOwnClock) {

@@ -104,22 +104,53 @@ struct Platform {
   Cpu cpu;
 };
 
+// The numeric keys of a pipeline stage, ip.<stage>.KEY, in the schema's
+// order (after ip.<stage>.clock): X(KEY, DEFAULT, MIN, MAX, STAGES, DOC) is a
+// StageConfig member with its built-in default, its range, the stages whose
+// schema has it (StageSet) and its one-line description. A stage key is
+// declared here and nowhere else in the config: the schema's rows come from
+// stage_keys(); configs/default.yaml must list it (configs_test names the
+// line it lacks); the module that uses it takes it from its StageConfig
+// (gfx/top/stage_params.h). default_stages() holds the thesis's values where
+// a stage's differ from DEFAULT.
+#define GFX_STAGE_KEYS(X)                                                                                   \
+  X(latency_cycles, 1, 1, 1e6, every_stage, "cycles from an item in to its result out")                     \
+  X(ii_cycles, 1, 1, 1e6, every_stage, "initiation interval: 1 = pipelined, = latency = not")                \
+  X(divide_latency_cycles, 0, 1, 1e6, matrix_units, "normalisation x/w, y/w, z/w (the VHDL LATENCY generic)") \
+  X(cycles_per_pixel, 0, 1, 1e6, rasterizer_only, "cycles per pixel after the set-up")                      \
+  X(fifo_depth, 16, 1, 65536, every_stage, "entries in the stage's input FIFO")                             \
+  X(almost_full, 14, 1, 65536, every_stage, "FIFO level that drops pix_ready (<= fifo_depth)")
+
 // One pipeline stage's keys, ip.<stage>.* (docs/design.md, stage
 // parameters): plain numbers from the config, which the top turns into the
 // stage's pipeline::StageParams (its clock period and cycles) for the
 // pipeline::StageTiming that times it at a level. Keys that a stage does
-// not have in the schema keep these values: divide_latency_cycles exists for
-// the four matrix transformation units (world, view, projection, screen),
-// cycles_per_pixel for the rasterizer only.
+// not have in the schema keep their DEFAULT (GFX_STAGE_KEYS).
 struct StageConfig {
-  std::string clock = "sys";       // clock domain, see Clocks
-  int latency_cycles = 1;          // cycles from input to output
-  int ii_cycles = 1;               // initiation interval (1 = fully pipelined)
-  int fifo_depth = 16;             // the stage's input FIFO
-  int almost_full = 14;            // pix_ready = not almost_full (level >= this)
-  int divide_latency_cycles = 0;   // normalisation by w (x/w, y/w, z/w)
-  int cycles_per_pixel = 0;        // rasterizer: cycles per pixel after set-up
+  std::string clock = "sys";  // clock domain, see Clocks
+#define GFX_STAGE_MEMBER(key, default_value, ...) int key = default_value;
+  GFX_STAGE_KEYS(GFX_STAGE_MEMBER)
+#undef GFX_STAGE_MEMBER
 };
+
+// The stages that have a stage key in the schema.
+enum class StageSet {
+  every_stage,
+  matrix_units,     // world, view, projection, screen
+  rasterizer_only,
+};
+bool stage_in(StageSet set, const std::string& stage);
+
+// A row of GFX_STAGE_KEYS.
+struct StageKey {
+  const char* name;  // "fifo_depth"
+  int StageConfig::*member;
+  double min, max;
+  StageSet stages;
+  const char* doc;
+};
+// Every row of GFX_STAGE_KEYS, in its order.
+const std::vector<StageKey>& stage_keys();
 
 // The stage names in pipeline order (also the order in stats.json).
 const std::vector<std::string>& stage_names();
