@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The effective config written back out, walking the schema in order.
+// The effective config written back out (YAML, JSON): walks of the key tree.
 #include <algorithm>
-#include <functional>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -9,6 +8,7 @@
 
 #include "gfx/config/json.h"
 #include "gfx/config/schema.h"
+#include "load_parts.h"
 
 namespace gfx::config {
 
@@ -45,58 +45,6 @@ void emit_value(YAML::Emitter& out, const KeySpec& k, const Value& v) {
   }
 }
 
-std::string join_parts(const std::vector<std::string>& parts, std::size_t n) {
-  std::string out;
-  for (std::size_t i = 0; i < n; ++i) out += (i ? "." : "") + parts[i];
-  return out;
-}
-
-// Closes the open YAML maps that `path` is not inside (calling
-// `before_close` with each one's dotted path first) and opens its parent
-// sections; returns its leaf, the key to write next.
-std::string enter_sections(YAML::Emitter& out, std::vector<std::string>& open, const std::string& path,
-                           const std::function<void(const std::string&)>& before_close) {
-  std::vector<std::string> parts = split_path(path);
-  const std::string leaf = parts.back();
-  parts.pop_back();
-  std::size_t common = 0;
-  while (common < open.size() && common < parts.size() && open[common] == parts[common]) ++common;
-  while (open.size() > common) {
-    if (before_close) before_close(join_parts(open, open.size()));
-    out << YAML::EndMap;
-    open.pop_back();
-  }
-  while (open.size() < parts.size()) {
-    out << YAML::Key << parts[open.size()] << YAML::Value << YAML::BeginMap;
-    open.push_back(parts[open.size()]);
-  }
-  return leaf;
-}
-
-// The lists (scene.objects, ...) whose parent section is `section`, as YAML
-// sequences of mappings; empty lists are left out (they are the default).
-void emit_lists(YAML::Emitter& out, const Config& c, const std::string& section) {
-  for (const ListSpec& l : list_schema()) {
-    const std::size_t dot = l.path.rfind('.');
-    if (l.path.substr(0, dot) != section || l.size(c) == 0) continue;
-    out << YAML::Key << l.path.substr(dot + 1) << YAML::Value << YAML::BeginSeq;
-    for (std::size_t i = 0; i < l.size(c); ++i) {
-      out << YAML::Flow << YAML::BeginMap;
-      std::vector<std::string> open;
-      for (const KeySpec& k : l.items) {
-        out << YAML::Key << enter_sections(out, open, k.path, {}) << YAML::Value;
-        emit_value(out, k, k.get_at(c, i));
-      }
-      while (!open.empty()) {
-        out << YAML::EndMap;
-        open.pop_back();
-      }
-      out << YAML::EndMap;
-    }
-    out << YAML::EndSeq;
-  }
-}
-
 nlohmann::json json_value(const Value& v) {
   if (auto b = std::get_if<bool>(&v)) return *b;
   if (auto i = std::get_if<long long>(&v)) return *i;
@@ -121,53 +69,63 @@ std::string value_text(const KeySpec& k, const Value& v) {
 }
 
 std::string dump_yaml(const Config& c, bool with_docs) {
-  YAML::Emitter out;
-  out << YAML::BeginMap;
-  std::vector<std::string> open;  // the sections currently open
+  // Each key as `leaf: value`, with its description as a comment where
+  // asked (not in a list's items); sections as block maps, a list's items as
+  // flow maps.
+  struct Yaml : detail::KeyVisitor {
+    YAML::Emitter out;
+    bool with_docs = false;
+    int in_item = 0;
+    void begin_section(const std::string& name) override { out << YAML::Key << name << YAML::Value << YAML::BeginMap; }
+    void end_section() override { out << YAML::EndMap; }
+    void key(const std::string& name, const KeySpec& k, const Value& v) override {
+      out << YAML::Key << name << YAML::Value;
+      emit_value(out, k, v);
+      if (with_docs && !in_item) out << YAML::Comment(k.doc);
+    }
+    void begin_list(const std::string& name, const ListSpec&) override {
+      out << YAML::Key << name << YAML::Value << YAML::BeginSeq;
+    }
+    void end_list() override { out << YAML::EndSeq; }
+    void begin_item(std::size_t) override {
+      out << YAML::Flow << YAML::BeginMap;
+      ++in_item;
+    }
+    void end_item() override {
+      out << YAML::EndMap;
+      --in_item;
+    }
+  } y;
+  y.with_docs = with_docs;
+  // With scene.objects the one-object short form is not written (it would
+  // not load back next to the list).
   const std::vector<std::string>& short_form = short_form_object_keys();
-  for (const KeySpec& k : schema()) {
-    // With scene.objects the one-object short form is not written (it would
-    // not load back next to the list).
-    if (!c.scene.object_list.empty() && std::find(short_form.begin(), short_form.end(), k.path) != short_form.end())
-      continue;
-    const std::string leaf =
-        enter_sections(out, open, k.path, [&](const std::string& section) { emit_lists(out, c, section); });
-    out << YAML::Key << leaf << YAML::Value;
-    emit_value(out, k, k.get(c));
-    if (with_docs) out << YAML::Comment(k.doc);
-  }
-  while (!open.empty()) {
-    emit_lists(out, c, join_parts(open, open.size()));
-    out << YAML::EndMap;
-    open.pop_back();
-  }
-  out << YAML::EndMap;
-  return std::string(out.c_str()) + "\n";
+  y.out << YAML::BeginMap;
+  detail::walk_keys(c, y, [&](const KeySpec& k) {
+    return c.scene.object_list.empty() || std::find(short_form.begin(), short_form.end(), k.path) == short_form.end();
+  });
+  y.out << YAML::EndMap;
+  return std::string(y.out.c_str()) + "\n";
 }
 
 nlohmann::json to_json(const Config& c) {
-  nlohmann::json j = nlohmann::json::object();
-  for (const KeySpec& k : schema()) {
-    nlohmann::json* node = &j;
-    for (const std::string& part : split_path(k.path)) node = &(*node)[part];
-    *node = json_value(k.get(c));
-  }
-  for (const ListSpec& l : list_schema()) {
-    if (l.size(c) == 0) continue;
-    nlohmann::json* node = &j;
-    for (const std::string& part : split_path(l.path)) node = &(*node)[part];
-    *node = nlohmann::json::array();
-    for (std::size_t i = 0; i < l.size(c); ++i) {
-      nlohmann::json item = nlohmann::json::object();
-      for (const KeySpec& k : l.items) {
-        nlohmann::json* at = &item;
-        for (const std::string& part : split_path(k.path)) at = &(*at)[part];
-        *at = json_value(k.get_at(c, i));
-      }
-      node->push_back(std::move(item));
+  // Sections as objects, lists as arrays of objects; every key.
+  struct Json : detail::KeyVisitor {
+    nlohmann::json root = nlohmann::json::object();
+    std::vector<nlohmann::json*> open{&root};
+    void begin_section(const std::string& name) override { open.push_back(&(*open.back())[name]); }
+    void end_section() override { open.pop_back(); }
+    void key(const std::string& name, const KeySpec&, const Value& v) override { (*open.back())[name] = json_value(v); }
+    void begin_list(const std::string& name, const ListSpec&) override {
+      nlohmann::json& a = (*open.back())[name] = nlohmann::json::array();
+      open.push_back(&a);
     }
-  }
-  return j;
+    void end_list() override { open.pop_back(); }
+    void begin_item(std::size_t) override { open.push_back(&open.back()->emplace_back(nlohmann::json::object())); }
+    void end_item() override { open.pop_back(); }
+  } j;
+  detail::walk_keys(c, j);
+  return j.root;
 }
 
 }  // namespace gfx::config

@@ -8,29 +8,108 @@
 
 namespace gfx::config::detail {
 
+namespace {
+
+KeyNode& child(KeyNode& parent, const std::string& name) {
+  for (KeyNode& n : parent.children)
+    if (n.name == name) return n;
+  KeyNode& n = parent.children.emplace_back();
+  n.name = name;
+  return n;
+}
+
+KeyNode& add_path(KeyNode& root, const std::string& path) {
+  KeyNode* node = &root;
+  for (const std::string& part : split_path(path)) node = &child(*node, part);
+  return *node;
+}
+
+// `path` is the section's dotted path ("" for the root).
+void add_sections(const KeyNode& n, const std::string& path, std::map<std::string, std::vector<std::string>>& out) {
+  if (!n.is_section()) return;
+  out[path] = n.child_names();
+  for (const KeyNode& c : n.children) add_sections(c, path.empty() ? c.name : path + "." + c.name, out);
+}
+
+// Whether walk_keys writes anything of this node.
+bool visible(const KeyNode& n, const Config& c, const std::function<bool(const KeySpec&)>& include) {
+  if (n.key) return !include || include(*n.key);
+  if (n.list) return n.list->size(c) != 0;
+  return std::any_of(n.children.begin(), n.children.end(),
+                     [&](const KeyNode& k) { return visible(k, c, include); });
+}
+
+// The nodes below `n`; `index`: the item whose keys they are (nullptr: the
+// config's own keys).
+void walk(const KeyNode& n, const Config& c, KeyVisitor& v, const std::function<bool(const KeySpec&)>& include,
+          const std::size_t* index) {
+  for (const KeyNode& k : n.children) {
+    if (!visible(k, c, include)) continue;
+    if (k.key) {
+      v.key(k.name, *k.key, index ? k.key->get_at(c, *index) : k.key->get(c));
+    } else if (k.list) {
+      v.begin_list(k.name, *k.list);
+      const KeyNode items = item_tree(*k.list);
+      for (std::size_t i = 0; i < k.list->size(c); ++i) {
+        v.begin_item(i);
+        walk(items, c, v, {}, &i);
+        v.end_item();
+      }
+      v.end_list();
+    } else {
+      v.begin_section(k.name);
+      walk(k, c, v, include, index);
+      v.end_section();
+    }
+  }
+}
+
+}  // namespace
+
+const KeyNode* KeyNode::find(const std::string& relative) const {
+  if (relative.empty()) return this;
+  const KeyNode* node = this;
+  for (const std::string& part : split_path(relative)) {
+    auto it = std::find_if(node->children.begin(), node->children.end(),
+                           [&](const KeyNode& n) { return n.name == part; });
+    if (it == node->children.end()) return nullptr;
+    node = &*it;
+  }
+  return node;
+}
+
+std::vector<std::string> KeyNode::child_names() const {
+  std::vector<std::string> names;
+  for (const KeyNode& n : children) names.push_back(n.name);
+  return names;
+}
+
+const KeyNode& key_tree() {
+  static const KeyNode root = [] {
+    KeyNode r;
+    for (const KeySpec& k : schema()) add_path(r, k.path).key = &k;
+    for (const ListSpec& l : list_schema()) add_path(r, l.path).list = &l;
+    return r;
+  }();
+  return root;
+}
+
+KeyNode item_tree(const ListSpec& l) {
+  KeyNode r;
+  for (const KeySpec& k : l.items) add_path(r, k.path).key = &k;
+  return r;
+}
+
+void walk_keys(const Config& c, KeyVisitor& v, const std::function<bool(const KeySpec&)>& include) {
+  walk(key_tree(), c, v, include, nullptr);
+}
+
 // Every proper prefix of a schema path ("platform", "platform.clocks", ...)
 // with its children in schema order.
 const std::map<std::string, std::vector<std::string>>& sections() {
   static const std::map<std::string, std::vector<std::string>> m = [] {
     std::map<std::string, std::vector<std::string>> out;
-    auto add_child = [&](const std::string& parent, const std::string& child) {
-      auto& v = out[parent];
-      if (std::find(v.begin(), v.end(), child) == v.end()) v.push_back(child);
-    };
-    auto add_path = [&](const std::string& path) {
-      std::string parent;
-      std::size_t start = 0;
-      for (;;) {
-        std::size_t dot = path.find('.', start);
-        std::string name = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-        add_child(parent, name);
-        if (dot == std::string::npos) break;
-        parent = path.substr(0, dot);
-        start = dot + 1;
-      }
-    };
-    for (const KeySpec& k : schema()) add_path(k.path);
-    for (const ListSpec& l : list_schema()) add_path(l.path);
+    add_sections(key_tree(), "", out);
     return out;
   }();
   return m;

@@ -140,16 +140,17 @@ class Loader {
 
   // Applies `value` to the key or section at `path`.
   void apply(const std::string& path, const YAML::Node& value, int key_line) {
-    if (const KeySpec* k = find_key(path)) {
-      const int line = value.IsNull() ? key_line : line_of(value, key_line);
-      k->set(c_, parse_value(*k, value, line));
-      c_.origins[path] = Origin{src_.file, line};
-    } else if (const ListSpec* l = find_list(path)) {
-      apply_list(*l, value, key_line);
-    } else if (is_section(path)) {
-      apply_section(value, path, key_line);
-    } else {
+    const KeyNode* n = key_tree().find(path);
+    if (n == nullptr) {
       fail(key_line, path, unknown_key_message(path));
+    } else if (n->key) {
+      const int line = value.IsNull() ? key_line : line_of(value, key_line);
+      n->key->set(c_, parse_value(*n->key, value, line));
+      c_.origins[path] = Origin{src_.file, line};
+    } else if (n->list) {
+      apply_list(*n->list, value, key_line);
+    } else {
+      apply_section(value, path, key_line);
     }
   }
 
@@ -187,16 +188,18 @@ class Loader {
     if (!map.IsMap()) fail(line_of(map, line), here, "expected a mapping (keys " + join(l.children(rel)) + "), got " + describe(map));
     auto sub_of = [&](const std::string& name) { return rel.empty() ? name : rel + "." + name; };
     auto full_of = [&](const std::string& name) { return prefix + "." + sub_of(name); };
+    const KeyNode items = item_tree(l);
     for_each_key(map, line, here, full_of, [&](const std::string& name, const YAML::Node& value, int key_line) {
       const std::string sub = sub_of(name), full = full_of(name);
-      if (const KeySpec* k = l.find_item(sub)) {
-        KeySpec named = *k;
+      const KeyNode* n = items.find(sub);
+      if (n != nullptr && n->key) {
+        KeySpec named = *n->key;
         named.path = full;
         const int vline = value.IsNull() ? key_line : line_of(value, key_line);
-        k->set_at(c_, index, parse_value(named, value, vline));
+        n->key->set_at(c_, index, parse_value(named, value, vline));
         c_.origins[full] = Origin{src_.file, vline};
         set_keys.insert(sub);
-      } else if (l.is_item_section(sub)) {
+      } else if (n != nullptr) {
         apply_item_section(l, index, value, sub, prefix, key_line, set_keys);
       } else {
         fail(key_line, full, "unknown key (expected one of " + join(l.children(rel)) + " under " + here + ")");

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "gfx/config/schema.h"
+#include "load_parts.h"
 
 namespace gfx::config {
 
@@ -17,23 +18,15 @@ const KeySpec* ListSpec::find_item(const std::string& relative) const {
 }
 
 bool ListSpec::is_item_section(const std::string& relative) const {
-  for (const KeySpec& k : items)
-    if (k.path.size() > relative.size() && k.path.compare(0, relative.size(), relative) == 0 &&
-        k.path[relative.size()] == '.')
-      return true;
-  return false;
+  const detail::KeyNode tree = detail::item_tree(*this);
+  const detail::KeyNode* n = tree.find(relative);
+  return n != nullptr && n != &tree && n->is_section();
 }
 
 std::vector<std::string> ListSpec::children(const std::string& section) const {
-  std::vector<std::string> out;
-  const std::string prefix = section.empty() ? "" : section + ".";
-  for (const KeySpec& k : items) {
-    if (k.path.compare(0, prefix.size(), prefix) != 0) continue;
-    const std::string rest = k.path.substr(prefix.size());
-    const std::string name = rest.substr(0, rest.find('.'));
-    if (std::find(out.begin(), out.end(), name) == out.end()) out.push_back(name);
-  }
-  return out;
+  const detail::KeyNode tree = detail::item_tree(*this);
+  const detail::KeyNode* n = tree.find(section);
+  return n != nullptr && n->is_section() ? n->child_names() : std::vector<std::string>{};
 }
 
 const std::vector<std::string>& short_form_object_keys() {

@@ -245,6 +245,36 @@ TEST(Dump, JsonNestsByPath) {
   EXPECT_EQ(j["display"]["double_buffer"], true);
 }
 
+// The lists: at the end of their section, an item a flow map with its own
+// sections; with scene.objects the short form's keys (and the sections
+// that only they fill) are left out of the YAML, not of the JSON.
+TEST(Dump, ListsAsItemsAtTheEndOfTheirSection) {
+  const Config c = parse_config("scene:\n  objects:\n    - {model: cube, transform: {translate: [1, 2, 3]}}\n"
+                                "    - {model: grid, color: [1, 2, 3]}\n"
+                                "  camera:\n    path:\n      - {frame: 0, eye: [0, 0, 5], target: [0, 0, 0]}\n",
+                                "o.yaml");
+  const std::string yaml = dump_yaml(c);
+  EXPECT_NE(yaml.find("    projection: perspective\n    path:\n      - {frame: 0, eye: [0, 0, 5], target: [0, 0, 0]}\n"
+                      "  background:"),
+            std::string::npos)
+      << yaml;
+  EXPECT_NE(yaml.find("  color_2d: [255, 255, 255]\n  objects:\n    - {model: cube, transform: {translate: [1, 2, 3], "
+                      "rotate_deg: [0, 0, 0], scale: 1}, color: [255, 255, 255], animation: "),
+            std::string::npos)
+      << yaml;
+  EXPECT_EQ(yaml.find("  transform:"), std::string::npos) << yaml;
+  EXPECT_EQ(yaml.find("  animation:"), std::string::npos) << yaml;
+  EXPECT_EQ(yaml.find("\n  model:"), std::string::npos) << yaml;
+  EXPECT_EQ(dump_yaml(parse_config(yaml, "p.yaml")), yaml);
+  const nlohmann::json j = to_json(c);
+  EXPECT_EQ(j["scene"]["objects"].size(), 2u);
+  EXPECT_EQ(j["scene"]["objects"][0]["transform"]["translate"], nlohmann::json::array({1.0, 2.0, 3.0}));
+  EXPECT_EQ(j["scene"]["objects"][1]["color"], nlohmann::json::array({1, 2, 3}));
+  EXPECT_EQ(j["scene"]["camera"]["path"][0]["eye"], nlohmann::json::array({0.0, 0.0, 5.0}));
+  EXPECT_EQ(j["scene"]["model"], "cube");  // the short form too
+  EXPECT_FALSE(to_json(Config{})["scene"].contains("objects"));
+}
+
 TEST(Schema, PathsAreUniqueAndSectionsContiguous) {
   std::set<std::string> seen;
   for (const KeySpec& k : schema()) {
