@@ -9,6 +9,8 @@ target_link_libraries(gfx_stage_bench INTERFACE gfx_numeric gfx_pipeline_stage P
 
 gfx_add_test(stage_timing_test SYSTEMC SOURCES stage_timing_test.cpp LIBS gfx_stage_bench)
 gfx_add_test(stage_module_test SYSTEMC SOURCES stage_module_test.cpp LIBS gfx_stage_bench)
+# lt's chain carried depth first against the stamp chain stepped (toy stages).
+gfx_add_test(lt_chain_test SYSTEMC SOURCES lt_chain_test.cpp LIBS gfx_stage_bench)
 # The clocked core of fidelity cycle alone (no SystemC kernel, plain gtest main).
 gfx_add_test(cycle_stage_test SOURCES cycle_stage_test.cpp LIBS gfx_pipeline_cycle)
 # The Chrome trace writer alone (plain C++).

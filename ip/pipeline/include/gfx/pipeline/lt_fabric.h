@@ -2,8 +2,8 @@
 // Fidelity lt: the stages have no thread and the FIFOs carry nothing. The
 // CPU's writes are gathered into a batch (StageParams::lt_batch_tokens), and
 // the batch is carried through the chain token by token in the timestamp
-// algebra (stamp_chain.h), every stage ungated: a token goes as far as it
-// can before the next one enters, so the take that makes room for a token
+// algebra (lt_chain.h), every stage ungated: a token goes down the whole
+// chain before the next one enters, so the take that makes room for a token
 // is always known when it is put, and batches stay whole (they are cut only
 // by a marker that must go now, by the batch size, and by any CPU access
 // that is not a vertex write: settle()).
@@ -25,7 +25,7 @@
 #include <systemc>
 
 #include "gfx/pipeline/fabric.h"
-#include "gfx/pipeline/stamp_chain.h"
+#include "gfx/pipeline/lt_chain.h"
 
 namespace gfx::pipeline {
 
@@ -75,7 +75,7 @@ class LtFabric final : public sc_core::sc_module, public Fabric<T> {
   // The FIFO holds nothing between batches (every token carried is through);
   // it shows the batch not yet carried.
   InputFifoState input_fifo() const override {
-    const unsigned cap = chain_.input.in.capacity();
+    const unsigned cap = chain_.input.capacity();
     const unsigned level = static_cast<unsigned>(std::min<std::size_t>(batch_.size(), cap));
     return InputFifoState{level, level >= cap};
   }
@@ -114,17 +114,14 @@ class LtFabric final : public sc_core::sc_module, public Fabric<T> {
   }
 
   void carry_batch() {
-    const auto always = [](const sc_time&) { return true; };
     look_ahead();
     for (Token<HostVertex>& tok : batch_) {
       // The CPU's write enters once the input stage took the token
       // almost_full before it; until then the bus access is held.
       const sc_time nominal = tok.t;
-      tok.t = std::max(edge_after(nominal + lag_, input_period_), chain_.input.in.room());
+      tok.t = std::max(edge_after(nominal + lag_, input_period_), chain_.input.room());
       lag_ = tok.t - nominal;
-      chain_.input.in.put(tok.t);
-      chain_.enter(std::move(tok));
-      chain_.advance(always);
+      chain_.enter(tok);
     }
     batch_.clear();
     forget_look_ahead();
@@ -146,7 +143,7 @@ class LtFabric final : public sc_core::sc_module, public Fabric<T> {
   std::vector<Vtx> ahead_[2];         // what one stage expects to emit, the next one's input
   sc_time lag_ = sc_core::SC_ZERO_TIME;  // how far the input held the CPU beyond its own time
   sc_time input_period_;
-  StampChain<T> chain_;
+  LtChain<T> chain_;
   std::deque<std::pair<sc_time, std::function<void()>>> calls_;
   sc_core::sc_event due_;
 };

@@ -1,0 +1,166 @@
+// SPDX-License-Identifier: Apache-2.0
+// Fidelity lt: the pipeline in the timestamp algebra, carried depth first.
+// The same algebra as stamp_chain.h (which at also runs, with a gated
+// rasterizer and an observer), for each stage and each token in order:
+//
+//   take  = max(free, put)        the stage takes the token off its FIFO
+//   start = max(stamp, free)      its work starts (stall_in before)
+//   free  = busy_until            the module's work says (StageModule::process)
+//   put   = max(free, room)       each result enters the next FIFO once the
+//                                 consumer took the token almost_full before it
+//                                 (the stage is held meanwhile: stall_out)
+//   stamp = max(ready, put)
+//
+// At lt no stage is gated, so every token can go down the whole chain before
+// the next one enters: each result a stage emits is put and then taken and
+// worked on by the next stage at once, before the stage's next result is
+// put. The take that makes room for a put is then always known (the FIFO
+// before it is empty by the time), and the values are those of any other
+// order the equations allow: each stage still works on its tokens in their
+// order, and what a stage does touches only its own state. So a FIFO here is
+// a ring of take times, not a queue of tokens, and a token is never copied
+// between stages: the results a stage emitted are handed down from its own
+// buffer.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include <systemc>
+
+#include "gfx/pipeline/fabric.h"
+#include "gfx/pipeline/stamp_chain.h"
+
+namespace gfx::pipeline {
+
+// One stage and the FIFO into it.
+template <class In, class Out>
+class LtStage {
+  using sc_time = sc_core::sc_time;
+
+ public:
+  explicit LtStage(StageModule<In, Out>* m)
+      : module(m), cap_(std::max(1u, m->timing().params().almost_full)), mask_(ring_slots(cap_) - 1),
+        takes_(mask_ + 1, sc_core::SC_ZERO_TIME), window_(cap_ + 2),
+        starts_(ring_slots(window_), sc_core::SC_ZERO_TIME) {}
+
+  StageModule<In, Out>* module;
+
+  unsigned capacity() const { return static_cast<unsigned>(cap_); }
+  // The earliest time the next token may enter the FIFO: once the token
+  // `capacity` before it was taken (every earlier token was).
+  const sc_time& room() const { return taken_ < cap_ ? sc_core::SC_ZERO_TIME : takes_[(taken_ - cap_) & mask_]; }
+
+  // The stage takes `tok` (put into its FIFO at `put`) and works on it;
+  // returns its results (valid until its next token). `free()` is then
+  // when it can put the first of them.
+  Batch<Out>& work(const Token<In>& tok, const sc_time& put) {
+    takes_[taken_++ & mask_] = std::max(free_, put);
+    const sc_time start = std::max(tok.t, free_);
+    if (start > free_) stall_in_ += start - free_;
+    // Tokens that arrived before this one and had not started by its
+    // arrival (starts and arrivals both grow: a sliding window).
+    const std::uint64_t mask = starts_.size() - 1;
+    while (oldest_ < started_ && starts_[oldest_ & mask] <= tok.t) ++oldest_;
+    if (started_ - oldest_ > window_ - 2) oldest_ = started_ - (window_ - 2);
+    max_occupancy_ = std::max<std::uint64_t>(max_occupancy_, started_ - oldest_ + 1);
+    starts_[started_++ & mask] = start;
+    out_.clear();
+    const sc_time until = module->process(tok, start, out_);
+    busy_ += until - start;
+    free_ = until;
+    return out_;
+  }
+
+  // One of its results enters the next stage's FIFO (room: next.room()):
+  // the stage is held until there is room; returns the put time and
+  // stamps the result.
+  const sc_time& put(Token<Out>& e, const sc_time& room) {
+    if (room > free_) {
+      stall_out_ += room - free_;
+      free_ = room;
+    }
+    if (free_ > e.t) e.t = free_;
+    return free_;
+  }
+
+  void publish() {
+    StageTiming& t = module->timing();
+    t.counters.busy_cycles = t.to_cycles(busy_);
+    t.counters.stall_in_cycles = t.to_cycles(stall_in_);
+    t.counters.stall_out_cycles = t.to_cycles(stall_out_);
+    t.counters.max_fifo_occupancy = max_occupancy_;
+  }
+
+ private:
+  std::uint64_t cap_, mask_;    // mask_ + 1 slots
+  std::vector<sc_time> takes_;  // ring of the latest take times
+  std::uint64_t taken_ = 0;     // tokens taken so far
+  sc_time free_ = sc_core::SC_ZERO_TIME;
+  sc_time busy_ = sc_core::SC_ZERO_TIME, stall_in_ = sc_core::SC_ZERO_TIME, stall_out_ = sc_core::SC_ZERO_TIME;
+  std::uint64_t window_;                  // the latest starts that count (FIFO occupancy)
+  std::vector<sc_time> starts_;           // ring of them (a power of two slots)
+  std::uint64_t started_ = 0, oldest_ = 0, max_occupancy_ = 0;
+  Batch<Out> out_;  // the results of the token taken last
+};
+
+// The whole chain: input, the units, float to integer, the rasterizer.
+template <class T>
+class LtChain {
+  using Vtx = Vertex<T>;
+  using sc_time = sc_core::sc_time;
+
+ public:
+  explicit LtChain(const StageChain<T>& chain)
+      : input(chain.input), float_to_int(chain.float_to_int), rasterizer(chain.rasterizer) {
+    units.reserve(chain.units.size());
+    for (auto* u : chain.units) units.emplace_back(u);
+  }
+
+  LtStage<HostVertex, Vtx> input;
+  std::vector<LtStage<Vtx, Vtx>> units;
+  LtStage<Vtx, ScreenLine> float_to_int;
+  LtStage<ScreenLine, int> rasterizer;
+
+  // The CPU's write, stamped with the time it entered the input FIFO (once
+  // input.room() allowed), through the whole chain.
+  void enter(const Token<HostVertex>& tok) {
+    for (Token<Vtx>& e : input.work(tok, tok.t)) {
+      const sc_time put = input.put(e, room_after(0));
+      to_unit(0, e, put);
+    }
+  }
+
+  void publish() {
+    input.publish();
+    for (auto& u : units) u.publish();
+    float_to_int.publish();
+    rasterizer.publish();
+  }
+
+ private:
+  // The room in the FIFO into units[k] (float to integer's after the last).
+  const sc_time& room_after(std::size_t k) const { return k < units.size() ? units[k].room() : float_to_int.room(); }
+
+  void to_unit(std::size_t k, const Token<Vtx>& tok, const sc_time& put) {
+    if (k == units.size()) {
+      to_float_to_int(tok, put);
+      return;
+    }
+    LtStage<Vtx, Vtx>& u = units[k];
+    for (Token<Vtx>& e : u.work(tok, put)) {
+      const sc_time p = u.put(e, room_after(k + 1));
+      to_unit(k + 1, e, p);
+    }
+  }
+
+  void to_float_to_int(const Token<Vtx>& tok, const sc_time& put) {
+    for (Token<ScreenLine>& e : float_to_int.work(tok, put)) {
+      const sc_time p = float_to_int.put(e, rasterizer.room());
+      rasterizer.work(e, p);  // its results (none but markers) go nowhere
+    }
+  }
+};
+
+}  // namespace gfx::pipeline
