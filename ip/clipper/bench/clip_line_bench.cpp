@@ -19,11 +19,11 @@
 #include <vector>
 
 #include "gfx/clipper/clip_line.h"
+#include "gfx/numeric/testing/formats.h"
 
 namespace {
 
 namespace cl = gfx::clipper;
-using gfx::numeric::Float18;
 using gfx::numeric::FloatFlags;
 using gfx::numeric::NumberFormat;
 using gfx::numeric::Vec4;
@@ -112,10 +112,8 @@ void BM_clip_line(benchmark::State& state) {
   BENCHMARK_TEMPLATE(BM_clip_line, T, outside)->Name("BM_clip_line/" fmt "/outside");   \
   BENCHMARK_TEMPLATE(BM_clip_line, T, crossing)->Name("BM_clip_line/" fmt "/crossing"); \
   BENCHMARK_TEMPLATE(BM_clip_line, T, spanning)->Name("BM_clip_line/" fmt "/spanning"); \
-  BENCHMARK_TEMPLATE(BM_clip_line, T, mix)->Name("BM_clip_line/" fmt "/mix")
+  BENCHMARK_TEMPLATE(BM_clip_line, T, mix)->Name("BM_clip_line/" fmt "/mix");
 
-GFX_KINDS(Float18, "float18");
-GFX_KINDS(float, "float32");
-GFX_KINDS(double, "double");
+GFX_FOR_EACH_FORMAT(GFX_KINDS)
 
 }  // namespace

@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "gfx/matrix_transform/matrices.h"
 #include "gfx/matrix_transform/matrix_batch.h"
+#include "gfx/matrix_transform/testing/default_chain.h"
 
 namespace {
 
@@ -37,18 +37,13 @@ struct Setup {
   std::vector<T> x, y, z, w;
 
   Setup() {
-    mt::Camera cam;
-    cam.eye = {0.0, 0.0, 4.0};
-    cam.target = {0.0, 0.0, 0.0};
-    cam.fov_y_deg = 45.0;
-    cam.near = 1.0;
-    cam.far = 10.0;
     FloatFlags f;
-    auto conv = [&](const glm::dmat4& m) { return mt::matrix_from_rows<T>(mt::to_float_rows(m), f); };
-    world = mt::BatchUnit<T>(conv(mt::model_matrix({0.0, 0.0, 0.0}, {20.0, 0.0, 0.0}, {1.0, 1.0, 1.0})), false);
-    view = mt::BatchUnit<T>(conv(mt::normalize_perspective(cam, 320.0 / 240.0)), false);
-    projection = mt::BatchUnit<T>(conv(mt::perspective_to_parallel(mt::perspective_z_min(cam))), true);
-    screen = mt::BatchUnit<T>(conv(mt::viewport(320, 240)), false);
+    const mt::testing::Chain c =
+        mt::testing::default_chain(mt::model_matrix({0.0, 0.0, 0.0}, {20.0, 0.0, 0.0}, {1.0, 1.0, 1.0}));
+    world = mt::BatchUnit<T>(mt::testing::in_format<T>(c.world, f), false);
+    view = mt::BatchUnit<T>(mt::testing::in_format<T>(c.view, f), false);
+    projection = mt::BatchUnit<T>(mt::testing::in_format<T>(c.projection, f), true);
+    screen = mt::BatchUnit<T>(mt::testing::in_format<T>(c.screen, f), false);
     std::mt19937 rng(0x3A7);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     for (std::size_t i = 0; i < kCount; ++i) {

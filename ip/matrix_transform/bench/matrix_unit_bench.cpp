@@ -14,13 +14,13 @@
 #include <random>
 #include <vector>
 
-#include "gfx/matrix_transform/matrices.h"
 #include "gfx/matrix_transform/matrix_unit.h"
+#include "gfx/matrix_transform/testing/default_chain.h"
+#include "gfx/numeric/testing/formats.h"
 
 namespace {
 
 namespace mt = gfx::matrix_transform;
-using gfx::numeric::Float18;
 using gfx::numeric::FloatFlags;
 using gfx::numeric::Vec4;
 
@@ -32,19 +32,12 @@ struct Unit {
   std::vector<Vec4<T>> vertices;
 
   Unit() {
-    mt::Camera cam;
-    cam.eye = {0.0, 0.0, 4.0};
-    cam.target = {0.0, 0.0, 0.0};
-    cam.fov_y_deg = 45.0;
-    cam.near = 1.0;
-    cam.far = 10.0;
     FloatFlags f;
-    world = mt::matrix_from_rows<T>(
-        mt::to_float_rows(mt::model_matrix({0.0, -0.2, 0.0}, {20.0, 30.0, 0.0}, {0.8, 0.8, 0.8})), f);
-    view = mt::matrix_from_rows<T>(mt::to_float_rows(mt::normalize_perspective(cam, 320.0 / 240.0)), f);
-    projection =
-        mt::matrix_from_rows<T>(mt::to_float_rows(mt::perspective_to_parallel(mt::perspective_z_min(cam))), f);
-    screen = mt::matrix_from_rows<T>(mt::to_float_rows(mt::viewport(320, 240)), f);
+    const mt::testing::Chain c = mt::testing::default_chain(mt::testing::turned_model());
+    world = mt::testing::in_format<T>(c.world, f);
+    view = mt::testing::in_format<T>(c.view, f);
+    projection = mt::testing::in_format<T>(c.projection, f);
+    screen = mt::testing::in_format<T>(c.screen, f);
     std::mt19937 rng(0x3A7);
     std::uniform_real_distribution<float> d(-1.0f, 1.0f);
     for (int i = 0; i < kCount; ++i) vertices.push_back(mt::vertex_from_float<T>(d(rng), d(rng), d(rng), 1.0f, f));
@@ -91,13 +84,8 @@ void BM_chain(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kCount);
 }
 
-#define GFX_FORMATS(bm)                                  \
-  BENCHMARK_TEMPLATE(bm, Float18)->Name(#bm "/float18"); \
-  BENCHMARK_TEMPLATE(bm, float)->Name(#bm "/float32");   \
-  BENCHMARK_TEMPLATE(bm, double)->Name(#bm "/double")
-
-GFX_FORMATS(BM_multiply);
-GFX_FORMATS(BM_transform_normalize);
-GFX_FORMATS(BM_chain);
+GFX_BENCHMARK_FORMATS(BM_multiply);
+GFX_BENCHMARK_FORMATS(BM_transform_normalize);
+GFX_BENCHMARK_FORMATS(BM_chain);
 
 }  // namespace

@@ -14,8 +14,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "gfx/matrix_transform/matrices.h"
 #include "gfx/matrix_transform/matrix_batch.h"
+#include "gfx/matrix_transform/testing/default_chain.h"
 
 namespace {
 
@@ -181,7 +181,7 @@ void expect_same_as_scalar(const Case<T>& c, const char* what) {
 template <class T>
 mt::Mat4<T> converted(const glm::dmat4& m) {
   FloatFlags f;
-  return mt::matrix_from_rows<T>(mt::to_float_rows(m), f);
+  return mt::testing::in_format<T>(m, f);
 }
 
 template <class T>
@@ -199,17 +199,12 @@ TEST(MatrixBatchTargets, AtLeastOneSimdTarget) {
 // lines reach behind the eye (w near 0) and past the viewport.
 TYPED_TEST(MatrixBatch, PlatformChainMatchesScalar) {
   using T = TypeParam;
-  mt::Camera cam;
-  cam.eye = {0.0, 0.0, 4.0};
-  cam.target = {0.0, 0.0, 0.0};
-  cam.fov_y_deg = 45.0;
-  cam.near = 1.0;
-  cam.far = 10.0;
+  const mt::testing::Chain m = mt::testing::default_chain(mt::testing::turned_model());
   Case<T> c;
-  c.units.emplace_back(converted<T>(mt::model_matrix({0.0, -0.2, 0.0}, {20.0, 30.0, 0.0}, {0.8, 0.8, 0.8})), false);
-  c.units.emplace_back(converted<T>(mt::normalize_perspective(cam, 320.0 / 240.0)), false);
-  c.units.emplace_back(converted<T>(mt::perspective_to_parallel(mt::perspective_z_min(cam))), true);
-  c.units.emplace_back(converted<T>(mt::viewport(320, 240)), false);
+  c.units.emplace_back(converted<T>(m.world), false);
+  c.units.emplace_back(converted<T>(m.view), false);
+  c.units.emplace_back(converted<T>(m.projection), true);
+  c.units.emplace_back(converted<T>(m.screen), false);
   Values<T> v(7);
   for (int i = 0; i < 1003; ++i) c.vertices.push_back({v.of(v.uniform(-6, 6)), v.of(v.uniform(-6, 6)),
                                                        v.of(v.uniform(-6, 6)), v.of(1.0)});

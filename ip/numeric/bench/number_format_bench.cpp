@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "gfx/numeric/number_format.h"
+#include "gfx/numeric/testing/formats.h"
 
 namespace {
 
-using gfx::numeric::Float18;
 using gfx::numeric::FloatFlags;
 using gfx::numeric::NumberFormat;
 
@@ -100,19 +100,14 @@ void BM_from_float(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kCount);
 }
 
-#define GFX_FORMATS(bm) \
-  BENCHMARK_TEMPLATE(bm, Float18)->Name(#bm "/float18"); \
-  BENCHMARK_TEMPLATE(bm, float)->Name(#bm "/float32");   \
-  BENCHMARK_TEMPLATE(bm, double)->Name(#bm "/double")
-
-GFX_FORMATS(BM_add);
-GFX_FORMATS(BM_sub);
-GFX_FORMATS(BM_mul);
-GFX_FORMATS(BM_div);
-GFX_FORMATS(BM_lt);
-GFX_FORMATS(BM_from_float);
-GFX_FORMATS(BM_from_double);
-GFX_FORMATS(BM_to_double);
-GFX_FORMATS(BM_to_int_floor);
+GFX_BENCHMARK_FORMATS(BM_add);
+GFX_BENCHMARK_FORMATS(BM_sub);
+GFX_BENCHMARK_FORMATS(BM_mul);
+GFX_BENCHMARK_FORMATS(BM_div);
+GFX_BENCHMARK_FORMATS(BM_lt);
+GFX_BENCHMARK_FORMATS(BM_from_float);
+GFX_BENCHMARK_FORMATS(BM_from_double);
+GFX_BENCHMARK_FORMATS(BM_to_double);
+GFX_BENCHMARK_FORMATS(BM_to_int_floor);
 
 }  // namespace

@@ -18,12 +18,12 @@
 #include <vector>
 
 #include "gfx/float_to_int/float_to_int.h"
+#include "gfx/numeric/testing/formats.h"
 #include "gfx/rasterizer/draw_line.h"
 
 namespace {
 
 namespace f2i = gfx::float_to_int;
-using gfx::numeric::Float18;
 using gfx::numeric::FloatFlags;
 using gfx::numeric::NumberFormat;
 using gfx::rasterizer::draw_line;
@@ -112,10 +112,8 @@ BENCHMARK_TEMPLATE(BM_draw_line, mixed)->Name("BM_draw_line/mix");
 #define GFX_MIXES(T, fmt)                                                                   \
   BENCHMARK_TEMPLATE(BM_to_pixel_draw, T, short_lines)->Name("BM_to_pixel_draw/" fmt "/short"); \
   BENCHMARK_TEMPLATE(BM_to_pixel_draw, T, long_lines)->Name("BM_to_pixel_draw/" fmt "/long");   \
-  BENCHMARK_TEMPLATE(BM_to_pixel_draw, T, mixed)->Name("BM_to_pixel_draw/" fmt "/mix")
+  BENCHMARK_TEMPLATE(BM_to_pixel_draw, T, mixed)->Name("BM_to_pixel_draw/" fmt "/mix");
 
-GFX_MIXES(Float18, "float18");
-GFX_MIXES(float, "float32");
-GFX_MIXES(double, "double");
+GFX_FOR_EACH_FORMAT(GFX_MIXES)
 
 }  // namespace
