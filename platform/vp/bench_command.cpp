@@ -216,35 +216,15 @@ int bench(const BenchOptions& o) {
       const Point* lt = find(s, "lt", f);
       const Point* at = find(s, "at", f);
       const Point* cy = find(s, "cycle", f);
-      if (ref && lt) {
-        g1.by_scene[s] = lt->wall() / ref->wall();
-        g1.by_scene_cpu[s] = lt->cpu() / ref->cpu();
-      }
-      if (lt && fs::path(s).stem() == "sphere70k") {
-        g2.by_scene[s] = lt->speed_ratio();
-        g2.by_scene_cpu[s] = lt->sim_time_ns * 1e-9 / lt->cpu();
-      }
-      if (at) {
-        g3.by_scene[s] = at->speed_ratio();
-        g3.by_scene_cpu[s] = at->sim_time_ns * 1e-9 / at->cpu();
-      }
-      if (cy) {
-        g4.by_scene[s] = cy->cycles_per_s();
-        g4.by_scene_cpu[s] = cy->sim_time_ns * cy->sys_mhz / 1000.0 / cy->cpu();
-      }
       const Point* iss = find(s, "lt", f, "rv32");
-      if (lt && iss && fs::path(s).stem() == "sphere70k") {
-        g5.by_scene[s] = iss->wall() / lt->wall();
-        g5.by_scene_cpu[s] = iss->cpu() / lt->cpu();
-      }
-      if (at && fs::path(s).stem() == "sphere70k") {
-        g6.by_scene[s] = at->speed_ratio();
-        g6.by_scene_cpu[s] = at->sim_time_ns * 1e-9 / at->cpu();
-        if (cy) {
-          g7.by_scene[s] = at->wall() / cy->wall();
-          g7.by_scene_cpu[s] = at->cpu() / cy->cpu();
-        }
-      }
+      const bool sphere = fs::path(s).stem() == "sphere70k";
+      if (ref && lt) g1.set(s, lt->wall() / ref->wall(), lt->cpu() / ref->cpu());
+      if (lt && sphere) g2.set(s, lt->speed_ratio(), lt->cpu_speed_ratio());
+      if (at) g3.set(s, at->speed_ratio(), at->cpu_speed_ratio());
+      if (cy) g4.set(s, cy->cycles_per_s(), cy->cycles_per_cpu_s());
+      if (lt && iss && sphere) g5.set(s, iss->wall() / lt->wall(), iss->cpu() / lt->cpu());
+      if (at && sphere) g6.set(s, at->speed_ratio(), at->cpu_speed_ratio());
+      if (at && cy && sphere) g7.set(s, at->wall() / cy->wall(), at->cpu() / cy->cpu());
     }
     // The reference level against real time (the simulated frame of a timed
     // level in the same run) and against Mesa's softpipe (float32).
@@ -258,8 +238,7 @@ int bench(const BenchOptions& o) {
         if (!timed) timed = find(s, l, f);
       if (ref && timed && timed->sim_time_ns > 0) {
         const double sim_s = timed->sim_time_ns * 1e-9;
-        g8.by_scene[s] = ref->wall() / sim_s;
-        g8.by_scene_cpu[s] = ref->cpu() / sim_s;
+        g8.set(s, ref->wall() / sim_s, ref->cpu() / sim_s);
         g9.by_scene[s] = median(ref->process_wall_s) / sim_s;
       }
       const auto sp = softpipe.by_scene.find(s);

@@ -54,6 +54,9 @@ struct Point {
     if (!timed() || wall() <= 0) return std::nullopt;
     return sim_time_ns * sys_mhz / 1000.0 / wall();
   }
+  // The same two per second of the child process's CPU time.
+  double cpu_speed_ratio() const { return sim_time_ns * 1e-9 / cpu(); }
+  double cycles_per_cpu_s() const { return sim_time_ns * sys_mhz / 1000.0 / cpu(); }
   // Frames per wall-clock second of the run (not the simulated frames/s).
   std::optional<double> wall_frames_per_s() const {
     if (wall() <= 0) return std::nullopt;

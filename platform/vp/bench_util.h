@@ -35,6 +35,12 @@ struct Goal {
   std::map<std::string, std::optional<double>> by_scene_cpu;  // the same from process CPU time
   std::string note;  // why n/a
 
+  // A scene's value from the wall times and from the process CPU times.
+  void set(const std::string& scene, std::optional<double> from_wall, std::optional<double> from_cpu) {
+    by_scene[scene] = from_wall;
+    by_scene_cpu[scene] = from_cpu;
+  }
+
   std::optional<double> worst() const {
     std::optional<double> w;
     for (const auto& [s, v] : by_scene)
