@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "enum_names.h"
+
 namespace gfx::config {
 
 double Clocks::mhz(const std::string& domain) const {
@@ -87,34 +89,12 @@ InputError Config::error_at(const std::string& key, const std::string& message) 
   return InputError(path.empty() ? "(defaults)" : path, 0, key, message);
 }
 
-std::string fidelity_name(Fidelity f) {
-  switch (f) {
-    case Fidelity::reference: return "reference";
-    case Fidelity::lt: return "lt";
-    case Fidelity::at: return "at";
-    case Fidelity::cycle: break;
-  }
-  return "cycle";
-}
-
-std::string display_mode_name(DisplayMode m) {
-  switch (m) {
-    case DisplayMode::frame: return "frame";
-    case DisplayMode::timed: return "timed";
-    case DisplayMode::off: break;
-  }
-  return "off";
-}
-
-std::string projection_name(Projection p) { return p == Projection::parallel ? "parallel" : "perspective"; }
-
-std::string isa_name(Isa i) { return i == Isa::rv32 ? "rv32" : "host"; }
-
-std::string elaborate_name(Elaborate e) {
-  return e == Elaborate::all ? "all" : e == Elaborate::minimal ? "minimal" : "scene";
-}
-
-std::string primitive_name(Primitive p) { return p == Primitive::line_strip ? "line_strip" : "line_list"; }
+std::string fidelity_name(Fidelity f) { return detail::name_of(f); }
+std::string display_mode_name(DisplayMode m) { return detail::name_of(m); }
+std::string projection_name(Projection p) { return detail::name_of(p); }
+std::string isa_name(Isa i) { return detail::name_of(i); }
+std::string elaborate_name(Elaborate e) { return detail::name_of(e); }
+std::string primitive_name(Primitive p) { return detail::name_of(p); }
 
 std::vector<Object> Scene::objects() const {
   if (!object_list.empty()) return object_list;

@@ -6,15 +6,19 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <type_traits>
 #include <utility>
 
 #include <fmt/format.h>
+
+#include "enum_names.h"
 
 namespace gfx::config {
 
 namespace {
 
-// Value <-> member conversions, one overload per member type.
+// Value <-> member conversions, one overload per member type; an enum as
+// its name (enum_names.h).
 Value to_value(bool v) { return v; }
 Value to_value(int v) { return static_cast<long long>(v); }
 Value to_value(std::uint32_t v) { return static_cast<long long>(v); }
@@ -22,14 +26,12 @@ Value to_value(double v) { return v; }
 Value to_value(const std::string& v) { return v; }
 Value to_value(const glm::dvec3& v) { return v; }
 Value to_value(const Rgb& v) { return v; }
-Value to_value(Fidelity v) { return fidelity_name(v); }
-Value to_value(DisplayMode v) { return display_mode_name(v); }
-Value to_value(Projection v) { return projection_name(v); }
-Value to_value(Elaborate v) { return elaborate_name(v); }
-Value to_value(Isa v) { return isa_name(v); }
 Value to_value(const Lines2d& v) { return v; }
 Value to_value(numeric::Format v) { return std::string(numeric::format_name(v)); }
-Value to_value(Primitive v) { return primitive_name(v); }
+template <class E, class = std::enable_if_t<std::is_enum_v<E>>>
+Value to_value(E v) {
+  return detail::name_of(v);
+}
 
 void from_value(const Value& v, bool& out) { out = std::get<bool>(v); }
 void from_value(const Value& v, int& out) { out = static_cast<int>(std::get<long long>(v)); }
@@ -40,30 +42,13 @@ void from_value(const Value& v, double& out) { out = std::get<double>(v); }
 void from_value(const Value& v, std::string& out) { out = std::get<std::string>(v); }
 void from_value(const Value& v, glm::dvec3& out) { out = std::get<glm::dvec3>(v); }
 void from_value(const Value& v, Rgb& out) { out = std::get<Rgb>(v); }
-void from_value(const Value& v, Fidelity& out) {
-  const std::string& s = std::get<std::string>(v);
-  for (Fidelity f : {Fidelity::reference, Fidelity::lt, Fidelity::at, Fidelity::cycle})
-    if (fidelity_name(f) == s) out = f;
-}
-void from_value(const Value& v, DisplayMode& out) {
-  const std::string& s = std::get<std::string>(v);
-  for (DisplayMode m : {DisplayMode::frame, DisplayMode::timed, DisplayMode::off})
-    if (display_mode_name(m) == s) out = m;
-}
-void from_value(const Value& v, Projection& out) {
-  out = std::get<std::string>(v) == "parallel" ? Projection::parallel : Projection::perspective;
-}
-void from_value(const Value& v, Elaborate& out) {
-  const std::string& s = std::get<std::string>(v);
-  out = s == "all" ? Elaborate::all : s == "minimal" ? Elaborate::minimal : Elaborate::scene;
-}
-void from_value(const Value& v, Isa& out) { out = std::get<std::string>(v) == "rv32" ? Isa::rv32 : Isa::host; }
 void from_value(const Value& v, Lines2d& out) { out = std::get<Lines2d>(v); }
-void from_value(const Value& v, Primitive& out) {
-  out = std::get<std::string>(v) == "line_strip" ? Primitive::line_strip : Primitive::line_list;
-}
 void from_value(const Value& v, numeric::Format& out) {
   numeric::parse_format(std::get<std::string>(v), out);
+}
+template <class E, class = std::enable_if_t<std::is_enum_v<E>>>
+void from_value(const Value& v, E& out) {
+  detail::value_of(std::get<std::string>(v), out);
 }
 
 struct Table {
@@ -71,11 +56,15 @@ struct Table {
 
   // A key of the config: `ref` is a generic lambda returning the member for
   // a (const) Config&.
+  // The key of a config enum takes its names (enum_names.h) as choices.
   template <class Ref>
   KeySpec& add(std::string path, KeyType type, std::string doc, Ref ref) {
     KeySpec& k = add_key(std::move(path), type, std::move(doc));
     k.get = [ref](const Config& c) { return to_value(ref(c)); };
     k.set = [ref](Config& c, const Value& v) { from_value(v, ref(c)); };
+    using Member = std::decay_t<decltype(ref(std::declval<Config&>()))>;
+    if constexpr (std::is_enum_v<Member> && !std::is_same_v<Member, numeric::Format>)
+      k.choices = detail::all_names<Member>();
     return k;
   }
   // A key of a list's items: `ref` returns the member for (Config&, index).
@@ -121,9 +110,9 @@ std::vector<KeySpec> build() {
   Table t;
   constexpr double kMaxCycles = 1e6;
 
-  choices(t.add("platform.fidelity", KeyType::choice, "how time is modelled: reference (no time), lt, at, cycle (docs/design.md)",
-                [](auto& c) -> auto& { return c.platform.fidelity; }),
-          {"reference", "lt", "at", "cycle"});
+  t.add("platform.fidelity", KeyType::choice,
+        "how time is modelled: reference (no time), lt, at, cycle (docs/design.md)",
+        [](auto& c) -> auto& { return c.platform.fidelity; });
   choices(t.add("platform.number_format", KeyType::choice, "arithmetic of the pipeline",
                 [](auto& c) -> auto& { return c.platform.number_format; }),
           {"float18", "float32", "double"});
@@ -166,10 +155,9 @@ std::vector<KeySpec> build() {
   between(t.add("platform.ports.y_bits", KeyType::integer, "width of the rasterizer's y port (thesis: 8 bits)",
                 [](auto& c) -> auto& { return c.platform.ports.y_bits; }),
           1, 16);
-  choices(t.add("platform.elaborate", KeyType::choice,
-                "scene: only the units the scene uses; minimal: no clipper either where none is needed; all (same frames)",
-                [](auto& c) -> auto& { return c.platform.elaborate; }),
-          {"scene", "minimal", "all"});
+  t.add("platform.elaborate", KeyType::choice,
+        "scene: only the units the scene uses; minimal: no clipper either where none is needed; all (same frames)",
+        [](auto& c) -> auto& { return c.platform.elaborate; });
   {
     KeySpec& k = t.add("platform.register_base", KeyType::integer, "bus address of the register bank",
                        [](auto& c) -> auto& { return c.platform.register_base; });
@@ -180,10 +168,9 @@ std::vector<KeySpec> build() {
   between(t.add("platform.cpu.bus_cycles_per_access", KeyType::integer, "CPU clock cycles per bus access",
                 [](auto& c) -> auto& { return c.platform.cpu.bus_cycles_per_access; }),
           1, kMaxCycles);
-  choices(t.add("platform.cpu.isa", KeyType::choice,
-                "the processor of the example firmware: host code, or rv32 (the instruction-set simulator)",
-                [](auto& c) -> auto& { return c.platform.cpu.isa; }),
-          {"host", "rv32"});
+  t.add("platform.cpu.isa", KeyType::choice,
+        "the processor of the example firmware: host code, or rv32 (the instruction-set simulator)",
+        [](auto& c) -> auto& { return c.platform.cpu.isa; });
   t.add("platform.cpu.firmware", KeyType::string,
         "example (draws the scene, on platform.cpu.isa), or an RV32 ELF or host .so relative to this config",
         [](auto& c) -> auto& { return c.platform.cpu.firmware; })
@@ -226,10 +213,9 @@ std::vector<KeySpec> build() {
                 [](auto& c) -> auto& { return c.ip.zbt.words; }),
           1, 262144, "zbt_addr is 18 bits");
 
-  choices(t.add("display.mode", KeyType::choice,
-                "frame: capture each frame; timed: scan out at pixel timing; off",
-                [](auto& c) -> auto& { return c.display.mode; }),
-          {"frame", "timed", "off"});
+  t.add("display.mode", KeyType::choice,
+        "frame: capture each frame; timed: scan out at pixel timing; off",
+        [](auto& c) -> auto& { return c.display.mode; });
   t.add("display.double_buffer", KeyType::boolean, "draw into one buffer while the other is shown",
         [](auto& c) -> auto& { return c.display.double_buffer; });
 
@@ -265,10 +251,9 @@ std::vector<KeySpec> build() {
                  [](auto& c) -> auto& { return c.scene.camera.near; }));
   positive(t.add("scene.camera.far", KeyType::real, "far plane distance (> near)",
                  [](auto& c) -> auto& { return c.scene.camera.far; }));
-  choices(t.add("scene.camera.projection", KeyType::choice,
-                "perspective (thesis Table 3.2 volume) or parallel (Table 3.1; no divide by w)",
-                [](auto& c) -> auto& { return c.scene.camera.projection; }),
-          {"perspective", "parallel"});
+  t.add("scene.camera.projection", KeyType::choice,
+        "perspective (thesis Table 3.2 volume) or parallel (Table 3.1; no divide by w)",
+        [](auto& c) -> auto& { return c.scene.camera.projection; });
   t.add("scene.color", KeyType::rgb, "line colour [r, g, b], 0-255",
         [](auto& c) -> auto& { return c.scene.color; });
   t.add("scene.background", KeyType::rgb, "background colour [r, g, b], 0-255",
@@ -280,10 +265,9 @@ std::vector<KeySpec> build() {
         [](auto& c) -> auto& { return c.scene.animation.rotate_deg_per_frame; });
   t.add("scene.animation.translate_per_frame", KeyType::vec3, "frame k adds k * this to translate",
         [](auto& c) -> auto& { return c.scene.animation.translate_per_frame; });
-  choices(t.add("scene.primitive", KeyType::choice,
-                "line_list: two vertices an edge; line_strip: strips through the edges, one vertex a line",
-                [](auto& c) -> auto& { return c.scene.primitive; }),
-          {"line_list", "line_strip"});
+  t.add("scene.primitive", KeyType::choice,
+        "line_list: two vertices an edge; line_strip: strips through the edges, one vertex a line",
+        [](auto& c) -> auto& { return c.scene.primitive; });
   t.add("scene.lines_2d", KeyType::lines2d, "2D lines [[x0, y0, x1, y1], ...] in pixels, drawn in 2D mode",
         [](auto& c) -> auto& { return c.scene.lines_2d; });
   t.add("scene.color_2d", KeyType::rgb, "colour of the 2D lines [r, g, b], 0-255",
