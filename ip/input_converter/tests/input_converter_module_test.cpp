@@ -73,19 +73,9 @@ struct Rigs {
   std::vector<ConverterRig<T>*> all() { return {&lt_serial, &lt_pipelined, &at_serial, &at_backpressure}; }
 };
 
-struct World {
-  Rigs<Float18> f18{"f18"};
-  Rigs<double> f64{"f64"};
-  template <class T>
-  Rigs<T>& get() {
-    if constexpr (std::is_same_v<T, Float18>) return f18;
-    else return f64;
-  }
-};
-
 template <class T>
 Rigs<T>& rigs() {
-  return pipeline::testing::elaborate_and_run<World>().template get<T>();
+  return pipeline::testing::format_rigs<Rigs, T>();
 }
 
 template <class T>

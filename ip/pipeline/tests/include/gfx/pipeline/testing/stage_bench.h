@@ -14,12 +14,14 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 #include <systemc>
 #include <tlm>
 
+#include "gfx/numeric/float18.h"
 #include "gfx/pipeline/stage_timing.h"
 #include "gfx/pipeline/token.h"
 
@@ -186,6 +188,22 @@ World& elaborate_and_run() {
     return w;
   }();
   return *world;
+}
+
+// The World of a block's module test that runs the same rigs in float18 and
+// in double: one Rigs<T> a format, named "f18" and "f64".
+template <template <class> class Rigs>
+struct FormatWorld {
+  Rigs<numeric::Float18> f18{"f18"};
+  Rigs<double> f64{"f64"};
+};
+
+// The executable's rigs in format T (Float18 or double), after the run.
+template <template <class> class Rigs, class T>
+Rigs<T>& format_rigs() {
+  FormatWorld<Rigs>& w = elaborate_and_run<FormatWorld<Rigs>>();
+  if constexpr (std::is_same_v<T, numeric::Float18>) return w.f18;
+  else return w.f64;
 }
 
 }  // namespace gfx::pipeline::testing
