@@ -124,42 +124,73 @@ class Loader {
  public:
   Loader(Config& c, Source src) : c_(c), src_(std::move(src)) {}
 
-  // Applies a mapping found at `prefix` ("" for the document).
-  void apply_section(const YAML::Node& map, const std::string& prefix, int line) {
+  // The document: the mapping of the tree's root.
+  void apply_document(const YAML::Node& doc) { apply_section(key_tree(), doc, "", 1, nullptr); }
+
+  // Applies `value` to the key, list or section at a dotted path (--set).
+  void apply(const std::string& path, const YAML::Node& value, int key_line) {
+    const KeyNode* n = key_tree().find(path);
+    if (n == nullptr) fail(key_line, path, unknown_key_message(path));
+    apply_node(*n, path, value, key_line, nullptr);
+  }
+
+  [[noreturn]] void fail(int line, const std::string& key, const std::string& message) const {
+    throw InputError(src_.file, src_.has_lines ? line : 0, key, message);
+  }
+
+ private:
+  // One item of a list being read: its keys are named "<list>[index].<key>"
+  // in errors and origins.
+  struct Item {
+    const ListSpec& list;
+    std::size_t index;
+    std::string name;                   // "scene.objects[1]"
+    std::set<std::string> set_keys;     // relative paths
+  };
+
+  // Applies the mapping `map` to the section `node`, whose path is `rel`
+  // (from the config's root, or from the item's).
+  void apply_section(const KeyNode& node, const YAML::Node& map, const std::string& rel, int line, Item* item) {
+    const std::string here = item == nullptr ? rel : rel.empty() ? item->name : item->name + "." + rel;
     if (map.IsNull()) return;  // "display:" with nothing under it
     if (!map.IsMap())
-      fail(line_of(map, line), prefix,
-           prefix.empty() ? "expected a mapping of keys (" + join(sections().at("")) + ") at the top level, got " +
-                                describe(map)
-                          : "expected a mapping (keys " + join(sections().at(prefix)) + "), got " + describe(map));
-    auto path_of = [&](const std::string& name) { return prefix.empty() ? name : prefix + "." + name; };
-    for_each_key(map, line, prefix, path_of, [&](const std::string& name, const YAML::Node& value, int key_line) {
-      apply(path_of(name), value, key_line);
+      fail(line_of(map, line), here,
+           item == nullptr && rel.empty()
+               ? "expected a mapping of keys (" + join(node.child_names()) + ") at the top level, got " + describe(map)
+               : "expected a mapping (keys " + join(node.child_names()) + "), got " + describe(map));
+    auto sub_of = [&](const std::string& name) { return rel.empty() ? name : rel + "." + name; };
+    auto full_of = [&](const std::string& name) { return item == nullptr ? sub_of(name) : item->name + "." + sub_of(name); };
+    for_each_key(map, line, here, full_of, [&](const std::string& name, const YAML::Node& value, int key_line) {
+      if (const KeyNode* n = node.find(name)) return apply_node(*n, sub_of(name), value, key_line, item);
+      fail(key_line, full_of(name),
+           item == nullptr ? unknown_key_message(full_of(name))
+                           : "unknown key (expected one of " + join(node.child_names()) + " under " + here + ")");
     });
   }
 
-  // Applies `value` to the key or section at `path`.
-  void apply(const std::string& path, const YAML::Node& value, int key_line) {
-    const KeyNode* n = key_tree().find(path);
-    if (n == nullptr) {
-      fail(key_line, path, unknown_key_message(path));
-    } else if (n->key) {
-      const int line = value.IsNull() ? key_line : line_of(value, key_line);
-      n->key->set(c_, parse_value(*n->key, value, line));
-      c_.origins[path] = Origin{src_.file, line};
-    } else if (n->list) {
-      apply_list(*n->list, value, key_line);
-    } else {
-      apply_section(value, path, key_line);
+  // Applies `value` to a node of the tree at `rel`.
+  void apply_node(const KeyNode& n, const std::string& rel, const YAML::Node& value, int key_line, Item* item) {
+    if (n.list) return apply_list(*n.list, value, key_line);
+    if (!n.key) return apply_section(n, value, rel, key_line, item);
+    const int line = value.IsNull() ? key_line : line_of(value, key_line);
+    if (item == nullptr) {
+      n.key->set(c_, parse_value(*n.key, value, line));
+      c_.origins[rel] = Origin{src_.file, line};
+      return;
     }
+    KeySpec named = *n.key;  // errors name the item's key
+    named.path = item->name + "." + rel;
+    n.key->set_at(c_, item->index, parse_value(named, value, line));
+    c_.origins[named.path] = Origin{src_.file, line};
+    item->set_keys.insert(rel);
   }
 
-  // A list of mappings replaces the list: item i's keys are named
-  // "<list>[i].<key>" in errors and origins.
+  // A list of mappings replaces the list.
   void apply_list(const ListSpec& l, const YAML::Node& value, int key_line) {
     const int line = line_of(value, key_line);
+    const KeyNode items = item_tree(l);
     if (!value.IsSequence())
-      fail(line, l.path, "expected a list of mappings (keys " + join(l.children("")) + "), got " + describe(value));
+      fail(line, l.path, "expected a list of mappings (keys " + join(items.child_names()) + "), got " + describe(value));
     if (value.size() < l.min_items)
       fail(line, l.path, fmt::format("expected at least {} item{}, got an empty list", l.min_items,
                                      l.min_items == 1 ? "" : "s"));
@@ -168,50 +199,17 @@ class Loader {
     l.resize(c_, 0);
     l.resize(c_, value.size());
     for (std::size_t i = 0; i < value.size(); ++i) {
-      const YAML::Node item = value[i];
-      const std::string prefix = fmt::format("{}[{}]", l.path, i);
-      const int item_line = line_of(item, line);
-      if (!item.IsMap())
-        fail(item_line, prefix, "expected a mapping (keys " + join(l.children("")) + "), got " + describe(item));
-      std::set<std::string> set_keys;
-      apply_item_section(l, i, item, "", prefix, item_line, set_keys);
+      Item item{l, i, fmt::format("{}[{}]", l.path, i), {}};
+      const int item_line = line_of(value[i], line);
+      if (!value[i].IsMap())
+        fail(item_line, item.name, "expected a mapping (keys " + join(items.child_names()) + "), got " + describe(value[i]));
+      apply_section(items, value[i], "", item_line, &item);
       for (const std::string& r : l.required)
-        if (!set_keys.count(r)) fail(item_line, prefix + "." + r, "missing (every item of " + l.path + " needs it)");
+        if (!item.set_keys.count(r)) fail(item_line, item.name + "." + r, "missing (every item of " + l.path + " needs it)");
     }
     c_.origins[l.path] = Origin{src_.file, line};
   }
 
-  void apply_item_section(const ListSpec& l, std::size_t index, const YAML::Node& map, const std::string& rel,
-                          const std::string& prefix, int line, std::set<std::string>& set_keys) {
-    const std::string here = rel.empty() ? prefix : prefix + "." + rel;
-    if (map.IsNull()) return;
-    if (!map.IsMap()) fail(line_of(map, line), here, "expected a mapping (keys " + join(l.children(rel)) + "), got " + describe(map));
-    auto sub_of = [&](const std::string& name) { return rel.empty() ? name : rel + "." + name; };
-    auto full_of = [&](const std::string& name) { return prefix + "." + sub_of(name); };
-    const KeyNode items = item_tree(l);
-    for_each_key(map, line, here, full_of, [&](const std::string& name, const YAML::Node& value, int key_line) {
-      const std::string sub = sub_of(name), full = full_of(name);
-      const KeyNode* n = items.find(sub);
-      if (n != nullptr && n->key) {
-        KeySpec named = *n->key;
-        named.path = full;
-        const int vline = value.IsNull() ? key_line : line_of(value, key_line);
-        n->key->set_at(c_, index, parse_value(named, value, vline));
-        c_.origins[full] = Origin{src_.file, vline};
-        set_keys.insert(sub);
-      } else if (n != nullptr) {
-        apply_item_section(l, index, value, sub, prefix, key_line, set_keys);
-      } else {
-        fail(key_line, full, "unknown key (expected one of " + join(l.children(rel)) + " under " + here + ")");
-      }
-    });
-  }
-
-  [[noreturn]] void fail(int line, const std::string& key, const std::string& message) const {
-    throw InputError(src_.file, src_.has_lines ? line : 0, key, message);
-  }
-
- private:
   // fn(name, value, key_line) for each key of `map`, after the checks every
   // mapping's keys get: a plain name (else an error at `where`), not set
   // twice in it (an error at path_of(name)).
@@ -386,7 +384,7 @@ Config parse_config(const std::string& text, const std::string& path, const std:
   if (docs.size() > 1)
     throw InputError(path, docs[1].Mark().line >= 0 ? docs[1].Mark().line + 1 : 0, "",
                      "expected one YAML document, found " + std::to_string(docs.size()));
-  if (!docs.empty()) Loader(c, Source{path, true}).apply_section(docs[0], "", 1);
+  if (!docs.empty()) Loader(c, Source{path, true}).apply_document(docs[0]);
   apply_overrides(c, overrides);
   return c;
 }
