@@ -28,7 +28,8 @@ endfunction()
 
 gfx_fuzz_target(config SOURCES fuzz_config.cpp LIBS gfx_config)
 gfx_fuzz_target(obj SOURCES fuzz_obj.cpp LIBS gfx_scene)
-gfx_fuzz_target(register_bank SOURCES fuzz_register_bank.cpp LIBS gfx_register_bank PkgConfig::SYSTEMC)
+gfx_fuzz_target(register_bank SOURCES fuzz_register_bank.cpp LIBS gfx_register_bank PkgConfig::SYSTEMC
+  INCLUDES ${PROJECT_SOURCE_DIR}/ip/register_bank/tests)
 gfx_fuzz_target(clipper SOURCES fuzz_clipper.cpp LIBS gfx_clipper)
 if(TARGET PkgConfig::MPFR)
   set(numeric_tests ${PROJECT_SOURCE_DIR}/ip/numeric/tests)

@@ -46,6 +46,7 @@
 #include "fuzz_check.h"
 #include "gfx/log/log.h"
 #include "gfx/register_bank/register_bank.h"
+#include "script_initiator.h"  // ip/register_bank/tests
 
 // libsystemc refers to sc_main; libFuzzer owns main().
 int sc_main(int, char*[]) { return 0; }
@@ -183,28 +184,11 @@ struct FakeAccelerator : sc_core::sc_module, AcceleratorPort {
   }
 };
 
-struct Initiator : sc_core::sc_module {
-  tlm_utils::simple_initiator_socket<Initiator> socket{"socket"};
-  std::function<void()> job;
-  sc_core::sc_event go;
-
-  SC_HAS_PROCESS(Initiator);
-  explicit Initiator(const sc_core::sc_module_name& n) : sc_module(n) { SC_THREAD(run); }
-  void run() {
-    for (;;) {
-      while (!job) wait(go);
-      job();
-      job = nullptr;
-      sc_core::sc_pause();
-    }
-  }
-};
-
 struct Bench {
   FakeAccelerator accel{"accel"};
   sc_core::sc_signal<bool> irq{"irq"};
   RegisterBank bank{"bank", accel, BankOptions{kBase, sc_time(1, SC_NS)}};
-  Initiator cpu{"cpu"};
+  gfx::register_bank::test::ScriptInitiator cpu{"cpu"};
   std::vector<std::string> log;
   gfx::log::Capture capture{[this](const std::string& line) { log.push_back(line); }};  // module regs and the rest
 
