@@ -84,5 +84,33 @@ TEST(LookAheadTest, ResetForgetsWhatWasPrepared) {
   EXPECT_FALSE(flags.any());
 }
 
+// Each distinct item prepared once: CPU vertex seq is item slot[seq]; the
+// one before a seq is looked up through the index too, and a seq beyond
+// the index is not found.
+TEST(LookAheadTest, DistinctItemsAreFoundThroughTheIndex) {
+  LookAhead<In, int> a = prepared(4);  // item 2 raised an overflow
+  const std::uint32_t slot[] = {0, 2, 2, 1, 3, 0};
+  a.reset(4, LookAheadIndex{slot, 6});
+  FloatFlags flags;
+  for (std::uint32_t seq = 0; seq < 6; ++seq) {
+    const std::uint32_t k = slot[seq];
+    const int* r = a.find(In{float(k) + 0.5f, k}, seq, flags);
+    ASSERT_NE(r, nullptr) << seq;
+    EXPECT_EQ(*r, int(10 * k)) << seq;
+  }
+  EXPECT_EQ(flags.overflow, 0u) << "reset forgot the flags";
+  a.set_flags(2, [] {
+    FloatFlags f;
+    f.underflow = 1;
+    return f;
+  }());
+  const int* r = a.find(In{2.5f, 2}, 3, flags);  // seq 3 is item 1; seq 2 before it is item 2
+  ASSERT_NE(r, nullptr);
+  EXPECT_EQ(*r, 20);
+  EXPECT_EQ(flags.underflow, 1u);
+  EXPECT_EQ(a.find(In{0.5f, 0}, 7, flags), nullptr) << "seq 7 and 6: past the index";
+  EXPECT_EQ(a.find(In{2.5f, 2}, 0, flags), nullptr) << "seq 0 is item 0";
+}
+
 }  // namespace
 }  // namespace gfx::pipeline

@@ -192,16 +192,24 @@ void Cpu::write(std::uint64_t addr, std::uint32_t value, unsigned length) {
 }
 
 bool Cpu::post(std::uint64_t addr, std::uint32_t value) {
-  const bool lt = options_.timing == Timing::loosely_timed;
+  if (options_.timing == Timing::loosely_timed) {
+    // The target returns in zero simulated time (PostedWrite): one look at
+    // the kernel's time serves the whole access.
+    const sc_core::sc_time now = sc_core::sc_time_stamp();
+    const sc_core::sc_time local = qk_.get_local_time();
+    sc_core::sc_time delay = local + access_time_;
+    if (!posted_write_(addr, value, delay)) return false;
+    last_ = LastAccess{true, true, addr, value, now + local};
+    qk_.set(delay);
+    if (delay > local + access_time_) stats_.bus_wait_time += delay - (local + access_time_);
+    rebind();
+    return true;
+  }
   const sc_core::sc_time issued = local_time();
-  sc_core::sc_time delay = (lt ? qk_.get_local_time() : pending_compute_) + access_time_;
+  sc_core::sc_time delay = pending_compute_ + access_time_;
   if (!posted_write_(addr, value, delay)) return false;
   last_ = LastAccess{true, true, addr, value, issued};
-  if (lt) {
-    qk_.set(delay);
-  } else {
-    pending_compute_ = delay;
-  }
+  pending_compute_ = delay;
   const sc_core::sc_time end = local_time();
   const sc_core::sc_time nominal_end = issued + access_time_;
   if (end > nominal_end) stats_.bus_wait_time += end - nominal_end;

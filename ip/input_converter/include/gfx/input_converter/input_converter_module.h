@@ -27,8 +27,9 @@ class InputConverterModule : public pipeline::StageModule<pipeline::HostVertex, 
 
   // lt: the batch converted ahead, so that the matrix units can prepare
   // theirs from it (look_ahead.h).
-  bool look_ahead(const pipeline::HostVertex* in, std::size_t n, pipeline::Vertex<T>* out) override {
-    ahead_.reset(n);
+  bool look_ahead(const pipeline::HostVertex* in, std::size_t n, pipeline::Vertex<T>* out,
+                  const pipeline::LookAheadIndex& index = {}) override {
+    ahead_.reset(n, index);
     for (std::size_t k = 0; k < n; ++k) {
       numeric::FloatFlags f;
       ahead_.inputs()[k] = in[k];

@@ -68,12 +68,13 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
 
   // lt: the batch through this unit in the batch kernel (matrix_batch.h),
   // bit and flag for flag what on_item computes item by item.
-  bool look_ahead(const pipeline::Vertex<T>* in, std::size_t n, pipeline::Vertex<T>* out) override {
+  bool look_ahead(const pipeline::Vertex<T>* in, std::size_t n, pipeline::Vertex<T>* out,
+                  const pipeline::LookAheadIndex& index = {}) override {
     if (mode_.bypass || n == 0) {
       ahead_.reset(0);
-      return Base::look_ahead(in, n, out);
+      return Base::look_ahead(in, n, out, index);
     }
-    ahead_.reset(n);
+    ahead_.reset(n, index);
     numeric::Vec4<T>* v = ahead_.inputs();
     for (std::size_t k = 0; k < n; ++k) v[k] = in[k].v;
     const BatchUnit<T> unit(matrix_, mode_.normalize);

@@ -14,6 +14,10 @@
 // result taken is the result the stage would compute, flags included; an item
 // not found (a clipped endpoint, a line across two batches) is computed as
 // before.
+//
+// A batch sends most positions more than once (a mesh's vertex is in several
+// of its edges), so the fabric prepares each distinct vertex once: in[k] are
+// the distinct ones and a LookAheadIndex says which k each CPU vertex is.
 #pragma once
 
 #include <algorithm>
@@ -25,11 +29,20 @@
 
 namespace gfx::pipeline {
 
+// Which prepared item each CPU vertex of the batch is: slot[seq] for seq <
+// seqs. Without one (slot null) item k is CPU vertex k.
+struct LookAheadIndex {
+  const std::uint32_t* slot = nullptr;
+  std::size_t seqs = 0;
+};
+
 template <class In, class Out>
 class LookAhead {
  public:
-  // Forgets what was prepared; n items to be prepared next (resize only).
-  void reset(std::size_t n) {
+  // Forgets what was prepared; n items to be prepared next (resize only),
+  // found through `index`.
+  void reset(std::size_t n, const LookAheadIndex& index = {}) {
+    index_ = n ? index : LookAheadIndex{};
     in_.resize(n);
     out_.resize(n);
     flag_slot_.assign(n, 0);
@@ -49,7 +62,8 @@ class LookAhead {
   // before), adding its flags to `flags`; nullptr if none has its bits.
   const Out* find(const In& item, std::uint32_t seq, numeric::FloatFlags& flags) const {
     if (in_.empty()) return nullptr;
-    for (std::uint32_t k : {seq, seq - 1}) {
+    for (std::uint32_t s : {seq, seq - 1}) {
+      const std::uint32_t k = index_.slot == nullptr ? s : s < index_.seqs ? index_.slot[s] : UINT32_MAX;
       if (k < in_.size() && std::memcmp(&in_[k], &item, sizeof(In)) == 0) {
         if (flag_slot_[k]) flags += flags_[flag_slot_[k] - 1];
         return &out_[k];
@@ -59,6 +73,7 @@ class LookAhead {
   }
 
  private:
+  LookAheadIndex index_;
   std::vector<In> in_;
   std::vector<Out> out_;
   std::vector<std::uint32_t> flag_slot_;  // 0: no flag; else index + 1 into flags_

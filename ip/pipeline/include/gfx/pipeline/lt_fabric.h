@@ -16,6 +16,8 @@
 #pragma once
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <deque>
 #include <functional>
 #include <memory>
@@ -42,6 +44,7 @@ class LtFabric final : public sc_core::sc_module, public Fabric<T> {
         input_period_(chain.input->timing().params().period),
         chain_(chain) {
     batch_.reserve(batch_tokens_);
+    table_.assign(ring_slots(2 * batch_tokens_), 0u);
     // The rasterizer's frame done and fence done, at their simulated time.
     chain.rasterizer->timing().set_scheduler([this](const sc_time& t, std::function<void()> fn) {
       if (calls_.empty()) due_.notify(t > sc_core::sc_time_stamp() ? t - sc_core::sc_time_stamp() : sc_core::SC_ZERO_TIME);
@@ -87,23 +90,44 @@ class LtFabric final : public sc_core::sc_module, public Fabric<T> {
  private:
   // The batch's vertices through the stages that can work them out ahead
   // (look_ahead.h): the input converters and the matrix units in batch
-  // kernels, each stage from what the one before it expects to emit.
+  // kernels, each stage from what the one before it expects to emit, each
+  // distinct vertex once (a mesh sends a position once per edge it is in).
   void look_ahead() {
     hosts_.clear();
+    slot_.clear();
+    std::fill(table_.begin(), table_.end(), 0u);
+    const std::size_t mask = table_.size() - 1;
     for (Token<HostVertex>& tok : batch_)
       if (tok.kind == TokenKind::item) {
-        tok.seq = static_cast<std::uint32_t>(hosts_.size());
-        hosts_.push_back(tok.item);
+        tok.seq = static_cast<std::uint32_t>(slot_.size());
+        std::size_t h = hash(tok.item) & mask;
+        while (table_[h] != 0 && std::memcmp(&hosts_[table_[h] - 1], &tok.item, sizeof(HostVertex)) != 0)
+          h = (h + 1) & mask;
+        if (table_[h] == 0) {
+          hosts_.push_back(tok.item);
+          table_[h] = static_cast<std::uint32_t>(hosts_.size());
+        }
+        slot_.push_back(table_[h] - 1);
       }
     const std::size_t n = hosts_.size();
+    const LookAheadIndex index{slot_.data(), slot_.size()};
     ahead_[0].resize(n);
     ahead_[1].resize(n);
-    if (!chain_.input.module->look_ahead(hosts_.data(), n, ahead_[0].data())) return;
+    if (!chain_.input.module->look_ahead(hosts_.data(), n, ahead_[0].data(), index)) return;
     int a = 0;
     for (auto& u : chain_.units) {
-      if (!u.module->look_ahead(ahead_[a].data(), n, ahead_[1 - a].data())) return;
+      if (!u.module->look_ahead(ahead_[a].data(), n, ahead_[1 - a].data(), index)) return;
       a = 1 - a;
     }
+  }
+
+  static std::size_t hash(const HostVertex& v) {
+    static_assert(sizeof(HostVertex) == 5 * sizeof(std::uint32_t), "no padding: compared by its bits");
+    std::uint32_t w[5];
+    std::memcpy(w, &v, sizeof w);
+    std::uint64_t h = 0;
+    for (std::uint32_t x : w) h = (h ^ x) * 0x9E3779B97F4A7C15ull;
+    return static_cast<std::size_t>(h >> 32);
   }
 
   // What was prepared is forgotten once the batch is through (a matrix or a
@@ -139,7 +163,9 @@ class LtFabric final : public sc_core::sc_module, public Fabric<T> {
 
   std::size_t batch_tokens_;
   Batch<HostVertex> batch_;
-  std::vector<HostVertex> hosts_;     // the batch's vertex items
+  std::vector<HostVertex> hosts_;     // the batch's distinct vertex items
+  std::vector<std::uint32_t> slot_;   // by seq: which of them
+  std::vector<std::uint32_t> table_;  // hash table of hosts_ (index + 1; 0: empty)
   std::vector<Vtx> ahead_[2];         // what one stage expects to emit, the next one's input
   sc_time lag_ = sc_core::SC_ZERO_TIME;  // how far the input held the CPU beyond its own time
   sc_time input_period_;

@@ -22,6 +22,7 @@
 #include <systemc>
 #include <tlm>
 
+#include "gfx/pipeline/look_ahead.h"
 #include "gfx/pipeline/lt_link.h"
 #include "gfx/pipeline/stage_timing.h"
 #include "gfx/pipeline/token.h"
@@ -69,8 +70,11 @@ class StageModule : public sc_core::sc_module {
   // results and takes them when the items come; the default guesses that
   // the items pass unchanged (the clipper's endpoints of a line drawn
   // unclipped) and returns false where In and Out differ (no guess: the
-  // stages after it get none). n = 0 forgets what was prepared.
-  virtual bool look_ahead(const In* in, std::size_t n, Out* out) {
+  // stages after it get none). n = 0 forgets what was prepared. `index`:
+  // the in[k] are the batch's distinct items, and CPU vertex seq is
+  // in[index.slot[seq]] (look_ahead.h).
+  virtual bool look_ahead(const In* in, std::size_t n, Out* out, const LookAheadIndex& index = {}) {
+    (void)index;
     if constexpr (std::is_same_v<In, Out>) {
       std::copy(in, in + n, out);
       return true;

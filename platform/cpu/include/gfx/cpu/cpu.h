@@ -118,7 +118,8 @@ class Cpu : public sc_core::sc_module {
   // waited with the compute time before the next ordinary access, interrupt
   // wait or the firmware's end (strict; a posted write after it is issued at
   // the time it would have been): the same accesses at the same times,
-  // without a payload, a sync or a wait each.
+  // without a payload, a sync or a wait each. Loosely timed, the target
+  // returns in zero simulated time (it may lengthen `delay`, not wait).
   using PostedWrite = std::function<bool(std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay)>;
   void set_posted_write(PostedWrite fast_path) { posted_write_ = std::move(fast_path); }
 
