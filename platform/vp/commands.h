@@ -12,6 +12,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "build_info.h"
+
 namespace gfx::vp {
 
 struct Command {
@@ -39,11 +41,6 @@ Command register_bench(CLI::App& app);
 
 // vp reproduce-thesis [--config FILE] [--scene FILE] [--out DIR]: the thesis's figures at cycle
 Command register_reproduce_thesis(CLI::App& app);
-
-// vp's version (the project's, from CMake) and the source tree it was built
-// from (build_info.cpp).
-const char* version();
-const char* source_dir();
 
 // The path of this vp executable (for commands that run vp in child processes).
 std::string self_path();
