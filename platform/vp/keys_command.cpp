@@ -21,7 +21,7 @@ namespace gfx::vp {
 
 namespace {
 
-struct Row {
+struct KeyRow {
   std::string key, value, doc;
 };
 
@@ -41,8 +41,8 @@ std::string described(const config::KeySpec& k) {
   return k.doc.find(t) != std::string::npos ? k.doc : k.doc + " (" + t + ")";
 }
 
-std::vector<Row> rows() {
-  std::vector<Row> out;
+std::vector<KeyRow> rows() {
+  std::vector<KeyRow> out;
   const config::Config defaults;
   for (const config::KeySpec& k : config::schema())
     out.push_back({k.path, config::value_text(k, k.get(defaults)), described(k)});
@@ -62,20 +62,20 @@ std::vector<Row> rows() {
 }
 
 int keys_command(const std::string& pattern) {
-  std::vector<Row> shown;
-  for (Row& r : rows())
+  std::vector<KeyRow> shown;
+  for (KeyRow& r : rows())
     if (matches(pattern, r.key)) shown.push_back(std::move(r));
   if (shown.empty()) {
     std::fprintf(stderr, "vp keys: no key matches \"%s\" (vp keys with no pattern lists them all)\n", pattern.c_str());
     return 2;
   }
   std::size_t kw = 3, vw = 7;
-  for (const Row& r : shown) {
+  for (const KeyRow& r : shown) {
     kw = std::max(kw, r.key.size());
     vw = std::max(vw, std::min<std::size_t>(r.value.size(), 24));
   }
   std::printf("%s\n", fmt::format("{:<{}}  {:<{}}  {}", "KEY", kw, "DEFAULT", vw, "DESCRIPTION (VALUES)").c_str());
-  for (const Row& r : shown) std::printf("%s\n", fmt::format("{:<{}}  {:<{}}  {}", r.key, kw, r.value, vw, r.doc).c_str());
+  for (const KeyRow& r : shown) std::printf("%s\n", fmt::format("{:<{}}  {:<{}}  {}", r.key, kw, r.value, vw, r.doc).c_str());
   return 0;
 }
 

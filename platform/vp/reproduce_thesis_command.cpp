@@ -73,7 +73,7 @@ json unit_bench(const ReproduceOptions& o, const std::string& stage, const std::
   return json::parse(r.output.substr(brace));
 }
 
-struct Row {
+struct ThesisRow {
   std::string unit;       // no commas: the CSV is not quoted
   double thesis = 0;      // 0: no figure in the thesis
   double measured = 0;
@@ -86,7 +86,7 @@ std::string mhz_text(double mhz) { return fmt::format("{:g} MHz", mhz); }
 // 13430000 -> "13.43 M"; 26.76 -> "26.76".
 std::string readable(double v) { return v >= 1e5 ? fmt::format("{:.4g} M", v * 1e-6) : fmt::format("{:.4g}", v); }
 
-void write_tables(const fs::path& out, const std::vector<Row>& rows, const std::string& md_tail) {
+void write_tables(const fs::path& out, const std::vector<ThesisRow>& rows, const std::string& md_tail) {
   std::ofstream csv(out / "thesis_table.csv");
   csv << "unit,thesis_value,measured,unit_of_measure,rel_error\n";
   std::ofstream md(out / "thesis_table.md");
@@ -136,7 +136,7 @@ std::vector<std::string> pipeline_timing(const config::Config& cfg) {
 int reproduce(ReproduceOptions o) {
   if (o.config.empty()) o.config = repo_file(kDefaultConfig);
   if (o.scene.empty()) o.scene = repo_file(kDefaultScene);
-  std::vector<Row> rows;
+  std::vector<ThesisRow> rows;
   std::string md_tail;
   const fs::path out(o.out_dir);
   if (!apply_log(o.log, "reproduce-thesis")) return 2;

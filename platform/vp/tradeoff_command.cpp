@@ -46,7 +46,7 @@ struct TradeoffOptions {
 const std::vector<std::string> kLevels = {"reference", "lt", "at", "cycle"};
 const std::vector<std::string> kFormats = {"float18", "float32", "double"};
 
-struct Row {
+struct TradeoffRow {
   std::string level, format;
   double wall_s = 0;  // median over repeats of the pipeline's wall time (stats.json wall_s)
   double sim_time_ns = 0;
@@ -83,12 +83,12 @@ int tradeoff(const TradeoffOptions& o) {
   const fs::path out(o.out_dir);
   fs::create_directories(out / "runs");
 
-  std::vector<Row> rows;
+  std::vector<TradeoffRow> rows;
   std::vector<std::string> absent;
   bool first_run = true;
   for (const auto& level : kLevels) {
     for (const auto& format : kFormats) {
-      Row r;
+      TradeoffRow r;
       r.level = level;
       r.format = format;
       r.dir = out / "runs" / (level + "_" + format);
@@ -129,12 +129,12 @@ int tradeoff(const TradeoffOptions& o) {
     }
   }
 
-  const auto find = [&](const std::string& level, const std::string& format) -> const Row* {
+  const auto find = [&](const std::string& level, const std::string& format) -> const TradeoffRow* {
     for (const auto& r : rows)
       if (r.level == level && r.format == format) return &r;
     return nullptr;
   };
-  const Row* gold = find("reference", "double");
+  const TradeoffRow* gold = find("reference", "double");
   std::map<std::string, double> endpoint;
   for (const auto& format : kFormats) {
     numeric::Format f{};
@@ -159,7 +159,7 @@ int tradeoff(const TradeoffOptions& o) {
     std::optional<double> speed, frame_cycles, error;
     if (timed && r.wall_s > 0) speed = r.sim_time_ns * 1e-9 / r.wall_s;
     if (timed && r.frames > 0) frame_cycles = r.sim_time_ns / r.frames * sys_mhz / 1000.0;
-    if (const Row* c = find("cycle", r.format); timed && c && c->sim_time_ns > 0)
+    if (const TradeoffRow* c = find("cycle", r.format); timed && c && c->sim_time_ns > 0)
       error = 100.0 * (r.sim_time_ns - c->sim_time_ns) / c->sim_time_ns;
     csv << fmt::format("{},{},{:.6f},{},{},{},{},{},{:.6f}\n", r.level, r.format, r.wall_s,
                        timed ? fmt::format("{:.1f}", r.sim_time_ns) : "", opt(speed, "{:.6f}"),
@@ -177,7 +177,7 @@ int tradeoff(const TradeoffOptions& o) {
     for (const auto& r : rows) {
       if (r.level != level) continue;
       std::optional<double> error;
-      if (const Row* c = find("cycle", r.format); level != "reference" && c && c->sim_time_ns > 0)
+      if (const TradeoffRow* c = find("cycle", r.format); level != "reference" && c && c->sim_time_ns > 0)
         error = 100.0 * std::fabs(r.sim_time_ns - c->sim_time_ns) / c->sim_time_ns;
       dat << fmt::format("\"{}\" {:.6f} {:.6f} {}\n", r.format, r.wall_s, error.value_or(0.0), r.pixels_differing);
       any = true;
