@@ -9,6 +9,16 @@ add_library(gfx_matrix_transform src/matrices.cpp src/matrix_batch.cpp src/matri
 target_include_directories(gfx_matrix_transform PUBLIC include PRIVATE src)
 target_include_directories(gfx_matrix_transform SYSTEM PRIVATE $<TARGET_PROPERTY:hwy::hwy,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(gfx_matrix_transform PUBLIC gfx_numeric glm::glm)
+# The sanitizer build (clang) compiles the kernels' portable fallback as
+# Highway's HWY_SCALAR, as GCC 12.2 does in the normal build (Highway marks
+# its EMU128 broken there), instead of clang's EMU128: under ASan and UBSan
+# (-O1 -g1) this one file took clang 246 s of CPU with EMU128, nearly all of
+# it EMU128's, and takes 10.6 s with HWY_SCALAR. Both builds so compile the
+# same targets (AVX3, AVX2, SSE4, SCALAR), and matrix_batch_test still runs
+# each that the CPU has against the scalar path.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND (GFX_SANITIZE OR GFX_FUZZ))
+  set_source_files_properties(src/matrix_batch_simd.cpp PROPERTIES COMPILE_DEFINITIONS HWY_BROKEN_EMU128=1)
+endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/CMakeLists.txt)
   add_subdirectory(tests)
