@@ -19,3 +19,5 @@ gfx_add_test(trace_recorder_test SOURCES trace_recorder_test.cpp LIBS gfx_pipeli
 gfx_add_test(kernels_test SOURCES kernels_test.cpp LIBS gfx_pipeline)
 # The store of a stage's results prepared at lt for a batch (no SystemC).
 gfx_add_test(look_ahead_test SOURCES look_ahead_test.cpp LIBS gfx_pipeline)
+# A FIFO's level written while the run goes, for the trace at `at` (no SystemC).
+gfx_add_test(fifo_level_stream_test SOURCES fifo_level_stream_test.cpp LIBS gfx_pipeline)

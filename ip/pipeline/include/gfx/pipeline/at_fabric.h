@@ -20,6 +20,7 @@
 #include <systemc>
 
 #include "gfx/pipeline/fabric.h"
+#include "gfx/pipeline/fifo_level_stream.h"
 #include "gfx/pipeline/stamp_chain.h"
 
 namespace gfx::pipeline {
@@ -70,7 +71,8 @@ class AtFabric final : public sc_core::sc_module, public Fabric<T>, private Stam
     trace_ = &r;
     stage_tids_ = stage_tids;
     fifo_tids_ = fifo_tids;
-    fifo_events_.assign(fifo_tids.size(), {});
+    fifo_levels_.assign(fifo_tids.size(), {});
+    for (int tid : fifo_tids_) trace_->fifo_level(tid, 0.0, 0);
     chain_.observer = this;
   }
 
@@ -92,7 +94,7 @@ class AtFabric final : public sc_core::sc_module, public Fabric<T>, private Stam
   void rasterizer_due() { advance(); }
 
   // StampObserver: the trace (busy and stall intervals as they are
-  // computed; FIFO levels from the put and take times, at the end).
+  // computed; FIFO levels from the put and take times, as soon as final).
   static double us(const sc_time& t) { return t.to_seconds() * 1e6; }
   void busy(std::size_t s, const char* what, const sc_time& start, const sc_time& until) override {
     trace_->busy(stage_tids_[s], what, us(start), us(until - start), modules_[s]->to_cycles(until - start));
@@ -100,20 +102,21 @@ class AtFabric final : public sc_core::sc_module, public Fabric<T>, private Stam
   void stall_out(std::size_t s, const sc_time& from, const sc_time& to) override {
     trace_->stall_out(stage_tids_[s], us(from), us(to - from), modules_[s]->to_cycles(to - from));
   }
-  void put(std::size_t f, const sc_time& t) override { fifo_events_[f].push_back({t.value(), +1}); }
-  void taken(std::size_t f, const sc_time& t) override { fifo_events_[f].push_back({t.value(), -1}); }
+  void put(std::size_t f, const sc_time& t) override {
+    fifo_levels_[f].put(t.value());
+    fifo_levels_[f].drain(level_writer(f));
+  }
+  void taken(std::size_t f, const sc_time& t) override {
+    fifo_levels_[f].taken(t.value());
+    fifo_levels_[f].drain(level_writer(f));
+  }
+  auto level_writer(std::size_t f) {
+    return [this, f](std::uint64_t t, std::uint64_t level) {
+      trace_->fifo_level(fifo_tids_[f], us(sc_time::from_value(t)), level);
+    };
+  }
   void write_fifo_levels() {
-    for (std::size_t f = 0; f < fifo_events_.size(); ++f) {
-      auto& ev = fifo_events_[f];
-      std::stable_sort(ev.begin(), ev.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-      trace_->fifo_level(fifo_tids_[f], 0.0, 0);
-      long level = 0;
-      for (std::size_t k = 0; k < ev.size(); ++k) {
-        level += ev[k].second;
-        if (k + 1 < ev.size() && ev[k + 1].first == ev[k].first) continue;  // one level a time
-        trace_->fifo_level(fifo_tids_[f], us(sc_time::from_value(ev[k].first)), static_cast<std::uint64_t>(std::max(0L, level)));
-      }
-    }
+    for (std::size_t f = 0; f < fifo_levels_.size(); ++f) fifo_levels_[f].finish(level_writer(f));
   }
 
   StampChain<T> chain_;
@@ -123,7 +126,7 @@ class AtFabric final : public sc_core::sc_module, public Fabric<T>, private Stam
   bool cpu_waiting_ = false;
   TraceRecorder* trace_ = nullptr;
   std::vector<int> stage_tids_, fifo_tids_;
-  std::vector<std::vector<std::pair<sc_time::value_type, int>>> fifo_events_;
+  std::vector<FifoLevelStream> fifo_levels_;  // written as they become final
 };
 
 }  // namespace gfx::pipeline
