@@ -61,11 +61,14 @@ class LtStage {
     if (start > free_) stall_in_ += start - free_;
     // Tokens that arrived before this one and had not started by its
     // arrival (starts and arrivals both grow: a sliding window).
-    const std::uint64_t mask = starts_.size() - 1;
-    while (oldest_ < started_ && starts_[oldest_ & mask] <= tok.t) ++oldest_;
-    if (started_ - oldest_ > window_ - 2) oldest_ = started_ - (window_ - 2);
-    max_occupancy_ = std::max<std::uint64_t>(max_occupancy_, started_ - oldest_ + 1);
-    starts_[started_++ & mask] = start;
+    const std::uint64_t mask = starts_.size() - 1, started = started_;
+    std::uint64_t oldest = oldest_;
+    while (oldest < started && starts_[oldest & mask] <= tok.t) ++oldest;
+    if (started - oldest > window_ - 2) oldest = started - (window_ - 2);
+    oldest_ = oldest;
+    if (started - oldest + 1 > max_occupancy_) max_occupancy_ = started - oldest + 1;
+    starts_[started & mask] = start;
+    started_ = started + 1;
     out_.clear();
     const sc_time until = module->process(tok, start, out_);
     busy_ += until - start;

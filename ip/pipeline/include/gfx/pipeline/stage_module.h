@@ -132,12 +132,11 @@ class StageModule : public sc_core::sc_module {
   }
 
   void emit(const Out& item, const sc_core::sc_time& ready) {
-    Token<Out> t;
+    Token<Out>& t = pending_.emplace_back();  // made in place: a token is not small
     t.item = item;
     t.t = ready;
     t.seq = seq_;
     last_ready_ = std::max(last_ready_, ready);
-    pending_.push_back(std::move(t));
     ++timing_->counters.items_out;
   }
   void forward_marker(const Token<In>& token, const sc_core::sc_time& t) {
