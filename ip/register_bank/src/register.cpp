@@ -30,18 +30,6 @@ std::uint32_t Register::read(sc_core::sc_time& delay) {
   return access_ == Access::wo ? 0u : value;
 }
 
-void Register::write(std::uint32_t data, sc_core::sc_time& delay) {
-  ++writes_;
-  const std::uint32_t masked = data & write_mask_;
-  if (write_hook_) {
-    write_hook_(data, delay);
-  } else if (access_ == Access::w1c) {
-    value &= ~masked;
-  } else if (access_ != Access::ro) {
-    value = masked;
-  }
-}
-
 std::uint32_t Register::peek() const {
   if (read_hook_ && !read_has_side_effects_) {
     sc_core::sc_time ignored = sc_core::SC_ZERO_TIME;

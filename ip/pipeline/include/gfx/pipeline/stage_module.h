@@ -53,7 +53,7 @@ class StageModule : public sc_core::sc_module {
   // What it emitted (stamped with ready times) is appended to `emitted`;
   // returns the time the stage is busy until (>= start).
   sc_core::sc_time process(const Token<In>& token, const sc_core::sc_time& start, Batch<Out>& emitted) {
-    const sc_core::sc_time busy_until = dispatch(token, start);
+    const sc_core::sc_time busy_until = token.kind == TokenKind::item ? item(token, start) : dispatch(token, start);
     if (emitted.empty()) {
       emitted.swap(pending_);
     } else {
@@ -201,13 +201,15 @@ class StageModule : public sc_core::sc_module {
     }
   }
 
-  // The stage's work on one token (every level).
+  // The stage's work on one item, and on any token (every level).
+  sc_core::sc_time item(const Token<In>& token, const sc_core::sc_time& start) {
+    ++timing_->counters.items_in;
+    seq_ = token.seq;
+    return on_item(token, start);
+  }
   sc_core::sc_time dispatch(const Token<In>& token, const sc_core::sc_time& start) {
     switch (token.kind) {
-      case TokenKind::item:
-        ++timing_->counters.items_in;
-        seq_ = token.seq;
-        return on_item(token, start);
+      case TokenKind::item: return item(token, start);
       case TokenKind::frame_start: return on_frame_start(token, start);
       case TokenKind::frame_end: return on_frame_end(token, start);
       case TokenKind::fence: return on_fence(token, start);

@@ -77,7 +77,17 @@ class Register {
 
   // A bus read / write (counted).
   std::uint32_t read(sc_core::sc_time& delay);
-  void write(std::uint32_t data, sc_core::sc_time& delay);
+  void write(std::uint32_t data, sc_core::sc_time& delay) {  // inline: every vertex register write
+    ++writes_;
+    const std::uint32_t masked = data & write_mask_;
+    if (write_hook_) {
+      write_hook_(data, delay);
+    } else if (access_ == Access::w1c) {
+      value &= ~masked;
+    } else if (access_ != Access::ro) {
+      value = masked;
+    }
+  }
 
   // Debug access: no callbacks, no side effects, not counted. poke stores
   // the masked value as is (also into w1c registers).
