@@ -21,25 +21,29 @@ else
   list() { find . \( -name '.git' -o -name 'build*' \) -prune -o -type f -print0 | sed -z 's|^\./||'; }
 fi
 
-# The comment a source's line takes: "//", "/*", "#", or nothing (not a source).
+# The first two lines of file $f, read with the shell's own read (no process
+# a file: the check stays quick on a tree of a thousand files).
+read_head() {
+  first='' second=''
+  { IFS= read -r first || true; IFS= read -r second || true; } <"$f"
+}
+
+# The comment a source's line takes: "//", "/*", "#", or nothing (not a
+# source), into s; needs read_head for headers and files without a suffix.
+shebang='^#!.*\b(ba|z|da)?sh\b|^#!.*python'
 style() {
-  local f=$1
+  s=''
   case $f in
-    configs/* | */inputs/* | tests/fuzz/corpus/* | */tests/data/*) return ;;
-  esac
-  case $f in
-    *.c | *.S | *.ld | *.map) echo '/*' ;;
-    *.h) if [[ $(head -c 2 -- "$f") == '/*' ]]; then echo '/*'; else echo '//'; fi ;;
-    *.cpp | *.cc | *.hpp) echo '//' ;;
-    CMakeLists.txt | */CMakeLists.txt | *.cmake | *.sh | *.py | scripts/*) echo '#' ;;
-    *) if head -n 1 -- "$f" | grep -q -E '^#!.*\b(ba|z|da)?sh\b|^#!.*python'; then echo '#'; fi ;;
+    *.c | *.S | *.ld | *.map) s='/*' ;;
+    *.h) if [[ ${first:0:2} == '/*' ]]; then s='/*'; else s='//'; fi ;;
+    *.cpp | *.cc | *.hpp) s='//' ;;
+    CMakeLists.txt | */CMakeLists.txt | *.cmake | *.sh | *.py | scripts/*) s='#' ;;
+    *) if [[ $first =~ $shebang ]]; then s='#'; fi ;;
   esac
 }
 
 has_tag() {  # line 1, or line 2 after #!
-  local first
-  first=$(head -n 1 -- "$1")
-  if [[ $first == '#!'* ]]; then sed -n 2p -- "$1" | grep -q -F "$tag"; else grep -q -F "$tag" <<<"$first"; fi
+  if [[ $first == '#!'* ]]; then [[ $second == *"$tag"* ]]; else [[ $first == *"$tag"* ]]; fi
 }
 
 add_tag() {
@@ -58,9 +62,13 @@ add_tag() {
 missing=()
 while IFS= read -r -d '' f; do
   [[ -f $f && ! -L $f ]] || continue
-  s=$(style "$f")
+  case $f in
+    configs/* | */inputs/* | tests/fuzz/corpus/* | */tests/data/*) continue ;;  # data, not read
+  esac
+  read_head
+  style
   [[ -n $s ]] || continue
-  has_tag "$f" && continue
+  has_tag && continue
   if [[ $mode == --add ]]; then
     add_tag "$f" "$s"
     echo "added: $f"
