@@ -290,19 +290,31 @@ TYPED_TEST(MatrixUnitModuleTest, LookedAheadResultsAreThePerTokenResults) {
     if (normalize) {
       EXPECT_GT(u.plain.stats().flags.div_by_zero, 0u);
     }
-    // The prepared results are the ones taken: with the matrix changed after
-    // the batch was prepared (the platform never does so within a batch) the
-    // prepared vertex still comes out; once forgotten, the new matrix's.
-    u.ahead.load_row(0, {kRows[0][0], kRows[0][1], kRows[0][2], 7.0f}, f);
-    pipeline::Batch<Vertex<T>> out;
-    u.ahead.process(token(in[0], 0), ns(5), out);
-    ASSERT_EQ(out.size(), 1u);
-    EXPECT_TRUE(pipeline::testing::same_bits(out[0].item.v, guess[0].v));
-    u.ahead.look_ahead(nullptr, 0, nullptr);
-    out.clear();
-    u.ahead.process(token(in[0], 0), ns(5), out);
-    ASSERT_EQ(out.size(), 1u);
-    EXPECT_FALSE(pipeline::testing::same_bits(out[0].item.v, guess[0].v));
+    // A matrix row loaded, or a mode set, after the batch was prepared
+    // forgets it (at prepares the items waiting in a unit's FIFO, and the
+    // CPU may load a matrix while some wait): the new matrix's result comes
+    // out, not the prepared one.
+    for (int change = 0; change < 2; ++change) {
+      u.ahead.look_ahead(in.data(), n, guess.data());
+      if (change == 0) {
+        u.ahead.load_row(0, {kRows[0][0], kRows[0][1], kRows[0][2], 7.0f}, f);
+      } else {
+        u.ahead.set_mode({!normalize, false});
+      }
+      pipeline::Batch<Vertex<T>> out, plain;
+      u.ahead.process(token(in[0], 0), ns(5), out);
+      if (change == 0) u.plain.load_row(0, {kRows[0][0], kRows[0][1], kRows[0][2], 7.0f}, f);
+      u.plain.set_mode(u.ahead.mode());
+      u.plain.process(token(in[0], 0), ns(5), plain);
+      ASSERT_EQ(out.size(), 1u);
+      ASSERT_EQ(plain.size(), 1u);
+      EXPECT_FALSE(pipeline::testing::same_bits(out[0].item.v, guess[0].v)) << "change " << change;
+      EXPECT_TRUE(pipeline::testing::same_bits(out[0].item.v, plain[0].item.v)) << "change " << change;
+    }
+    for (MatrixUnitModule<T>* m : {&u.ahead, &u.plain}) {  // as the other tests found them
+      m->load_row(0, kRows[0], f);
+      m->set_mode({normalize, false});
+    }
   }
 }
 

@@ -52,18 +52,26 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
   const Mat4<T>& matrix() const { return matrix_; }
   const Mode& mode() const { return mode_; }
   // At a frame start, and at a mode change inside a drained frame.
-  void set_mode(const Mode& mode) { mode_ = mode; }
+  void set_mode(const Mode& mode) {
+    mode_ = mode;
+    unit_ready_ = false;
+    ahead_.reset(0);  // what was prepared was for the matrix and mode before
+  }
   // CONTROL.SOFT_RESET: the identity matrix, no divide by w.
   void soft_reset() {
     matrix_ = {};
     for (int r = 0; r < 4; ++r) matrix_[r][r] = numeric::NumberFormat<T>::one();
     mode_.normalize = false;
+    unit_ready_ = false;
+    ahead_.reset(0);  // what was prepared was for the matrix and mode before
   }
 
   // One row from the host (float32), through the 32-to-18-bit converters;
   // their flags go to `conversion_flags` (the input stage's, as in reference).
   void load_row(unsigned row, const std::array<float, 4>& values, numeric::FloatFlags& conversion_flags) {
     for (int c = 0; c < 4; ++c) matrix_[row & 3u][c] = numeric::NumberFormat<T>::from_float(values[c], conversion_flags);
+    unit_ready_ = false;
+    ahead_.reset(0);  // what was prepared was for the matrix and mode before
   }
 
   // lt: the batch through this unit in the batch kernel (matrix_batch.h),
@@ -112,16 +120,33 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
     if (const numeric::Vec4<T>* r = ahead_.find(token.item.v, token.seq, stats_.flags)) {
       this->emit(pipeline::Vertex<T>{*r, token.item.color}, ready);
     } else {
-      this->emit(pipeline::transform_vertex(matrix_, mode_.normalize, token.item, stats_.flags), ready);
+      this->emit(transform_one(token.item), ready);
     }
     return this->busy_ii(start);
   }
 
  private:
+  // One vertex in the batch kernel (matrix_batch.h: bit for bit and flag
+  // for flag transform_vertex's result, at a fraction of its cost in
+  // float18), through the unit prepared once a matrix or mode.
+  pipeline::Vertex<T> transform_one(const pipeline::Vertex<T>& item) {
+    if (!unit_ready_) {
+      unit_ = BatchUnit<T>(matrix_, mode_.normalize);
+      unit_ready_ = true;
+    }
+    const BatchStage<T> stage{&unit_, &stats_.flags};
+    T x = item.v.x, y = item.v.y, z = item.v.z, w = item.v.w;
+    const VertexColumns<T> c{&x, &y, &z, &w};
+    transform_batch(&stage, 1, ConstVertexColumns<T>(c), c, 1, BatchPath::simd_skip);
+    return pipeline::Vertex<T>{numeric::Vec4<T>{x, y, z, w}, item.color};
+  }
+
   const Params params_;
   Stats stats_;
   Mat4<T> matrix_{};
   Mode mode_;
+  BatchUnit<T> unit_;  // matrix_ and mode_.normalize prepared for the kernel, if unit_ready_
+  bool unit_ready_ = false;
   pipeline::LookAhead<numeric::Vec4<T>, numeric::Vec4<T>> ahead_;
   std::vector<T> cols_;
   std::vector<FlaggedVertex> flagged_;

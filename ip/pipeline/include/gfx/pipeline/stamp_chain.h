@@ -94,6 +94,7 @@ class TokenRing {
   std::size_t size() const { return size_; }
   Tok& front() { return buf_[head_]; }
   const Tok& front() const { return buf_[head_]; }
+  Tok& operator[](std::size_t k) { return buf_[(head_ + k) & (buf_.size() - 1)]; }
   void push_back(Tok&& t) {
     if (size_ == buf_.size()) grow();
     buf_[(head_ + size_++) & (buf_.size() - 1)] = std::move(t);
@@ -135,6 +136,11 @@ class StampStage {
   StageModule<In, Out>* module;
   StampLink in;               // the FIFO into this stage
   TokenRing<Token<In>> queue;  // put into it, not taken yet
+  // The module works its queued items out ahead (look_ahead.h) whenever it
+  // is to take one it has not seen: the items waiting in its FIFO, in the
+  // batch kernels, instead of one by one (the input converters, the matrix
+  // units and the clipper's guess, as lt's look-ahead does).
+  bool looks_ahead = false;
 
   bool idle() const { return queue.empty() && next_out_ == out_.size(); }
   // The start the next queued token would have.
@@ -167,8 +173,10 @@ class StampStage {
       if (queue.empty()) return moved;
       const sc_core::sc_time start = next_start();
       if (!gate(start)) return moved;
+      if (looks_ahead && ahead_in_queue_ == 0) look_ahead();
       carry(queue.front(), start, obs);
       queue.pop_front();
+      if (ahead_in_queue_ > 0) --ahead_in_queue_;
       moved = true;
     }
   }
@@ -182,6 +190,21 @@ class StampStage {
   }
 
  private:
+  // The queue's items, numbered from 0 in order (Token::seq: how the module
+  // finds what it prepared), to the module's look-ahead.
+  void look_ahead() {
+    ahead_in_.clear();
+    for (std::size_t k = 0; k < queue.size(); ++k) {
+      Token<In>& tok = queue[k];
+      if (tok.kind != TokenKind::item) continue;
+      tok.seq = static_cast<std::uint32_t>(ahead_in_.size());
+      ahead_in_.push_back(tok.item);
+    }
+    ahead_out_.resize(ahead_in_.size());
+    module->look_ahead(ahead_in_.data(), ahead_in_.size(), ahead_out_.data());
+    ahead_in_queue_ = queue.size();
+  }
+
   void carry(const Token<In>& tok, const sc_core::sc_time& start, StampObserver* obs) {
     const sc_core::sc_time taken = in.take(free_);
     if (obs) obs->taken(index_, taken);
@@ -210,6 +233,9 @@ class StampStage {
   std::uint64_t started_ = 0, oldest_ = 0, max_occupancy_ = 0;
   Batch<Out> out_;  // the results of the token taken last
   std::size_t next_out_ = 0;
+  std::vector<In> ahead_in_;        // the queue's items, to look ahead
+  std::vector<Out> ahead_out_;      // what the module expects to emit for them
+  std::size_t ahead_in_queue_ = 0;  // tokens at the queue's front looked ahead
 };
 
 // The whole chain: input, the units, float to integer, the rasterizer.
@@ -222,6 +248,8 @@ class StampChain {
       : input(chain.input, 0), float_to_int(chain.float_to_int, chain.units.size() + 1),
         rasterizer(chain.rasterizer, chain.units.size() + 2) {
     for (std::size_t k = 0; k < chain.units.size(); ++k) units.emplace_back(chain.units[k], k + 1);
+    input.looks_ahead = true;
+    for (auto& u : units) u.looks_ahead = true;
   }
 
   StampStage<HostVertex, Vtx> input;
