@@ -14,7 +14,7 @@
 // blocks the producer; pix_ready = not almost_full). A stage moves when it
 // can: its pending results go out while the next FIFO's room is known, and
 // it takes its next token once they are out. advance() runs every stage,
-// upstream first, until none can move; the last stage may be gated (at:
+// downstream first, until none can move; the last stage may be gated (at:
 // it starts a token only when simulated time has reached the start, so its
 // ZBT requests are made at their time).
 #pragma once
@@ -263,9 +263,13 @@ class StampChain {
   void enter(Token<HostVertex> tok) { input.queue.push_back(std::move(tok)); }
 
   // Every stage moves as far as it can, the rasterizer only where `gate`
-  // lets it start; upstream first, so a token goes down the whole chain in
-  // one pass, and again while a pass moved anything (a consumer that moved
-  // may have made room upstream). Returns whether anything moved.
+  // lets it start; downstream first, so the room a take makes is used by the
+  // stage before it in the same pass, up the whole chain (at, the chain is
+  // back-pressured by the gated rasterizer: each of its starts frees a slot
+  // that every stage before it moves into), and again while a pass moved
+  // anything (a token a stage emitted goes down in the next). The stamps do
+  // not depend on the order, only on what is known. Returns whether anything
+  // moved.
   template <class Gate>
   bool advance(Gate&& gate) {
     const auto always = [](const sc_core::sc_time&) { return true; };
@@ -273,16 +277,16 @@ class StampChain {
     for (bool moved = true; moved;) {
       // An idle stage has nothing to move (step() would return false).
       moved = false;
-      if (units.empty()) {
-        if (!input.idle()) moved = input.step(&float_to_int.in, &float_to_int.queue, observer, always);
-      } else {
-        if (!input.idle()) moved = input.step(&units.front().in, &units.front().queue, observer, always);
-        for (std::size_t k = 0; k + 1 < units.size(); ++k)
-          if (!units[k].idle()) moved |= units[k].step(&units[k + 1].in, &units[k + 1].queue, observer, always);
-        if (!units.back().idle()) moved |= units.back().step(&float_to_int.in, &float_to_int.queue, observer, always);
-      }
-      if (!float_to_int.idle()) moved |= float_to_int.step(&rasterizer.in, &rasterizer.queue, observer, always);
       if (!rasterizer.idle()) moved |= rasterizer.template step<int>(nullptr, nullptr, observer, gate);
+      if (!float_to_int.idle()) moved |= float_to_int.step(&rasterizer.in, &rasterizer.queue, observer, always);
+      if (units.empty()) {
+        if (!input.idle()) moved |= input.step(&float_to_int.in, &float_to_int.queue, observer, always);
+      } else {
+        if (!units.back().idle()) moved |= units.back().step(&float_to_int.in, &float_to_int.queue, observer, always);
+        for (std::size_t k = units.size() - 1; k-- > 0;)
+          if (!units[k].idle()) moved |= units[k].step(&units[k + 1].in, &units[k + 1].queue, observer, always);
+        if (!input.idle()) moved |= input.step(&units.front().in, &units.front().queue, observer, always);
+      }
       any |= moved;
     }
     return any;
