@@ -85,9 +85,8 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
     ahead_.reset(n, index);
     numeric::Vec4<T>* v = ahead_.inputs();
     for (std::size_t k = 0; k < n; ++k) v[k] = in[k].v;
-    const BatchUnit<T> unit(matrix_, mode_.normalize);
     numeric::FloatFlags sum;
-    const BatchStage<T> stage{&unit, &sum};
+    const BatchStage<T> stage{&batch_unit(), &sum};
     cols_.resize(8 * n);
     T* c = cols_.data();
     const VertexColumns<T> a{c, c + n, c + 2 * n, c + 3 * n}, b{c + 4 * n, c + 5 * n, c + 6 * n, c + 7 * n};
@@ -129,12 +128,15 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
   // One vertex in the batch kernel (matrix_batch.h: bit for bit and flag
   // for flag transform_vertex's result, at a fraction of its cost in
   // float18), through the unit prepared once a matrix or mode.
-  pipeline::Vertex<T> transform_one(const pipeline::Vertex<T>& item) {
+  const BatchUnit<T>& batch_unit() {
     if (!unit_ready_) {
       unit_ = BatchUnit<T>(matrix_, mode_.normalize);
       unit_ready_ = true;
     }
-    const BatchStage<T> stage{&unit_, &stats_.flags};
+    return unit_;
+  }
+  pipeline::Vertex<T> transform_one(const pipeline::Vertex<T>& item) {
+    const BatchStage<T> stage{&batch_unit(), &stats_.flags};
     T x = item.v.x, y = item.v.y, z = item.v.z, w = item.v.w;
     const VertexColumns<T> c{&x, &y, &z, &w};
     transform_batch(&stage, 1, ConstVertexColumns<T>(c), c, 1, BatchPath::simd_skip);
