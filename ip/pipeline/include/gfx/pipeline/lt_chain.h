@@ -88,13 +88,7 @@ class LtStage {
     return free_;
   }
 
-  void publish() {
-    StageTiming& t = module->timing();
-    t.counters.busy_cycles = t.to_cycles(busy_);
-    t.counters.stall_in_cycles = t.to_cycles(stall_in_);
-    t.counters.stall_out_cycles = t.to_cycles(stall_out_);
-    t.counters.max_fifo_occupancy = max_occupancy_;
-  }
+  void publish() { publish_stage_counters(module->timing(), busy_, stall_in_, stall_out_, max_occupancy_); }
 
  private:
   std::uint64_t cap_, mask_;    // mask_ + 1 slots

@@ -29,6 +29,17 @@
 
 namespace gfx::pipeline {
 
+// A stage's counters from the times it kept in the stamps (StampStage here,
+// LtStage in lt_chain.h): busy, stalled for input, held on output, and the
+// most tokens its FIFO held.
+inline void publish_stage_counters(StageTiming& t, const sc_core::sc_time& busy, const sc_core::sc_time& stall_in,
+                                   const sc_core::sc_time& stall_out, std::uint64_t max_occupancy) {
+  t.counters.busy_cycles = t.to_cycles(busy);
+  t.counters.stall_in_cycles = t.to_cycles(stall_in);
+  t.counters.stall_out_cycles = t.to_cycles(stall_out);
+  t.counters.max_fifo_occupancy = max_occupancy;
+}
+
 // The first edge of a clock of `period` strictly after t: a CPU write whose
 // bus access ends at t is taken by the input FIFO there at the earliest
 // (the bus crosses into the input's clock; cycle_stage.h's CycleSource).
@@ -181,13 +192,7 @@ class StampStage {
     }
   }
 
-  void publish() {
-    StageTiming& t = module->timing();
-    t.counters.busy_cycles = t.to_cycles(busy_);
-    t.counters.stall_in_cycles = t.to_cycles(stall_in_);
-    t.counters.stall_out_cycles = t.to_cycles(stall_out_);
-    t.counters.max_fifo_occupancy = max_occupancy_;
-  }
+  void publish() { publish_stage_counters(module->timing(), busy_, stall_in_, stall_out_, max_occupancy_); }
 
  private:
   // The queue's items, numbered from 0 in order (Token::seq: how the module
