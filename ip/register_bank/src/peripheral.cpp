@@ -135,23 +135,8 @@ void Peripheral::b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& del
 
   const AccessRecord record{issued, is_write, reg->offset(), reg->name(), value};
   if (observer_) observer_(record);
+  count_access();
   if (logger_.should_log(spdlog::level::debug)) logger_.debug(access_line(record));
-}
-
-bool Peripheral::post_write(std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay) {
-  if (logger_.should_log(spdlog::level::debug) || addr < base_ || addr - base_ >= span_) return false;
-  Register* reg = find(static_cast<std::uint32_t>(addr - base_));
-  if (reg == nullptr || reg->access() == Access::ro) return false;
-  // As b_transport does for a valid write, the observer's record included.
-  const sc_core::sc_time issued = sc_core::sc_time_stamp() + delay;
-  delay += access_delay_;
-  in_access_ = true;
-  access_issued_ = issued;
-  ++bus_stats().writes;
-  reg->write(value, delay);
-  in_access_ = false;
-  if (observer_) observer_(AccessRecord{issued, true, reg->offset(), reg->name(), value});
-  return true;
 }
 
 unsigned int Peripheral::transport_dbg(tlm::tlm_generic_payload& tx) {

@@ -414,14 +414,14 @@ void RegisterBank::on_write_only_read(Register& reg) {
 }
 
 bool RegisterBank::post_vertex_write(std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay) {
-  if (addr < base()) return false;
-  switch (addr - base()) {
-    case GFX3D_REG_VERTEX_X:
-    case GFX3D_REG_VERTEX_Y:
-    case GFX3D_REG_VERTEX_Z:
-    case GFX3D_REG_VERTEX_W: return post_write(addr, value, delay);
-    default: return false;
-  }
+  static_assert(GFX3D_REG_VERTEX_W - GFX3D_REG_VERTEX_X == 12, "VERTEX_X.._W are four words in a row");
+  const std::uint64_t offset = addr - base();  // wraps when addr < base
+  if (addr < base() || offset < GFX3D_REG_VERTEX_X || offset > GFX3D_REG_VERTEX_W) return false;
+  return post_write(addr, value, delay);
+}
+
+bool RegisterBank::post_vertex_write(void* bank, std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay) {
+  return static_cast<RegisterBank*>(bank)->post_vertex_write(addr, value, delay);
 }
 
 }  // namespace gfx::register_bank

@@ -159,5 +159,39 @@ TEST(Peripheral, APostedWriteIsABusWriteWithoutThePayload) {
   p.set_access_observer(nullptr);
 }
 
+// The access counter is called after every n-th access that reached a
+// register, posted or through b_transport; errors and debug accesses do not
+// count.
+TEST(Peripheral, TheAccessCounterCountsWhatReachedARegister) {
+  Bench& b = bench();
+  ScratchPeripheral& p = b.scratch;
+  ScriptInitiator& cpu = b.cpu2;
+  const std::uint64_t at = ScratchPeripheral::base_address;
+  int calls = 0;
+  p.set_access_counter(3, [&] { ++calls; });
+  sc_time delay = sc_core::SC_ZERO_TIME;
+  EXPECT_TRUE(p.post_write(at + 0x0, 1, delay));
+  EXPECT_TRUE(p.post_write(at + 0x0, 2, delay));
+  EXPECT_EQ(calls, 0);
+  EXPECT_FALSE(p.post_write(at + 0xC, 1, delay)) << "no register: not counted";
+  b.run(
+      [&] {
+        std::uint32_t v = 0;
+        EXPECT_EQ(cpu.access(tlm::TLM_READ_COMMAND, at + 0xC, reinterpret_cast<unsigned char*>(&v), 4),
+                  tlm::TLM_ADDRESS_ERROR_RESPONSE);
+        EXPECT_EQ(cpu.debug(tlm::TLM_READ_COMMAND, at, reinterpret_cast<unsigned char*>(&v), 4), 4u);
+        EXPECT_EQ(calls, 0) << "an error and a debug access do not count";
+        EXPECT_EQ(cpu.access(tlm::TLM_READ_COMMAND, at + 0x4, reinterpret_cast<unsigned char*>(&v), 4),
+                  tlm::TLM_OK_RESPONSE);
+        EXPECT_EQ(calls, 1) << "the third access";
+      },
+      &cpu);
+  for (int k = 0; k < 5; ++k) EXPECT_TRUE(p.post_write(at + 0x0, 3, delay));
+  EXPECT_EQ(calls, 2) << "the sixth";
+  p.set_access_counter(3, nullptr);
+  for (int k = 0; k < 3; ++k) EXPECT_TRUE(p.post_write(at + 0x0, 3, delay));
+  EXPECT_EQ(calls, 2) << "none set";
+}
+
 }  // namespace
 }  // namespace gfx::register_bank::test

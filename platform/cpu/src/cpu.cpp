@@ -194,20 +194,21 @@ void Cpu::write(std::uint64_t addr, std::uint32_t value, unsigned length) {
 bool Cpu::post(std::uint64_t addr, std::uint32_t value) {
   if (options_.timing == Timing::loosely_timed) {
     // The target returns in zero simulated time (PostedWrite): one look at
-    // the kernel's time serves the whole access.
-    const sc_core::sc_time now = sc_core::sc_time_stamp();
+    // the kernel's time serves the whole access, and the thread was never
+    // suspended, so the HAL binding is still this CPU's (no rebind).
+    const sc_core::sc_time now = sc_core::sc_get_curr_simcontext()->time_stamp();
     const sc_core::sc_time local = qk_.get_local_time();
-    sc_core::sc_time delay = local + access_time_;
-    if (!posted_write_(addr, value, delay)) return false;
+    const sc_core::sc_time nominal = local + access_time_;
+    sc_core::sc_time delay = nominal;
+    if (!posted_write_(posted_target_, addr, value, delay)) return false;
     last_ = LastAccess{true, true, addr, value, now + local};
     qk_.set(delay);
-    if (delay > local + access_time_) stats_.bus_wait_time += delay - (local + access_time_);
-    rebind();
+    if (delay > nominal) stats_.bus_wait_time += delay - nominal;
     return true;
   }
   const sc_core::sc_time issued = local_time();
   sc_core::sc_time delay = pending_compute_ + access_time_;
-  if (!posted_write_(addr, value, delay)) return false;
+  if (!posted_write_(posted_target_, addr, value, delay)) return false;
   last_ = LastAccess{true, true, addr, value, issued};
   pending_compute_ = delay;
   const sc_core::sc_time end = local_time();

@@ -66,9 +66,7 @@ PlatformRun run_format(const config::Config& cfg, const program::SceneProgram& p
   cpu_opts.timing = accel.fabric().temporally_decoupled() ? cpu::Timing::loosely_timed : cpu::Timing::strict;
   cpu_opts.gdb_port = options.gdb_port;
   cpu::CpuSystem cpu(cfg, firmware, program, bank, cpu_opts);
-  cpu.cpu().set_posted_write([&bank](std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay) {
-    return bank.post_vertex_write(addr, value, delay);
-  });
+  cpu.cpu().set_posted_write(&register_bank::RegisterBank::post_vertex_write, &bank);
 
   int frame = 0;
   std::vector<std::uint64_t> frame_end_ps;
@@ -78,13 +76,9 @@ PlatformRun run_format(const config::Config& cfg, const program::SceneProgram& p
     ++frame;
   };
   accel.on_frame_done = [&] { bank.notify_frame_done(); };
-  if (options.on_progress || cpu_track) {
-    std::uint64_t accesses = 0;
-    bank.set_access_observer([&accel, &options, &cpu_track, accesses](const register_bank::AccessRecord& a) mutable {
-      if (cpu_track) cpu_track->access(a);
-      if (options.on_progress && ++accesses % 4096 == 0) options.on_progress(accel.counters().vertices_in);
-    });
-  }
+  if (cpu_track) bank.set_access_observer([&cpu_track](const register_bank::AccessRecord& a) { cpu_track->access(a); });
+  if (options.on_progress)
+    bank.set_access_counter(4096, [&accel, &options] { options.on_progress(accel.counters().vertices_in); });
   std::unique_ptr<ZbtTracks> zbt_tracks;
   if (trace) {
     zbt_tracks = std::make_unique<ZbtTracks>(*trace, accel.zbt().clock_period());

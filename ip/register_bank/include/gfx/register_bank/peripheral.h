@@ -67,14 +67,39 @@ class Peripheral : public sc_core::sc_module {
   void set_access_observer(std::function<void(const AccessRecord&)> observer) {
     observer_ = std::move(observer);
   }
+  // Called after every `every`-th access that reached a register (the
+  // accesses the observer sees), for what only counts them (a progress
+  // line): cheaper than an observer at every access. 0 or null: none.
+  void set_access_counter(std::uint64_t every, std::function<void()> counter) {
+    counter_ = std::move(counter);
+    counter_every_ = counter_ ? every : 0;
+    counter_left_ = counter_every_;
+  }
 
   // A posted write: a 4-byte write of the register at `addr` with the
   // effects of a bus write through b_transport (the peripheral's delay, the
   // count, the register's callback, the observer's record), without
   // decoding a generic payload. False, and nothing done, for anything but a
   // write of a writable register, and while accesses are logged at debug:
-  // those go through b_transport.
-  bool post_write(std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay);
+  // those go through b_transport. Inline: the CPU's vertex writes come this
+  // way.
+  bool post_write(std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay) {
+    const std::uint64_t offset = addr - base_;  // wraps when addr < base
+    if (addr < base_ || offset >= span_ || offset % 4 != 0 || logger_.should_log(spdlog::level::debug)) return false;
+    Register* reg = by_word_[offset / 4];
+    if (reg == nullptr || reg->access() == Access::ro) return false;
+    // As b_transport does for a valid write, the observer's record included.
+    const sc_core::sc_time issued = sc_core::sc_get_curr_simcontext()->time_stamp() + delay;
+    delay += access_delay_;
+    in_access_ = true;
+    access_issued_ = issued;
+    ++bus_stats().writes;
+    reg->write(value, delay);
+    in_access_ = false;
+    if (observer_) observer_(AccessRecord{issued, true, reg->offset(), reg->name(), value});
+    count_access();
+    return true;
+  }
 
   const std::vector<Register*>& registers() const { return registers_; }  // declared order
   Register* find(std::uint32_t offset) const;
@@ -113,6 +138,12 @@ class Peripheral : public sc_core::sc_module {
   void add_register(Register& reg);
 
   void b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& delay);
+  void count_access() {
+    if (counter_left_ != 0 && --counter_left_ == 0) {
+      counter_left_ = counter_every_;
+      counter_();
+    }
+  }
   unsigned int transport_dbg(tlm::tlm_generic_payload& tx);
 
   std::uint64_t base_;
@@ -122,6 +153,8 @@ class Peripheral : public sc_core::sc_module {
   std::vector<Register*> registers_;
   std::vector<Register*> by_word_;  // offset / 4 -> register or nullptr
   std::function<void(const AccessRecord&)> observer_;
+  std::function<void()> counter_;
+  std::uint64_t counter_every_ = 0, counter_left_ = 0;
   bool in_access_ = false;
   sc_core::sc_time access_issued_;
 };

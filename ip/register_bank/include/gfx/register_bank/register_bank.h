@@ -101,6 +101,8 @@ class RegisterBank : public Peripheral {
   // a write of VERTEX_X, _Y, _Z or _W at `addr` (Peripheral::post_write).
   // False for any other address: that goes through b_transport.
   bool post_vertex_write(std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay);
+  // The same for a plain function pointer (gfx::cpu::Cpu::set_posted_write): `bank` is the bank.
+  static bool post_vertex_write(void* bank, std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay);
 
   // Observation: set_access_observer, registers(), find() are the
   // Peripheral's; the log is module regs.

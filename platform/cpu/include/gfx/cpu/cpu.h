@@ -120,8 +120,13 @@ class Cpu : public sc_core::sc_module {
   // the time it would have been): the same accesses at the same times,
   // without a payload, a sync or a wait each. Loosely timed, the target
   // returns in zero simulated time (it may lengthen `delay`, not wait).
-  using PostedWrite = std::function<bool(std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay)>;
-  void set_posted_write(PostedWrite fast_path) { posted_write_ = std::move(fast_path); }
+  // A plain function of the target (`target` its first argument): the
+  // vertex writes come this way. Null: none.
+  using PostedWrite = bool (*)(void* target, std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay);
+  void set_posted_write(PostedWrite fast_path, void* target) {
+    posted_write_ = fast_path;
+    posted_target_ = target;
+  }
 
   // The HAL operations (what Xil_In32 / Xil_Out32 / wait_for_interrupt do).
   std::uint32_t read32(std::uint64_t addr) { return read(addr, 4); }
@@ -193,7 +198,8 @@ class Cpu : public sc_core::sc_module {
   sc_core::sc_event load_event_;
   sc_core::sc_event done_event_;
   CpuStats stats_;
-  PostedWrite posted_write_;
+  PostedWrite posted_write_ = nullptr;
+  void* posted_target_ = nullptr;
   sc_core::sc_time pending_compute_ = sc_core::SC_ZERO_TIME;  // strict
   std::function<std::string()> why_no_irq_;
   bool returns_after_stop_ = false;
