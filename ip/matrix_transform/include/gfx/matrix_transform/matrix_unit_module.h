@@ -54,28 +54,26 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
   // At a frame start, and at a mode change inside a drained frame.
   void set_mode(const Mode& mode) {
     mode_ = mode;
-    unit_ready_ = false;
-    ahead_.reset(0);  // what was prepared was for the matrix and mode before
+    matrix_changed();
   }
   // CONTROL.SOFT_RESET: the identity matrix, no divide by w.
   void soft_reset() {
     matrix_ = {};
     for (int r = 0; r < 4; ++r) matrix_[r][r] = numeric::NumberFormat<T>::one();
     mode_.normalize = false;
-    unit_ready_ = false;
-    ahead_.reset(0);  // what was prepared was for the matrix and mode before
+    matrix_changed();
   }
 
   // One row from the host (float32), through the 32-to-18-bit converters;
   // their flags go to `conversion_flags` (the input stage's, as in reference).
   void load_row(unsigned row, const std::array<float, 4>& values, numeric::FloatFlags& conversion_flags) {
     for (int c = 0; c < 4; ++c) matrix_[row & 3u][c] = numeric::NumberFormat<T>::from_float(values[c], conversion_flags);
-    unit_ready_ = false;
-    ahead_.reset(0);  // what was prepared was for the matrix and mode before
+    matrix_changed();
   }
 
-  // lt: the batch through this unit in the batch kernel (matrix_batch.h),
-  // bit and flag for flag what on_item computes item by item.
+  // The batch through this unit in the batch kernel (matrix_batch.h), bit
+  // and flag for flag what on_item computes item by item.
+  bool prepares_in_batch() const override { return true; }
   bool look_ahead(const pipeline::Vertex<T>* in, std::size_t n, pipeline::Vertex<T>* out,
                   const pipeline::LookAheadIndex& index = {}) override {
     if (mode_.bypass || n == 0) {
@@ -141,6 +139,13 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
     const VertexColumns<T> c{&x, &y, &z, &w};
     transform_batch(&stage, 1, ConstVertexColumns<T>(c), c, 1, BatchPath::simd_skip);
     return pipeline::Vertex<T>{numeric::Vec4<T>{x, y, z, w}, item.color};
+  }
+
+  // What the kernel was prepared for and what was looked ahead were for
+  // the matrix and mode before.
+  void matrix_changed() {
+    unit_ready_ = false;
+    ahead_.reset(0);
   }
 
   const Params params_;

@@ -44,22 +44,26 @@ class AtFabric final : public sc_core::sc_module, public Fabric<T>, private Stam
   TimingLevel level() const override { return TimingLevel::at; }
 
   void cpu_write(Token<HostVertex> token, bool, sc_time& delay) override {
-    const sc_time before = sc_core::sc_time_stamp();
-    const sc_time end = edge_after(before + delay, chain_.input.module->timing().params().period);
-    while (!chain_.input.in.room_known()) {  // the input FIFO is full until a take not simulated yet
+    sc_time now = time_now();
+    const sc_time end = edge_after(now + delay, chain_.input.module->timing().params().period);
+    if (!chain_.input.in.room_known()) {  // the input FIFO is full until a take not simulated yet
       cpu_waiting_ = true;
-      sc_core::wait(progress_);
+      do {
+        sc_core::wait(progress_);
+      } while (!chain_.input.in.room_known());
+      cpu_waiting_ = false;
+      now = time_now();
     }
-    cpu_waiting_ = false;
     token.t = std::max(end, chain_.input.in.room());
     const sc_time entered = token.t;
     chain_.input.in.put(token.t);
     if (trace_) put(0, token.t);
     chain_.enter(std::move(token));
-    advance();
+    // Time may have reached the rasterizer's next start (due_ fires now, its
+    // method has not run yet): it starts here then, as it would there.
+    advance(now, due_pending_ && due_at_ <= now);
     // The access ends when the token entered.
-    const sc_time after = sc_core::sc_time_stamp();
-    delay = entered > after ? entered - after : sc_core::SC_ZERO_TIME;
+    delay = entered > now ? entered - now : sc_core::SC_ZERO_TIME;
   }
 
   InputFifoState input_fifo() const override {
@@ -82,16 +86,28 @@ class AtFabric final : public sc_core::sc_module, public Fabric<T>, private Stam
   }
 
  private:
-  void advance() {
-    const sc_time now = sc_core::sc_time_stamp();
-    const bool moved = chain_.advance([this, now](const sc_time& start) {
-      if (start <= now) return true;
-      due_.notify(start - now);  // an earlier pending notification stands
-      return false;
-    });
-    if (moved && cpu_waiting_) progress_.notify();
+  // `retry_gated`: the rasterizer's next start may have come (else it
+  // moves only once fed, and at due_).
+  void advance(const sc_time& now, bool retry_gated) {
+    const bool input_took = chain_.advance(
+        [this, &now](const sc_time& start) {
+          if (start <= now) return true;
+          if (!due_pending_ || start < due_at_) {  // an earlier pending notification stands
+            due_.notify(start - now);
+            due_at_ = start;
+            due_pending_ = true;
+          }
+          return false;
+        },
+        retry_gated);
+    if (input_took && cpu_waiting_) progress_.notify();
   }
-  void rasterizer_due() { advance(); }
+  void rasterizer_due() {
+    due_pending_ = false;
+    advance(time_now(), true);
+  }
+  // sc_time_stamp(), inline (the kernel's call costs more than the look).
+  static const sc_time& time_now() { return sc_core::sc_get_curr_simcontext()->time_stamp(); }
 
   // StampObserver: the trace (busy and stall intervals as they are
   // computed; FIFO levels from the put and take times, as soon as final).
@@ -122,6 +138,8 @@ class AtFabric final : public sc_core::sc_module, public Fabric<T>, private Stam
   StampChain<T> chain_;
   std::vector<StageTiming*> modules_;
   sc_core::sc_event due_;       // the rasterizer's next start
+  sc_time due_at_;              // when due_ is notified for, if due_pending_
+  bool due_pending_ = false;
   sc_core::sc_event progress_;  // a stage moved (a waiting CPU write may have room)
   bool cpu_waiting_ = false;
   TraceRecorder* trace_ = nullptr;

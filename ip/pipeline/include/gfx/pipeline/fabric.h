@@ -11,9 +11,11 @@
 //         batches and each token is carried through the whole chain in one
 //         loop (token-major) in the timestamp algebra, with the FIFO bounds
 //         in the stamps; the CPU runs ahead with a quantum keeper.
-//   at    (at_fabric.h): a thread per stage on TLM FIFOs of almost_full
-//         tokens; every token is a FIFO transfer and real waits; a full FIFO
-//         blocks its producer, up to the CPU's bus access.
+//   at    (at_fabric.h): the same algebra with the tokens queued in the
+//         FIFOs (stamp_chain.h), no quantum: the rasterizer starts each
+//         token when simulated time reaches its start, so every ZBT access
+//         is made at its time, and a full input FIFO holds the CPU's bus
+//         access until a take frees a slot.
 //   cycle (cycle_fabric.h): clocked stages (cycle_stage.h) with their FIFOs,
 //         driven by one SC_METHOD at the stages' clock edges.
 #pragma once

@@ -63,9 +63,11 @@ class StageModule : public sc_core::sc_module {
     return std::max(busy_until, start);
   }
 
-  // Fidelity lt, before a batch of the CPU's vertices is carried: what the
-  // stage expects to emit for each of the n items in[k] (the batch's vertex
-  // items as they reach it, in order) is written to out[k] (look_ahead.h).
+  // Fidelity lt, before a batch of the CPU's vertices is carried (at, for
+  // the items waiting in the stage's FIFO, when prepares_in_batch()): what
+  // the stage expects to emit for each of the n items in[k] (the batch's
+  // vertex items as they reach it, in order) is written to out[k]
+  // (look_ahead.h).
   // A stage whose work is a pure function of its item prepares exact
   // results and takes them when the items come; the default guesses that
   // the items pass unchanged (the clipper's endpoints of a line drawn
@@ -83,6 +85,12 @@ class StageModule : public sc_core::sc_module {
       return false;
     }
   }
+
+  // look_ahead prepares the exact results in a batch kernel, at a fraction
+  // of the cost of working the items out one by one (the matrix units): at
+  // looks ahead only at such a stage (lt looks ahead at every stage before
+  // the first that has no guess, for the guesses the stages after use).
+  virtual bool prepares_in_batch() const { return false; }
 
   // Fidelity lt: the bounds of the FIFO into this stage and of the one out
   // of it (lt_link.h); without them lt FIFOs are unbounded in time.

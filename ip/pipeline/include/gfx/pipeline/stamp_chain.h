@@ -13,10 +13,10 @@
 // which is what a thread per stage on bounded FIFOs computes (a full FIFO
 // blocks the producer; pix_ready = not almost_full). A stage moves when it
 // can: its pending results go out while the next FIFO's room is known, and
-// it takes its next token once they are out. advance() runs every stage,
-// downstream first, until none can move; the last stage may be gated (at:
-// it starts a token only when simulated time has reached the start, so its
-// ZBT requests are made at their time).
+// it takes its next token once they are out. advance() steps the stages
+// that may move, downstream first, until none can; the last stage may be
+// gated (at: it starts a token only when simulated time has reached the
+// start, so its ZBT requests are made at their time).
 #pragma once
 
 #include <algorithm>
@@ -100,29 +100,34 @@ class StampLink {
 template <class Tok>
 class TokenRing {
  public:
-  explicit TokenRing(std::size_t capacity) : buf_(ring_slots(capacity)) {}
+  explicit TokenRing(std::size_t capacity) : buf_(ring_slots(capacity)), mask_(buf_.size() - 1) {}
   bool empty() const { return size_ == 0; }
   std::size_t size() const { return size_; }
   Tok& front() { return buf_[head_]; }
   const Tok& front() const { return buf_[head_]; }
-  Tok& operator[](std::size_t k) { return buf_[(head_ + k) & (buf_.size() - 1)]; }
-  void push_back(Tok&& t) {
-    if (size_ == buf_.size()) grow();
-    buf_[(head_ + size_++) & (buf_.size() - 1)] = std::move(t);
+  Tok& operator[](std::size_t k) { return buf_[(head_ + k) & mask_]; }
+  // Inline (a token goes through here at every stage): the slot count is
+  // kept as a mask, not worked out from the vector's size (a division by
+  // the token's size).
+  __attribute__((always_inline)) void push_back(Tok&& t) {
+    if (size_ > mask_) grow();
+    buf_[(head_ + size_++) & mask_] = std::move(t);
   }
   void pop_front() {
-    head_ = (head_ + 1) & (buf_.size() - 1);
+    head_ = (head_ + 1) & mask_;
     --size_;
   }
 
  private:
-  void grow() {
+  __attribute__((noinline)) void grow() {
     std::vector<Tok> b(buf_.size() * 2);
-    for (std::size_t k = 0; k < size_; ++k) b[k] = std::move(buf_[(head_ + k) & (buf_.size() - 1)]);
+    for (std::size_t k = 0; k < size_; ++k) b[k] = std::move(buf_[(head_ + k) & mask_]);
     buf_.swap(b);
+    mask_ = buf_.size() - 1;
     head_ = 0;
   }
   std::vector<Tok> buf_;  // a power of two slots
+  std::size_t mask_;      // buf_.size() - 1
   std::size_t head_ = 0, size_ = 0;
 };
 
@@ -149,21 +154,26 @@ class StampStage {
   TokenRing<Token<In>> queue;  // put into it, not taken yet
   // The module works its queued items out ahead (look_ahead.h) whenever it
   // is to take one it has not seen: the items waiting in its FIFO, in the
-  // batch kernels, instead of one by one (the input converters, the matrix
-  // units and the clipper's guess, as lt's look-ahead does).
+  // batch kernels, instead of one by one (the matrix units:
+  // StageModule::prepares_in_batch).
   bool looks_ahead = false;
 
-  bool idle() const { return queue.empty() && next_out_ == out_.size(); }
+  bool idle() const { return queue.empty() && next_out_ == out_count_; }
   // The start the next queued token would have.
   sc_core::sc_time next_start() const { return std::max(queue.front().t, free_); }
 
+  // What step() did, for the stages next to it: it took a token (the stage
+  // before may have room now) or put one into the next stage's empty queue
+  // (the next stage may have work now).
+  enum Moved : unsigned { took = 1, fed_next = 2 };
+
   // Moves what it can (see the file comment); `gate(start)`: may the stage
-  // start its next token at `start` now? Returns whether anything moved.
+  // start its next token at `start` now? Returns what moved (Moved bits).
   template <class Down, class Gate>
-  bool step(StampLink* next_link, TokenRing<Token<Down>>* next_queue, StampObserver* obs, Gate&& gate) {
-    bool moved = false;
+  unsigned step(StampLink* next_link, TokenRing<Token<Down>>* next_queue, StampObserver* obs, Gate&& gate) {
+    unsigned moved = 0;
     for (;;) {
-      while (next_out_ < out_.size()) {
+      while (next_out_ < out_count_) {
         Token<Out>& e = out_[next_out_];
         if (next_link) {
           if (!next_link->room_known()) return moved;
@@ -176,10 +186,10 @@ class StampStage {
           e.t = std::max(e.t, free_);
           next_link->put(free_);
           if (obs) obs->put(index_ + 1, free_);
+          if (next_queue->empty()) moved |= fed_next;
           next_queue->push_back(std::move(e));
         }
         ++next_out_;
-        moved = true;
       }
       if (queue.empty()) return moved;
       const sc_core::sc_time start = next_start();
@@ -188,7 +198,7 @@ class StampStage {
       carry(queue.front(), start, obs);
       queue.pop_front();
       if (ahead_in_queue_ > 0) --ahead_in_queue_;
-      moved = true;
+      moved |= took;
     }
   }
 
@@ -224,6 +234,7 @@ class StampStage {
     out_.clear();
     next_out_ = 0;
     const sc_core::sc_time until = module->process(tok, start, out_);
+    out_count_ = out_.size();
     if (obs && until > start) obs->busy(index_, token_kind_name(tok.kind), start, until);
     busy_ += until - start;
     free_ = until;
@@ -237,7 +248,7 @@ class StampStage {
   std::vector<sc_core::sc_time> starts_;  // ring of them (a power of two slots)
   std::uint64_t started_ = 0, oldest_ = 0, max_occupancy_ = 0;
   Batch<Out> out_;  // the results of the token taken last
-  std::size_t next_out_ = 0;
+  std::size_t next_out_ = 0, out_count_ = 0;  // out_count_: out_.size()
   std::vector<In> ahead_in_;        // the queue's items, to look ahead
   std::vector<Out> ahead_out_;      // what the module expects to emit for them
   std::size_t ahead_in_queue_ = 0;  // tokens at the queue's front looked ahead
@@ -252,9 +263,10 @@ class StampChain {
   explicit StampChain(const StageChain<T>& chain)
       : input(chain.input, 0), float_to_int(chain.float_to_int, chain.units.size() + 1),
         rasterizer(chain.rasterizer, chain.units.size() + 2) {
+    sc_assert(chain.units.size() + 3 <= 64);  // a bit each in dirty_
     for (std::size_t k = 0; k < chain.units.size(); ++k) units.emplace_back(chain.units[k], k + 1);
-    input.looks_ahead = true;
-    for (auto& u : units) u.looks_ahead = true;
+    input.looks_ahead = chain.input->prepares_in_batch();
+    for (auto& u : units) u.looks_ahead = u.module->prepares_in_batch();
   }
 
   StampStage<HostVertex, Vtx> input;
@@ -265,36 +277,42 @@ class StampChain {
 
   // The CPU's write (stamped with the time it entered, put into the input's
   // link already).
-  void enter(Token<HostVertex> tok) { input.queue.push_back(std::move(tok)); }
+  void enter(Token<HostVertex> tok) {
+    if (input.queue.empty()) dirty_ |= 1u;
+    input.queue.push_back(std::move(tok));
+  }
 
   // Every stage moves as far as it can, the rasterizer only where `gate`
-  // lets it start; downstream first, so the room a take makes is used by the
-  // stage before it in the same pass, up the whole chain (at, the chain is
+  // lets it start. A stage can move only once something next to it did (it
+  // was fed a token into its empty queue, or the stage after it took one,
+  // which may make the room its results wait for) or, the rasterizer, once
+  // time reaches its next start: so only those are stepped (`dirty_`), the
+  // furthest downstream first, so that the room a take makes is used by
+  // the stage before it at once, up the whole chain (at, the chain is
   // back-pressured by the gated rasterizer: each of its starts frees a slot
-  // that every stage before it moves into), and again while a pass moved
-  // anything (a token a stage emitted goes down in the next). The stamps do
-  // not depend on the order, only on what is known. Returns whether anything
-  // moved.
+  // that every stage before it moves into). `retry_gated`: step the
+  // rasterizer too (its gate may open now). The stamps do not depend on
+  // the order, only on what is known. Returns whether the input took a
+  // token (a CPU write waiting for room in its FIFO may go on).
   template <class Gate>
-  bool advance(Gate&& gate) {
-    const auto always = [](const sc_core::sc_time&) { return true; };
-    bool any = false;
-    for (bool moved = true; moved;) {
-      // An idle stage has nothing to move (step() would return false).
-      moved = false;
-      if (!rasterizer.idle()) moved |= rasterizer.template step<int>(nullptr, nullptr, observer, gate);
-      if (!float_to_int.idle()) moved |= float_to_int.step(&rasterizer.in, &rasterizer.queue, observer, always);
-      if (units.empty()) {
-        if (!input.idle()) moved |= input.step(&float_to_int.in, &float_to_int.queue, observer, always);
-      } else {
-        if (!units.back().idle()) moved |= units.back().step(&float_to_int.in, &float_to_int.queue, observer, always);
-        for (std::size_t k = units.size() - 1; k-- > 0;)
-          if (!units[k].idle()) moved |= units[k].step(&units[k + 1].in, &units[k + 1].queue, observer, always);
-        if (!input.idle()) moved |= input.step(&units.front().in, &units.front().queue, observer, always);
+  bool advance(Gate&& gate, bool retry_gated = true) {
+    const std::size_t last = units.size() + 2;
+    if (retry_gated) dirty_ |= std::uint64_t{1} << last;
+    bool input_took = false;
+    while (dirty_ != 0) {
+      const std::size_t s = 63 - static_cast<std::size_t>(__builtin_clzll(dirty_));
+      dirty_ &= ~(std::uint64_t{1} << s);
+      const unsigned m = step_stage(s, gate);
+      if (m & Moved::took) {
+        if (s == 0) {
+          input_took = true;
+        } else {
+          dirty_ |= std::uint64_t{1} << (s - 1);
+        }
       }
-      any |= moved;
+      if (m & Moved::fed_next) dirty_ |= std::uint64_t{1} << (s + 1);
     }
-    return any;
+    return input_took;
   }
 
   void publish() {
@@ -303,6 +321,27 @@ class StampChain {
     float_to_int.publish();
     rasterizer.publish();
   }
+
+ private:
+  using Moved = typename StampStage<Vtx, Vtx>::Moved;
+
+  // Stage s of the chain: 0 the input, 1 to units.size() the units, then
+  // float to integer and the rasterizer.
+  template <class Gate>
+  unsigned step_stage(std::size_t s, Gate& gate) {
+    const auto always = [](const sc_core::sc_time&) { return true; };
+    const std::size_t n = units.size();
+    if (s == n + 2) return rasterizer.template step<int>(nullptr, nullptr, observer, gate);
+    if (s == n + 1) return float_to_int.step(&rasterizer.in, &rasterizer.queue, observer, always);
+    if (s == 0) {
+      if (n == 0) return input.step(&float_to_int.in, &float_to_int.queue, observer, always);
+      return input.step(&units[0].in, &units[0].queue, observer, always);
+    }
+    if (s == n) return units[s - 1].step(&float_to_int.in, &float_to_int.queue, observer, always);
+    return units[s - 1].step(&units[s].in, &units[s].queue, observer, always);
+  }
+
+  std::uint64_t dirty_ = 0;  // the stages to step (bit s: stage s)
 };
 
 }  // namespace gfx::pipeline

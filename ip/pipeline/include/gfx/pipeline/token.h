@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
-// What travels in a stage-to-stage TLM FIFO: a batch of tokens. A token is an
-// item or a frame marker, stamped with the time it is available to the next
-// stage. At fidelity `at` every batch holds one token (one item per FIFO
-// transfer); at `lt` a batch holds many and time travels in the stamps.
+// What travels between stages: tokens, each an item or a frame marker,
+// stamped with the time it is available to the next stage. The fabrics
+// (fabric.h) hand them from stage to stage; a stage module alone (its test
+// shell) takes a batch of them at a time from a TLM FIFO.
 #pragma once
 
 #include <cstdint>
@@ -25,8 +25,10 @@ struct Token {
   Item item{};
   sc_core::sc_time t = sc_core::SC_ZERO_TIME;  // available to the next stage from then on
   std::uint64_t background_word = 0;           // frame_start: the clear colour, two pixels
-  // lt: the index in the CPU's batch of the vertex this item comes from (a
-  // stage's results carry the seq of the item it worked on; look_ahead.h).
+  // How a stage finds what it prepared for this item (look_ahead.h): lt, the
+  // index in the CPU's batch of the vertex the item comes from; at, the
+  // item's index among those the stage looked ahead at in its FIFO. A
+  // stage's results carry the seq of the item it worked on.
   std::uint32_t seq = 0;
 };
 
