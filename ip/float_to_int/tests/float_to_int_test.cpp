@@ -18,6 +18,7 @@ using gfx::float_to_int::Resolution;
 using gfx::float_to_int::SaturationCounts;
 using gfx::float_to_int::ScreenPoint;
 using gfx::float_to_int::to_pixel;
+using gfx::float_to_int::to_pixel_inside;
 using gfx::numeric::Float18;
 using gfx::numeric::FloatFlags;
 using gfx::numeric::NumberFormat;
@@ -232,6 +233,57 @@ TEST(FloatToIntFloat18, EveryEncodingMatchesIntegerDecoding) {
   EXPECT_EQ(sat.y_low + sat.y_high, 0u);
   EXPECT_EQ(flags.invalid, nans_and_infs);
   EXPECT_EQ(nans_and_infs, 2u * 4096u);
+}
+
+// The fast path against to_pixel: where it answers, the same pixel and
+// to_pixel raises no flag and counts nothing; it answers for every point
+// inside the viewport (random values across and on the edges, specials).
+TYPED_TEST(FloatToIntTest, InsideFastPathIsToPixelWhereItAnswers) {
+  using N = NumberFormat<TypeParam>;
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> dx(-8.0, 328.0), dy(-8.0, 248.0);
+  const double specials[] = {0.0, -0.0, 320.0, 240.0, 319.5, 239.5, -1e-30, std::numeric_limits<double>::quiet_NaN(),
+                             std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  int answered = 0;
+  for (int i = 0; i < 20000; ++i) {
+    FloatFlags ignored;
+    const double a = (i % 7 == 0) ? specials[rng() % 10] : dx(rng), b = (i % 5 == 0) ? specials[rng() % 10] : dy(rng);
+    const TypeParam x = N::from_double(a, ignored), y = N::from_double(b, ignored);
+    SaturationCounts sat;
+    FloatFlags f;
+    const ScreenPoint want = to_pixel(x, y, this->res, sat, f);
+    ScreenPoint got{-7, -7};
+    const double xv = N::to_double(x), yv = N::to_double(y);
+    const bool inside = xv >= 0 && xv < 320 && yv >= 0 && yv < 240;
+    ASSERT_EQ(to_pixel_inside(x, y, this->res, got), inside) << xv << ", " << yv;
+    if (!inside) {
+      EXPECT_EQ(got, (ScreenPoint{-7, -7}));
+      continue;
+    }
+    ++answered;
+    ASSERT_EQ(got, want) << xv << ", " << yv;
+    EXPECT_EQ(sat.total(), 0u);
+    EXPECT_FALSE(f.any());
+  }
+  EXPECT_GT(answered, 10000);
+}
+
+TEST(FloatToIntFloat18, InsideFastPathOnEveryEncoding) {
+  const Resolution res;
+  const Float18 y = Float18::from_bits(0x0F000);  // 1.0
+  for (std::uint32_t bits = 0; bits < (1u << 18); ++bits) {
+    const Float18 x = Float18::from_bits(bits);
+    SaturationCounts sat;
+    FloatFlags f;
+    const ScreenPoint want = to_pixel(x, y, res, sat, f);
+    ScreenPoint got{};
+    if (to_pixel_inside(x, y, res, got)) {
+      ASSERT_EQ(got, want) << std::hex << bits;
+      ASSERT_TRUE(sat.total() == 0 && !f.any()) << std::hex << bits;
+    } else {
+      ASSERT_TRUE(x.to_double() < 0 || x.to_double() >= 320 || std::isnan(x.to_double())) << std::hex << bits;
+    }
+  }
 }
 
 TEST(FloatToIntPorts, FitsPortsChecksEveryCoordinateFitsItsWidth) {

@@ -16,6 +16,13 @@
 // rest raise none. A line the clipper must cut (outcodes neither both zero
 // nor sharing a bit) takes the per-item kernels from the clipper on, at its
 // place in the stream, as before.
+//
+// The pixels: an object's lines all have its colour, so the frame is the
+// union of their pixels, in whatever order they are written. Each line
+// drawn whole writes its interior pixels (draw_line_interior) and each
+// vertex at the end of such a line is written once, after the lines,
+// instead of once for every line that ends there; the pixel counts are
+// draw_line's, line by line, as before.
 #pragma once
 
 #include <cstdint>
@@ -28,7 +35,7 @@
 #include "gfx/pipeline/kernels.h"
 #include "gfx/program/elaboration_plan.h"
 #include "gfx/program/scene_program.h"
-#include "gfx/rasterizer/draw_line.h"
+#include "gfx/rasterizer/line_interior.h"
 
 namespace gfx::reference::detail {
 
@@ -77,6 +84,10 @@ class ObjectPass {
     else
       for (const auto& e : ob.edges) ++sends_[e[0]], ++sends_[e[1]];
     for (std::uint32_t s : sends_) sent_ += s;
+    if (strip)
+      for (const auto& st : ob.strips) lines_ += st.empty() ? 0 : st.size() - 1;
+    else
+      lines_ = ob.edges.size();
   }
 
   // The object's lines of this frame, drawn into fb in stream order, counted
@@ -94,18 +105,30 @@ class ObjectPass {
   void view_space(const matrix_transform::BatchUnit<T>& world, const FrameUnits<T>& u,
                   const program::ElaborationPlan& plan, const Stages& st);
   void screen_space(const FrameUnits<T>& u, const program::ElaborationPlan& plan, const float_to_int::Resolution& res);
+  // line(a, b) for each line of the object, in stream order.
+  template <class Line>
+  void for_each_line(Line&& line) const;
 
   const program::SceneObject& ob_;
   bool strip_;
   std::vector<std::uint32_t> sends_;
   std::uint64_t sent_ = 0;
-  // Per frame: view space and outcodes by position; screen space, pixels and
-  // uses by slot (the positions an accepted line can reach).
+  std::uint64_t lines_ = 0;  // lines a frame sends (edges, or strip segments)
+  // Per frame, by position: view space, outcodes, the pixel (of a slot), and
+  // whether a line drawn whole ends there.
   std::vector<T> x_, y_, z_, w_;
   std::vector<std::uint8_t> code_;
-  std::vector<std::uint32_t> slot_, slot_position_, uses_;
-  std::vector<T> sx_, sy_, sz_, sw_;
+  bool any_code_ = false;  // some outcode is not 0: a line may be rejected or cut
   std::vector<float_to_int::ScreenPoint> pixel_;
+  std::vector<std::uint8_t> used_;
+  // Slots: the positions an accepted line can reach. When every position is
+  // one (all sent, every outcode 0), slot s is position s and the screen
+  // space is computed in place in x_ .. w_ (no line is cut, so none needs the
+  // view space again); otherwise slot_position_ lists them and sx_ .. sw_
+  // hold them.
+  bool slots_are_positions_ = false;
+  std::vector<std::uint32_t> slot_position_;
+  std::vector<T> sx_, sy_, sz_, sw_;
   std::vector<matrix_transform::FlaggedVertex> flagged_;
   struct SlotExtra {
     std::uint32_t slot;
@@ -114,7 +137,12 @@ class ObjectPass {
   };
   std::vector<SlotExtra> f2i_extra_;
   std::vector<matrix_transform::FlaggedVertex> screen_flagged_;
+  std::vector<std::uint32_t> uses_;  // by position, counted only when a slot carries flags
   int screen_stages_ = 0;
+
+  std::uint32_t slot_position(std::size_t s) const {
+    return slots_are_positions_ ? static_cast<std::uint32_t>(s) : slot_position_[s];
+  }
 };
 
 }  // namespace gfx::reference::detail

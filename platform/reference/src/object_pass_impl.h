@@ -3,6 +3,8 @@
 // the per-vertex result).
 #pragma once
 
+#include <stdexcept>
+
 #include "gfx/clipper/outcode.h"
 
 namespace gfx::reference::detail {
@@ -48,24 +50,31 @@ template <class T>
 void ObjectPass<T>::screen_space(const FrameUnits<T>& u, const program::ElaborationPlan& plan,
                                  const float_to_int::Resolution& res) {
   const std::size_t n = ob_.positions.size();
-  slot_.assign(n, kNoSlot);
+  auto is_slot = [&](std::size_t p) { return sends_[p] != 0 && (!plan.clipper || code_[p] == 0); };
+  any_code_ = false;
+  if (plan.clipper)
+    for (std::size_t p = 0; p < n; ++p) any_code_ = any_code_ || code_[p] != 0;
+  slots_are_positions_ = true;
+  for (std::size_t p = 0; p < n && slots_are_positions_; ++p) slots_are_positions_ = is_slot(p);
   slot_position_.clear();
-  for (std::size_t p = 0; p < n; ++p)
-    if (sends_[p] && (!plan.clipper || code_[p] == 0)) {
-      slot_[p] = static_cast<std::uint32_t>(slot_position_.size());
-      slot_position_.push_back(static_cast<std::uint32_t>(p));
+  Cols c{x_.data(), y_.data(), z_.data(), w_.data()};
+  std::size_t m = n;
+  if (!slots_are_positions_) {
+    for (std::size_t p = 0; p < n; ++p)
+      if (is_slot(p)) slot_position_.push_back(static_cast<std::uint32_t>(p));
+    m = slot_position_.size();
+    sx_.resize(m);
+    sy_.resize(m);
+    sz_.resize(m);
+    sw_.resize(m);
+    for (std::size_t s = 0; s < m; ++s) {
+      const std::uint32_t p = slot_position_[s];
+      sx_[s] = x_[p];
+      sy_[s] = y_[p];
+      sz_[s] = z_[p];
+      sw_[s] = w_[p];
     }
-  const std::size_t m = slot_position_.size();
-  sx_.resize(m);
-  sy_.resize(m);
-  sz_.resize(m);
-  sw_.resize(m);
-  for (std::size_t s = 0; s < m; ++s) {
-    const std::uint32_t p = slot_position_[s];
-    sx_[s] = x_[p];
-    sy_[s] = y_[p];
-    sz_[s] = z_[p];
-    sw_[s] = w_[p];
+    c = Cols{sx_.data(), sy_.data(), sz_.data(), sw_.data()};
   }
   // Blocks 4 and 5: projection (with the divide by w), screen.
   matrix_transform::BatchStage<T> chain[2];
@@ -74,20 +83,30 @@ void ObjectPass<T>::screen_space(const FrameUnits<T>& u, const program::Elaborat
   if (plan.projection) chain[screen_stages_] = {&u.projection, &scratch[0]}, ++screen_stages_;
   if (plan.screen) chain[screen_stages_] = {&u.screen, &scratch[1]}, ++screen_stages_;
   screen_flagged_.clear();
-  if (screen_stages_ > 0) {
-    const Cols c{sx_.data(), sy_.data(), sz_.data(), sw_.data()};
+  if (screen_stages_ > 0)
     matrix_transform::transform_batch(chain, screen_stages_, matrix_transform::ConstVertexColumns<T>(c), c, m,
                                       matrix_transform::BatchPath::simd_skip, &screen_flagged_);
-  }
-  // Block 6: float to integer.
-  pixel_.resize(m);
+  // Block 6: float to integer, into the pixels by position.
+  pixel_.resize(n);
   f2i_extra_.clear();
   for (std::size_t s = 0; s < m; ++s) {
+    float_to_int::ScreenPoint& px = pixel_[slot_position(s)];
+    if (float_to_int::to_pixel_inside(c.x[s], c.y[s], res, px)) continue;
     SlotExtra e{static_cast<std::uint32_t>(s), {}, {}};
-    pixel_[s] = float_to_int::to_pixel(sx_[s], sy_[s], res, e.sat, e.f2i);
+    px = float_to_int::to_pixel(c.x[s], c.y[s], res, e.sat, e.f2i);
     if (e.f2i.any() || e.sat.total() != 0) f2i_extra_.push_back(e);
   }
-  uses_.assign(m, 0);
+}
+
+template <class T>
+template <class Line>
+void ObjectPass<T>::for_each_line(Line&& line) const {
+  if (strip_) {
+    for (const auto& s : ob_.strips)
+      for (std::size_t i = 1; i < s.size(); ++i) line(s[i - 1], s[i]);
+  } else {
+    for (const auto& e : ob_.edges) line(e[0], e[1]);
+  }
 }
 
 template <class T>
@@ -96,6 +115,8 @@ void ObjectPass<T>::run(const matrix_transform::BatchUnit<T>& world, const Frame
                         const program::ObjectSetup& setup, const program::ElaborationPlan& plan, const Stages& st,
                         output::RunStats& stats, float_to_int::SaturationCounts& sat,
                         const float_to_int::Resolution& res, frame_buffer::FrameBuffer& fb, DrawCut&& draw_cut) {
+  if (res.width != fb.width() || res.height != fb.height())
+    throw std::logic_error("reference: the frame buffer is not the resolution float to integer saturates to");
   view_space(world, u, plan, st);
   const std::size_t n = ob_.positions.size();
   code_.assign(n, 0);
@@ -109,35 +130,40 @@ void ObjectPass<T>::run(const matrix_transform::BatchUnit<T>& world, const Frame
   for (StageStats* s : {plan.world ? st.world : nullptr, plan.view ? st.view : nullptr})
     if (s) s->items_in += sent_, s->items_out += sent_;
   if (plan.clipper) st.clip->items_in += sent_;
+  stats.lines_in += lines_;
 
-  std::uint64_t non_finite = 0, outside = 0, whole = 0;
+  // Every pixel float to integer gives is inside the frame buffer (it
+  // saturates to the resolution checked above).
   const std::uint32_t color = setup.color;
-  auto line = [&](std::uint32_t a, std::uint32_t b) {
-    ++stats.lines_in;
-    if (plan.clipper) {
-      const std::uint8_t ca = code_[a], cb = code_[b];
-      if ((ca | cb) != 0) {
-        if ((ca | cb) & clipper::kNonFiniteCode) ++non_finite;  // rejected before any arithmetic
-        else if ((ca & cb) != 0) ++outside;          // trivially rejected
-        else draw_cut(pipeline::Line<T>{{x_[a], y_[a], z_[a], w_[a]}, {x_[b], y_[b], z_[b], w_[b]}, color});
-        return;
-      }
-    }
+  const std::ptrdiff_t stride = fb.width();
+  auto plot = [&fb, color](std::size_t i) { fb.write_pixel_at(i, color); };
+  used_.assign(n, 0);
+  std::uint64_t non_finite = 0, outside = 0, whole = 0, pixels = 0;
+  auto draw_whole = [&](std::uint32_t a, std::uint32_t b) {
     ++whole;
-    const std::uint32_t sa = slot_[a], sb = slot_[b];
-    ++uses_[sa];
-    ++uses_[sb];
-    const std::size_t px = rasterizer::draw_line(pixel_[sa].x, pixel_[sa].y, pixel_[sb].x, pixel_[sb].y,
-                                                 [&](int x, int y) { fb.write_pixel(x, y, color); });
-    stats.pixels_written += px;
-    st.raster->items_out += px;
+    used_[a] = 1;
+    used_[b] = 1;
+    const float_to_int::ScreenPoint pa = pixel_[a], pb = pixel_[b];
+    pixels += static_cast<std::uint64_t>(rasterizer::draw_line_interior(pa.x, pa.y, pb.x, pb.y, stride, plot));
   };
-  if (strip_) {
-    for (const auto& s : ob_.strips)
-      for (std::size_t i = 1; i < s.size(); ++i) line(s[i - 1], s[i]);
+  if (!any_code_) {
+    for_each_line(draw_whole);
   } else {
-    for (const auto& e : ob_.edges) line(e[0], e[1]);
+    for_each_line([&](std::uint32_t a, std::uint32_t b) {
+      const std::uint8_t ca = code_[a], cb = code_[b];
+      if ((ca | cb) == 0) return draw_whole(a, b);
+      if ((ca | cb) & clipper::kNonFiniteCode) ++non_finite;  // rejected before any arithmetic
+      else if ((ca & cb) != 0) ++outside;                     // trivially rejected
+      else draw_cut(pipeline::Line<T>{{x_[a], y_[a], z_[a], w_[a]}, {x_[b], y_[b], z_[b], w_[b]}, color});
+    });
   }
+  // The endpoints of the lines drawn whole, once each.
+  for (std::size_t p = 0; p < n; ++p)
+    if (used_[p]) plot(static_cast<std::size_t>(pixel_[p].y) * static_cast<std::size_t>(stride) +
+                       static_cast<std::size_t>(pixel_[p].x));
+  fb.add_pixels_written(pixels);
+  stats.pixels_written += pixels;
+  st.raster->items_out += pixels;
 
   if (non_finite) stats.count_rejection(std::string(clipper::reason_name(clipper::ClipStatus::rejected_non_finite)), non_finite);
   if (outside) stats.count_rejection(std::string(clipper::reason_name(clipper::ClipStatus::rejected_outside)), outside);
@@ -151,15 +177,22 @@ void ObjectPass<T>::run(const matrix_transform::BatchUnit<T>& world, const Frame
   st.f2i->items_out += whole;
   st.raster->items_in += whole;
   stats.lines_drawn += whole;
+  if (screen_flagged_.empty() && f2i_extra_.empty()) return;
+  // What a flagged slot raised counts once per endpoint of a line drawn whole.
+  uses_.assign(n, 0);
+  for_each_line([&](std::uint32_t a, std::uint32_t b) {
+    if ((code_[a] | code_[b]) == 0) ++uses_[a], ++uses_[b];
+  });
   StageStats* screen_stage[2] = {};
   int k = 0;
   if (plan.projection) screen_stage[k++] = st.projection;
   if (plan.screen) screen_stage[k++] = st.screen;
   for (const auto& fv : screen_flagged_)
-    for (int j = 0; j < k; ++j) add_times(screen_stage[j]->float_exceptions, fv.stage[j], uses_[fv.index]);
+    for (int j = 0; j < k; ++j) add_times(screen_stage[j]->float_exceptions, fv.stage[j], uses_[slot_position(fv.index)]);
   for (const auto& e : f2i_extra_) {
-    add_times(st.f2i->float_exceptions, e.f2i, uses_[e.slot]);
-    add_times(sat, e.sat, uses_[e.slot]);
+    const std::uint32_t uses = uses_[slot_position(e.slot)];
+    add_times(st.f2i->float_exceptions, e.f2i, uses);
+    add_times(sat, e.sat, uses);
   }
 }
 

@@ -151,38 +151,40 @@ std::uint8_t outcode(const Vec4<T>& p, const ClipVolume<T>& v, FloatFlags& f) {
 // compared, outcode() would raise no flag for them either.
 inline constexpr std::uint8_t kNonFiniteCode = 0x80;
 
+namespace detail {
+
+// outcodes() for one kind of volume, without branches in the loop: every
+// comparison is evaluated (one that involves a NaN is false), and a
+// non-finite vertex's bits are then replaced by kNonFiniteCode.
+template <Volume K, class T>
+void outcodes_of(const T* x, const T* y, const T* z, const T* w, std::size_t n, double z_min, std::uint8_t* code) {
+  using N = NumberFormat<T>;
+  constexpr double kMax = 1.7976931348623157e308;  // |v| <= kMax: finite (false for NaN)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double px = N::to_double(x[i]), py = N::to_double(y[i]), pz = N::to_double(z[i]), pw = N::to_double(w[i]);
+    const bool finite = (std::fabs(px) <= kMax) & (std::fabs(py) <= kMax) & (std::fabs(pz) <= kMax) &
+                        (std::fabs(pw) <= kMax);
+    double top = 1, bottom = -1;  // parallel: x, y in [-1, 1], z in [-1, 0]
+    if constexpr (K == Volume::perspective) top = -pz, bottom = pz;  // |x|, |y| <= -z, -1 <= z <= z_min
+    if constexpr (K == Volume::homogeneous) top = pw, bottom = -pw;  // |x|, |y|, |z| <= w
+    unsigned c = (py > top ? kAbove : 0u) | (py < bottom ? kBelow : 0u) | (px > top ? kRight : 0u) |
+                 (px < bottom ? kLeft : 0u);
+    if constexpr (K == Volume::homogeneous) c |= (pz > pw ? kBehind : 0u) | (pz < -pw ? kFront : 0u);
+    else c |= (pz < -1.0 ? kBehind : 0u) | (pz > (K == Volume::parallel ? 0.0 : z_min) ? kFront : 0u);
+    code[i] = static_cast<std::uint8_t>(finite ? c : kNonFiniteCode);
+  }
+}
+
+}  // namespace detail
+
 template <class T>
 void outcodes(const T* x, const T* y, const T* z, const T* w, std::size_t n, const ClipVolume<T>& v,
               std::uint8_t* code) {
-  using N = NumberFormat<T>;
-  const double z_min = N::to_double(v.z_min);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double px = N::to_double(x[i]), py = N::to_double(y[i]), pz = N::to_double(z[i]), pw = N::to_double(w[i]);
-    if (!(std::isfinite(px) && std::isfinite(py) && std::isfinite(pz) && std::isfinite(pw))) {
-      code[i] = kNonFiniteCode;
-      continue;
-    }
-    double top = 1, bottom = -1, near_z = 0, far_z = -1;  // parallel: y in [-1, 1] (x too), z in [-1, 0]
-    std::uint8_t c = 0;
-    switch (v.kind) {
-      case Volume::parallel:
-        break;
-      case Volume::perspective:  // |x|, |y| <= -z, -1 <= z <= z_min
-        top = -pz;
-        bottom = pz;
-        near_z = z_min;
-        break;
-      case Volume::homogeneous:  // |x|, |y|, |z| <= w
-        top = pw;
-        bottom = -pw;
-        c = static_cast<std::uint8_t>((pz > pw ? kBehind : 0) | (pz < -pw ? kFront : 0));
-        break;
-    }
-    c |= static_cast<std::uint8_t>((py > top ? kAbove : 0) | (py < bottom ? kBelow : 0) | (px > top ? kRight : 0) |
-                                   (px < bottom ? kLeft : 0));
-    if (v.kind != Volume::homogeneous)
-      c |= static_cast<std::uint8_t>((pz < far_z ? kBehind : 0) | (pz > near_z ? kFront : 0));
-    code[i] = c;
+  const double z_min = NumberFormat<T>::to_double(v.z_min);
+  switch (v.kind) {
+    case Volume::parallel: detail::outcodes_of<Volume::parallel>(x, y, z, w, n, z_min, code); break;
+    case Volume::perspective: detail::outcodes_of<Volume::perspective>(x, y, z, w, n, z_min, code); break;
+    case Volume::homogeneous: detail::outcodes_of<Volume::homogeneous>(x, y, z, w, n, z_min, code); break;
   }
 }
 

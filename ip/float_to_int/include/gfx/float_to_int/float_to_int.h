@@ -120,4 +120,17 @@ ScreenPoint to_pixel(T x, T y, const Resolution& r, SaturationCounts& sat, Float
   return p;
 }
 
+// to_pixel's common case: a point inside the viewport, 0 <= x < width and
+// 0 <= y < height (finite, nothing to saturate), whose pixel is the
+// truncation of its exact double values (floor, as they are not negative;
+// -0 gives 0) and raises no flag. Returns false, leaving p alone, for any
+// other point (NaN compares false): to_pixel it.
+template <class T>
+bool to_pixel_inside(T x, T y, const Resolution& r, ScreenPoint& p) {
+  const double dx = NumberFormat<T>::to_double(x), dy = NumberFormat<T>::to_double(y);
+  if (!((dx >= 0.0) & (dx < r.width) & (dy >= 0.0) & (dy < r.height))) return false;
+  p = ScreenPoint{static_cast<int>(dx), static_cast<int>(dy)};
+  return true;
+}
+
 }  // namespace gfx::float_to_int

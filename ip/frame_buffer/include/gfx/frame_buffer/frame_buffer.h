@@ -70,6 +70,17 @@ class FrameBuffer {
   }
   Rgb666 read_pixel(int x, int y) const;
 
+  // write_pixel without the range check, by pixel index i = y * width + x,
+  // for a writer that keeps every pixel inside by construction (behind float
+  // to integer's saturation); i < width * height is the caller's promise.
+  // It does not count: the writer adds its pixels with add_pixels_written.
+  void write_pixel_at(std::size_t i, Rgb666 c) {
+    const unsigned shift = (i % 2 == 0) ? 18 : 0;
+    std::uint64_t& w = words_[i / 2];
+    w = (w & ~(std::uint64_t{kRgb666Mask} << shift)) | (std::uint64_t{c & kRgb666Mask} << shift);
+  }
+  void add_pixels_written(std::uint64_t n) { pixels_written_ += n; }
+
   std::size_t word_count() const { return words_.size(); }
   std::uint64_t read_word(std::size_t addr) const;
   // Writes the lanes of data36 that lane_mask enables (bits above 35 ignored).
