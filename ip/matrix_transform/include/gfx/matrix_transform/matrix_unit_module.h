@@ -43,7 +43,7 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
   };
 
   MatrixUnitModule(sc_core::sc_module_name name, std::unique_ptr<pipeline::StageTiming> timing, const Params& params)
-      : Base(name, std::move(timing)), params_(params) {
+      : Base(name, std::move(timing)), params_(params), divide_time_(this->timing().cycles(params.divide_latency_cycles)) {
     soft_reset();
   }
 
@@ -113,7 +113,7 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
       return next;
     }
     sc_core::sc_time ready = this->ready_after_latency(start);
-    if (mode_.normalize) ready += this->timing().cycles(params_.divide_latency_cycles);
+    if (mode_.normalize) ready += divide_time_;
     if (const numeric::Vec4<T>* r = ahead_.find(token.item.v, token.seq, stats_.flags)) {
       this->emit(pipeline::Vertex<T>{*r, token.item.color}, ready);
     } else {
@@ -149,6 +149,7 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
   }
 
   const Params params_;
+  const sc_core::sc_time divide_time_;  // the divider's latency, in the unit's cycles
   Stats stats_;
   Mat4<T> matrix_{};
   Mode mode_;

@@ -53,7 +53,7 @@ class LtStage {
   const sc_time& room() const { return taken_ < cap_ ? sc_core::SC_ZERO_TIME : takes_[(taken_ - cap_) & mask_]; }
 
   // The stage takes `tok` (put into its FIFO at `put`) and works on it;
-  // returns its results (valid until its next token). `free()` is then
+  // returns its results (the module's buffer, valid until its next token). `free()` is then
   // when it can put the first of them.
   Batch<Out>& work(const Token<In>& tok, const sc_time& put) {
     takes_[taken_++ & mask_] = std::max(free_, put);
@@ -69,11 +69,11 @@ class LtStage {
     if (started - oldest + 1 > max_occupancy_) max_occupancy_ = started - oldest + 1;
     starts_[started & mask] = start;
     started_ = started + 1;
-    out_.clear();
-    const sc_time until = module->process(tok, start, out_);
+    sc_time until;
+    Batch<Out>& out = module->process_in_place(tok, start, until);
     busy_ += until - start;
     free_ = until;
-    return out_;
+    return out;
   }
 
   // One of its results enters the next stage's FIFO (room: next.room()):
@@ -99,7 +99,6 @@ class LtStage {
   std::uint64_t window_;                  // the latest starts that count (FIFO occupancy)
   std::vector<sc_time> starts_;           // ring of them (a power of two slots)
   std::uint64_t started_ = 0, oldest_ = 0, max_occupancy_ = 0;
-  Batch<Out> out_;  // the results of the token taken last
 };
 
 // The whole chain: input, the units, float to integer, the rasterizer.
@@ -140,16 +139,25 @@ class LtChain {
   // The room in the FIFO into units[k] (float to integer's after the last).
   const sc_time& room_after(std::size_t k) const { return k < units.size() ? units[k].room() : float_to_int.room(); }
 
+  // Down the units from units[k]: a stage's one result goes on in the loop,
+  // each of several (or none) down the rest of the chain in turn.
   void to_unit(std::size_t k, const Token<Vtx>& tok, const sc_time& put) {
-    if (k == units.size()) {
-      to_float_to_int(tok, put);
-      return;
+    const Token<Vtx>* cur = &tok;
+    sc_time p = put;
+    for (; k < units.size(); ++k) {
+      LtStage<Vtx, Vtx>& u = units[k];
+      Batch<Vtx>& out = u.work(*cur, p);
+      if (out.size() != 1) {
+        for (Token<Vtx>& e : out) {
+          const sc_time q = u.put(e, room_after(k + 1));
+          to_unit(k + 1, e, q);
+        }
+        return;
+      }
+      p = u.put(out.front(), room_after(k + 1));
+      cur = &out.front();
     }
-    LtStage<Vtx, Vtx>& u = units[k];
-    for (Token<Vtx>& e : u.work(tok, put)) {
-      const sc_time p = u.put(e, room_after(k + 1));
-      to_unit(k + 1, e, p);
-    }
+    to_float_to_int(*cur, p);
   }
 
   void to_float_to_int(const Token<Vtx>& tok, const sc_time& put) {
