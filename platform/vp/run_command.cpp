@@ -54,10 +54,6 @@ struct RunOptions {
   std::string trace_stages;  // --trace-stages LIST
 };
 
-output::RgbImage to_image(const frame_buffer::FrameBuffer& fb) {
-  return output::RgbImage{fb.width(), fb.height(), fb.to_rgb888()};
-}
-
 output::RgbImage to_image(const top::DrawnFrame& f) {
   output::RgbImage img{f.width, f.height, {}};
   img.rgb.reserve(f.rgb666.size() * 3);
@@ -221,7 +217,8 @@ int run_command(const RunOptions& o) {
 
   Progress progress(static_cast<int>(prog.frames.size()), prog.vertices_per_frame() * prog.frames.size());
   auto write_frame = [&](int k, const frame_buffer::FrameBuffer& fb) {
-    output::write_png((std::filesystem::path(o.out_dir) / output::frame_file_name(k)).string(), to_image(fb));
+    output::write_png((std::filesystem::path(o.out_dir) / output::frame_file_name(k)).string(), fb.width(),
+                      fb.height(), [&fb](int y, std::uint8_t* row) { fb.row_rgb888(y, row); });
     progress.frame_done(k + 1);
   };
 

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+#include <utility>
 #include <stdexcept>
 #include <vector>
 
@@ -160,6 +162,52 @@ TEST(FrameBuffer, Rgb888IsRowMajorWithExpandedChannels) {
   const std::vector<std::uint8_t> want = {0, 0, 0,   255, 0,  130,   // row 0
                                           4, 65, 255, 0,  0,  0};    // row 1
   EXPECT_EQ(fb.to_rgb888(), want);
+}
+
+// Rows from read_pixel against row_rgb888 and to_rgb888, in odd and even
+// widths (rows starting and ending mid-word), with runs of one colour (the
+// last-word shortcut) and seeded random pixels.
+TEST(FrameBuffer, RowsMatchReadPixelInEveryWidth) {
+  std::mt19937 rng(31);
+  for (const auto& [w, h] : {std::pair{1, 3}, {2, 2}, {3, 3}, {7, 5}, {320, 240}, {321, 7}}) {
+    FrameBuffer fb(w, h);
+    fb.clear(make_rgb666(3, 40, 63));
+    for (int k = 0; k < w * h / 3; ++k) {
+      const int x = static_cast<int>(rng() % static_cast<unsigned>(w)), y = static_cast<int>(rng() % static_cast<unsigned>(h));
+      fb.write_pixel(x, y, (k % 4 == 0) ? make_rgb666(3, 40, 63) : static_cast<Rgb666>(rng()));
+    }
+    std::vector<std::uint8_t> want;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        for (unsigned c : {red6(fb.read_pixel(x, y)), green6(fb.read_pixel(x, y)), blue6(fb.read_pixel(x, y))})
+          want.push_back(expand6to8(c));
+    EXPECT_EQ(fb.to_rgb888(), want) << w << " x " << h;
+    std::vector<std::uint8_t> row(static_cast<std::size_t>(w) * 3 + 1, 0xAB);
+    for (int y = 0; y < h; ++y) {
+      fb.row_rgb888(y, row.data());
+      ASSERT_TRUE(std::equal(row.begin(), row.end() - 1, want.begin() + static_cast<std::ptrdiff_t>(y) * w * 3))
+          << w << " x " << h << " row " << y;
+      ASSERT_EQ(row.back(), 0xAB) << "wrote past the row";
+    }
+  }
+}
+
+// The unchecked write by index is write_pixel's, and counts only when told.
+TEST(FrameBuffer, WritePixelAtIsWritePixelByIndex) {
+  std::mt19937 rng(32);
+  FrameBuffer a(7, 5), b(7, 5);
+  a.clear(make_rgb666(1, 2, 3));
+  b.clear(make_rgb666(1, 2, 3));
+  for (int k = 0; k < 200; ++k) {
+    const int x = static_cast<int>(rng() % 7), y = static_cast<int>(rng() % 5);
+    const Rgb666 c = static_cast<Rgb666>(rng());  // bits above 17 too: dropped
+    a.write_pixel(x, y, c);
+    b.write_pixel_at(static_cast<std::size_t>(y) * 7 + static_cast<std::size_t>(x), c);
+  }
+  for (std::size_t i = 0; i < a.word_count(); ++i) ASSERT_EQ(a.read_word(i), b.read_word(i)) << i;
+  EXPECT_EQ(b.pixels_written(), 0u);
+  b.add_pixels_written(200);
+  EXPECT_EQ(b.pixels_written(), a.pixels_written());
 }
 
 TEST(FrameBuffer, OutOfRangeWritesAreCountedAndTouchNothing) {

@@ -5,7 +5,9 @@
 #include <zlib.h>
 
 #include <cstdio>
+#include <cstring>
 #include <memory>
+#include <vector>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -29,6 +31,16 @@ void write_png(const std::string& path, const RgbImage& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3)
     fail(path, "image has no pixels or a wrong buffer size");
+  const std::size_t row_bytes = static_cast<std::size_t>(image.width) * 3;
+  write_png(path, image.width, image.height, [&](int y, std::uint8_t* out) {
+    std::memcpy(out, image.rgb.data() + static_cast<std::size_t>(y) * row_bytes, row_bytes);
+  });
+}
+
+void write_png(const std::string& path, int width, int height,
+               const std::function<void(int y, std::uint8_t* out)>& row) {
+  if (width <= 0 || height <= 0) fail(path, "image has no pixels");
+  std::vector<std::uint8_t> line(static_cast<std::size_t>(width) * 3);
   File f(std::fopen(path.c_str(), "wb"));
   if (!f) fail(path, "cannot open for writing");
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
@@ -48,11 +60,13 @@ void write_png(const std::string& path, const RgbImage& image) {
   // fewer (callgrind), a quarter of the defaults' cost.
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_set_compression_strategy(png, Z_RLE);
-  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
-  for (int y = 0; y < image.height; ++y)
-    png_write_row(png, image.rgb.data() + static_cast<std::size_t>(y) * image.width * 3);
+  for (int y = 0; y < height; ++y) {
+    row(y, line.data());
+    png_write_row(png, line.data());
+  }
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
 }

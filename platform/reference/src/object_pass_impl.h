@@ -3,6 +3,8 @@
 // the per-vertex result).
 #pragma once
 
+#include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "gfx/clipper/outcode.h"
@@ -139,12 +141,30 @@ void ObjectPass<T>::run(const matrix_transform::BatchUnit<T>& world, const Frame
   auto plot = [&fb, color](std::size_t i) { fb.write_pixel_at(i, color); };
   used_.assign(n, 0);
   std::uint64_t non_finite = 0, outside = 0, whole = 0, pixels = 0;
+  // A line drawn whole: its endpoints marked, its pixels counted, and, if it
+  // has an interior (most are one or two pixels long), queued, without a
+  // branch; the queue is drawn every kQueue lines and at the end.
+  constexpr int kQueue = 512;
+  std::uint32_t queue[kQueue][2];
+  int queued = 0, seen = 0;
+  auto draw_queue = [&] {
+    for (int q = 0; q < queued; ++q) {
+      const float_to_int::ScreenPoint pa = pixel_[queue[q][0]], pb = pixel_[queue[q][1]];
+      rasterizer::draw_line_interior(pa.x, pa.y, pb.x, pb.y, stride, plot);
+    }
+    queued = seen = 0;
+  };
   auto draw_whole = [&](std::uint32_t a, std::uint32_t b) {
     ++whole;
     used_[a] = 1;
     used_[b] = 1;
     const float_to_int::ScreenPoint pa = pixel_[a], pb = pixel_[b];
-    pixels += static_cast<std::uint64_t>(rasterizer::draw_line_interior(pa.x, pa.y, pb.x, pb.y, stride, plot));
+    const int dm = std::max(std::abs(pb.x - pa.x), std::abs(pb.y - pa.y));
+    pixels += static_cast<std::uint64_t>(dm) + 1;  // draw_line's count
+    queue[queued][0] = a;
+    queue[queued][1] = b;
+    queued += dm >= 2 ? 1 : 0;
+    if (++seen == kQueue) draw_queue();
   };
   if (!any_code_) {
     for_each_line(draw_whole);
@@ -157,6 +177,7 @@ void ObjectPass<T>::run(const matrix_transform::BatchUnit<T>& world, const Frame
       else draw_cut(pipeline::Line<T>{{x_[a], y_[a], z_[a], w_[a]}, {x_[b], y_[b], z_[b], w_[b]}, color});
     });
   }
+  draw_queue();
   // The endpoints of the lines drawn whole, once each.
   for (std::size_t p = 0; p < n; ++p)
     if (used_[p]) plot(static_cast<std::size_t>(pixel_[p].y) * static_cast<std::size_t>(stride) +

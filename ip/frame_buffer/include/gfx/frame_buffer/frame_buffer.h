@@ -91,6 +91,8 @@ class FrameBuffer {
 
   // Row-major RGB bytes (3 per pixel, 6-bit channels expanded) for PNG.
   std::vector<std::uint8_t> to_rgb888() const;
+  // Row y of it (0 <= y < height) into out[0 .. 3 * width).
+  void row_rgb888(int y, std::uint8_t* out) const;
 
   std::uint64_t pixels_written() const { return pixels_written_; }
   std::uint64_t out_of_range_writes() const { return out_of_range_writes_; }

@@ -39,14 +39,10 @@ int draw_line_interior(int x0, int y0, int x1, int y1, std::ptrdiff_t stride, Pl
   const int de_minus = 2 * d_minor, de_plus = 2 * (d_minor - dm);
   int e = -dm + de_minus;  // after the first pixel's decision (always stay)
   std::ptrdiff_t i = static_cast<std::ptrdiff_t>(y0) * stride + x0;
-  for (int k = 1; k < dm; ++k) {
-    i += major_delta;
-    if (e <= 0) {
-      e += de_minus;
-    } else {
-      e += de_plus;
-      i += minor_delta;
-    }
+  for (int k = 1; k < dm; ++k) {  // LineDrawer::step, without branches
+    const bool minor_step = e > 0;
+    e += minor_step ? de_plus : de_minus;
+    i += major_delta + (minor_step ? minor_delta : 0);
     plot(static_cast<std::size_t>(i));
   }
   return dm + 1;

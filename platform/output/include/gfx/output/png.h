@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,10 @@ struct RgbImage {
 
 // Throws std::runtime_error naming the file on failure.
 void write_png(const std::string& path, const RgbImage& image);
+// The same file from rows made one at a time: row(y, out) writes row y's
+// 3 * width bytes to out (no whole image in memory).
+void write_png(const std::string& path, int width, int height,
+               const std::function<void(int y, std::uint8_t* out)>& row);
 RgbImage read_png(const std::string& path);
 
 // "frame_0007.png"
