@@ -178,5 +178,34 @@ TYPED_TEST(OutcodeTest, BatchFormMatchesOutcode) {
   }
 }
 
+// Every length and start of a short run (the four-at-a-time float32 path and
+// its scalar tail, from any alignment) against outcode() vertex by vertex.
+TYPED_TEST(OutcodeTest, BatchFormOnEveryShortRun) {
+  using T = TypeParam;
+  using N = NumberFormat<T>;
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> u(-2.5, 1.0);
+  const double specials[] = {1.0, -1.0, -0.125, std::numeric_limits<double>::infinity(),
+                             std::numeric_limits<double>::quiet_NaN()};
+  std::vector<T> c[4];
+  FloatFlags ignored;
+  for (int i = 0; i < 24; ++i)
+    for (auto& col : c) col.push_back(N::from_double(rng() % 6 == 0 ? specials[rng() % 5] : u(rng), ignored));
+  for (const ClipVolume<T>& vol : {parallel_volume<T>(), perspective_volume<T>(v<T>(-0.125)), homogeneous_volume<T>()})
+    for (std::size_t first = 0; first < 5; ++first)
+      for (std::size_t n = 0; first + n <= c[0].size(); ++n) {
+        std::vector<std::uint8_t> got(n + 1, 0x5A);
+        outcodes(c[0].data() + first, c[1].data() + first, c[2].data() + first, c[3].data() + first, n, vol,
+                 got.data());
+        ASSERT_EQ(got[n], 0x5A) << "wrote past the run";
+        for (std::size_t i = 0; i < n; ++i) {
+          const Vec4<T> p{c[0][first + i], c[1][first + i], c[2][first + i], c[3][first + i]};
+          FloatFlags f;
+          const bool finite = N::is_finite(p.x) && N::is_finite(p.y) && N::is_finite(p.z) && N::is_finite(p.w);
+          ASSERT_EQ(got[i], finite ? outcode(p, vol, f) : kNonFiniteCode) << first << " + " << i << " of " << n;
+        }
+      }
+}
+
 }  // namespace
 }  // namespace gfx::clipper::test

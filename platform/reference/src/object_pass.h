@@ -70,24 +70,19 @@ struct FrameUnits {
   clipper::ClipVolume<T> volume{};
 };
 
-// Per object: how often each position is sent (constant over the frames), and
-// the per-frame scratch, kept to save allocations.
+// Per object: how many vertices and lines a frame sends (constant over the
+// frames), how often each position is sent (counted when a flag needs it),
+// and the per-frame scratch, kept to save allocations.
 template <class T>
 class ObjectPass {
  public:
-  static constexpr std::uint32_t kNoSlot = UINT32_MAX;
-
-  ObjectPass(const program::SceneObject& ob, bool strip) : ob_(ob), strip_(strip), sends_(ob.positions.size(), 0) {
-    if (strip)
-      for (const auto& st : ob.strips)
-        for (std::uint32_t i : st) ++sends_[i];
-    else
-      for (const auto& e : ob.edges) ++sends_[e[0]], ++sends_[e[1]];
-    for (std::uint32_t s : sends_) sent_ += s;
-    if (strip)
-      for (const auto& st : ob.strips) lines_ += st.empty() ? 0 : st.size() - 1;
-    else
+  ObjectPass(const program::SceneObject& ob, bool strip) : ob_(ob), strip_(strip) {
+    if (strip) {
+      for (const auto& st : ob.strips) sent_ += st.size(), lines_ += st.empty() ? 0 : st.size() - 1;
+    } else {
+      sent_ = 2 * ob.edges.size();
       lines_ = ob.edges.size();
+    }
   }
 
   // The object's lines of this frame, drawn into fb in stream order, counted
@@ -105,13 +100,18 @@ class ObjectPass {
   void view_space(const matrix_transform::BatchUnit<T>& world, const FrameUnits<T>& u,
                   const program::ElaborationPlan& plan, const Stages& st);
   void screen_space(const FrameUnits<T>& u, const program::ElaborationPlan& plan, const float_to_int::Resolution& res);
+  // How often each position is sent a frame (counted at the first call).
+  const std::vector<std::uint32_t>& sends();
   // line(a, b) for each line of the object, in stream order.
   template <class Line>
   void for_each_line(Line&& line) const;
+  // end(p) for each vertex a frame sends, in stream order.
+  template <class End>
+  void for_each_line_end(End&& end) const;
 
   const program::SceneObject& ob_;
   bool strip_;
-  std::vector<std::uint32_t> sends_;
+  std::vector<std::uint32_t> sends_;  // by position, once sends() is called
   std::uint64_t sent_ = 0;
   std::uint64_t lines_ = 0;  // lines a frame sends (edges, or strip segments)
   // Per frame, by position: view space, outcodes, the pixel (of a slot), and
@@ -121,8 +121,9 @@ class ObjectPass {
   bool any_code_ = false;  // some outcode is not 0: a line may be rejected or cut
   std::vector<float_to_int::ScreenPoint> pixel_;
   std::vector<std::uint8_t> used_;
-  // Slots: the positions an accepted line can reach. When every position is
-  // one (all sent, every outcode 0), slot s is position s and the screen
+  // Slots: the positions an accepted line can reach (every outcode 0; a
+  // position no line sends may be one: what it raises counts 0 times). When
+  // every position is one, slot s is position s and the screen
   // space is computed in place in x_ .. w_ (no line is cut, so none needs the
   // view space again); otherwise slot_position_ lists them and sx_ .. sw_
   // hold them.

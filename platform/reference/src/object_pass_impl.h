@@ -12,6 +12,14 @@
 namespace gfx::reference::detail {
 
 template <class T>
+const std::vector<std::uint32_t>& ObjectPass<T>::sends() {
+  if (sends_.size() == ob_.positions.size()) return sends_;
+  sends_.assign(ob_.positions.size(), 0);
+  for_each_line_end([this](std::uint32_t p) { ++sends_[p]; });
+  return sends_;
+}
+
+template <class T>
 void ObjectPass<T>::view_space(const matrix_transform::BatchUnit<T>& world, const FrameUnits<T>& u,
                                const program::ElaborationPlan& plan, const Stages& st) {
   using N = numeric::NumberFormat<T>;
@@ -30,7 +38,7 @@ void ObjectPass<T>::view_space(const matrix_transform::BatchUnit<T>& world, cons
     y_[p] = N::from_float(pos.y, f);
     z_[p] = N::from_float(pos.z, f);
     w_[p] = one;
-    if (f.any()) add_times(st.input->float_exceptions, f, sends_[p]);
+    if (f.any()) add_times(st.input->float_exceptions, f, sends()[p]);
   }
   // Blocks 1 and 2: world, view.
   matrix_transform::BatchStage<T> chain[2];
@@ -45,14 +53,14 @@ void ObjectPass<T>::view_space(const matrix_transform::BatchUnit<T>& world, cons
   matrix_transform::transform_batch(chain, k, matrix_transform::ConstVertexColumns<T>(c), c, n,
                                     matrix_transform::BatchPath::simd_skip, &flagged_);
   for (const auto& fv : flagged_)
-    for (int j = 0; j < k; ++j) add_times(stage[j]->float_exceptions, fv.stage[j], sends_[fv.index]);
+    for (int j = 0; j < k; ++j) add_times(stage[j]->float_exceptions, fv.stage[j], sends()[fv.index]);
 }
 
 template <class T>
 void ObjectPass<T>::screen_space(const FrameUnits<T>& u, const program::ElaborationPlan& plan,
                                  const float_to_int::Resolution& res) {
   const std::size_t n = ob_.positions.size();
-  auto is_slot = [&](std::size_t p) { return sends_[p] != 0 && (!plan.clipper || code_[p] == 0); };
+  auto is_slot = [&](std::size_t p) { return !plan.clipper || code_[p] == 0; };
   any_code_ = false;
   if (plan.clipper)
     for (std::size_t p = 0; p < n; ++p) any_code_ = any_code_ || code_[p] != 0;
@@ -97,6 +105,17 @@ void ObjectPass<T>::screen_space(const FrameUnits<T>& u, const program::Elaborat
     SlotExtra e{static_cast<std::uint32_t>(s), {}, {}};
     px = float_to_int::to_pixel(c.x[s], c.y[s], res, e.sat, e.f2i);
     if (e.f2i.any() || e.sat.total() != 0) f2i_extra_.push_back(e);
+  }
+}
+
+template <class T>
+template <class End>
+void ObjectPass<T>::for_each_line_end(End&& end) const {
+  if (strip_) {
+    for (const auto& s : ob_.strips)
+      for (std::uint32_t p : s) end(p);
+  } else {
+    for (const auto& e : ob_.edges) end(e[0]), end(e[1]);
   }
 }
 

@@ -35,7 +35,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
+#include <type_traits>
 
+#include "gfx/clipper/outcode_lanes.h"
 #include "gfx/numeric/number_format.h"
 #include "gfx/numeric/vec4.h"
 
@@ -150,6 +152,9 @@ std::uint8_t outcode(const Vec4<T>& p, const ClipVolume<T>& v, FloatFlags& f) {
 // -0 == +0, neg is exact), so the bits are outcode()'s; and as no NaN is
 // compared, outcode() would raise no flag for them either.
 inline constexpr std::uint8_t kNonFiniteCode = 0x80;
+static_assert(kAbove == 1 && kBelow == 2 && kRight == 4 && kLeft == 8 && kBehind == 16 && kFront == 32 &&
+                  kNonFiniteCode == 0x80,
+              "outcode_lanes.h writes these bits as numbers");
 
 namespace detail {
 
@@ -181,6 +186,17 @@ template <class T>
 void outcodes(const T* x, const T* y, const T* z, const T* w, std::size_t n, const ClipVolume<T>& v,
               std::uint8_t* code) {
   const double z_min = NumberFormat<T>::to_double(v.z_min);
+#ifdef GFX_CLIPPER_HAS_LANES
+  if constexpr (std::is_same_v<T, float>) {  // four at a time (outcode_lanes.h), the rest below
+    std::size_t done = 0;
+    switch (v.kind) {
+      case Volume::parallel: done = detail::outcodes_float4<0>(x, y, z, w, n, v.z_min, code); break;
+      case Volume::perspective: done = detail::outcodes_float4<1>(x, y, z, w, n, v.z_min, code); break;
+      case Volume::homogeneous: done = detail::outcodes_float4<2>(x, y, z, w, n, v.z_min, code); break;
+    }
+    x += done, y += done, z += done, w += done, code += done, n -= done;
+  }
+#endif
   switch (v.kind) {
     case Volume::parallel: detail::outcodes_of<Volume::parallel>(x, y, z, w, n, z_min, code); break;
     case Volume::perspective: detail::outcodes_of<Volume::perspective>(x, y, z, w, n, z_min, code); break;
