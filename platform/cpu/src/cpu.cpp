@@ -28,6 +28,10 @@ void hal_write32(void* context, std::uintptr_t addr, std::uint32_t value) {
 }
 void hal_wait_for_interrupt(void* context) { static_cast<Cpu*>(context)->wait_for_interrupt(); }
 
+// sc_time_stamp(), read inline (the kernel's call costs more than the read):
+// a posted write looks at it once or twice.
+const sc_core::sc_time& kernel_time() { return sc_core::sc_get_curr_simcontext()->time_stamp(); }
+
 }  // namespace
 
 const char* stop_reason_name(StopReason r) {
@@ -80,7 +84,7 @@ void Cpu::load_firmware(std::function<int()> entry) {
 
 sc_core::sc_time Cpu::local_time() const {
   if (options_.timing == Timing::loosely_timed) return qk_.get_current_time();
-  return sc_core::sc_time_stamp() + pending_compute_;
+  return kernel_time() + pending_compute_;
 }
 
 void Cpu::run() {
@@ -196,7 +200,7 @@ bool Cpu::post(std::uint64_t addr, std::uint32_t value) {
     // The target returns in zero simulated time (PostedWrite): one look at
     // the kernel's time serves the whole access, and the thread was never
     // suspended, so the HAL binding is still this CPU's (no rebind).
-    const sc_core::sc_time now = sc_core::sc_get_curr_simcontext()->time_stamp();
+    const sc_core::sc_time now = kernel_time();
     const sc_core::sc_time local = qk_.get_local_time();
     const sc_core::sc_time nominal = local + access_time_;
     sc_core::sc_time delay = nominal;
@@ -206,12 +210,12 @@ bool Cpu::post(std::uint64_t addr, std::uint32_t value) {
     if (delay > nominal) stats_.bus_wait_time += delay - nominal;
     return true;
   }
-  const sc_core::sc_time issued = local_time();
+  const sc_core::sc_time issued = kernel_time() + pending_compute_;  // local_time(), strict
   sc_core::sc_time delay = pending_compute_ + access_time_;
   if (!posted_write_(posted_target_, addr, value, delay)) return false;
   last_ = LastAccess{true, true, addr, value, issued};
   pending_compute_ = delay;
-  const sc_core::sc_time end = local_time();
+  const sc_core::sc_time end = kernel_time() + pending_compute_;
   const sc_core::sc_time nominal_end = issued + access_time_;
   if (end > nominal_end) stats_.bus_wait_time += end - nominal_end;
   rebind();

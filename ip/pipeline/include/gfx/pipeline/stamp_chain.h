@@ -44,8 +44,7 @@ inline void publish_stage_counters(StageTiming& t, const sc_core::sc_time& busy,
 // bus access ends at t is taken by the input FIFO there at the earliest
 // (the bus crosses into the input's clock; cycle_stage.h's CycleSource).
 inline sc_core::sc_time edge_after(const sc_core::sc_time& t, const sc_core::sc_time& period) {
-  const auto p = period.value();
-  return sc_core::sc_time::from_value((t.value() / p + 1) * p);
+  return t - t % period + period;  // inline, where sc_time::from_value is the kernel's call
 }
 
 // The storage of a ring of at least n slots: a power of two, so that a slot
