@@ -64,6 +64,15 @@ std::vector<Vertex<T>> vertices() {
   return v;
 }
 
+// The same and one more whose z * 1.5 overflows in float18.
+template <class T>
+std::vector<Vertex<T>> vertices_with_overflow() {
+  std::vector<Vertex<T>> v = vertices<T>();
+  FloatFlags f;
+  v.push_back({vertex_from_float<T>(100.0f, 200.0f, -50000.0f, 1.0f, f), 99});
+  return v;
+}
+
 template <class T>
 using UnitRig = pipeline::testing::Rig<MatrixUnitModule<T>, Vertex<T>, Vertex<T>>;
 template <class T>
@@ -77,6 +86,8 @@ struct Rigs {
   // batch prepared ahead (look_ahead), one that computes every token; one
   // pair without and one with the divide by w.
   MatrixUnitModule<T> ahead, plain, ahead_normalize, plain_normalize;
+  // The same pair for results remembered across look-aheads.
+  MatrixUnitModule<T> remember, remember_plain;
   FloatFlags conversion_flags;  // the 32-to-18-bit converters' flags of every load_row
 
   static MatrixUnitModule<T> unit(const std::string& name) {
@@ -99,8 +110,10 @@ struct Rigs {
         ahead(unit(n + "_ahead")),
         plain(unit(n + "_plain")),
         ahead_normalize(unit(n + "_ahead_normalize")),
-        plain_normalize(unit(n + "_plain_normalize")) {
-    for (MatrixUnitModule<T>* u : {&ahead, &plain, &ahead_normalize, &plain_normalize})
+        plain_normalize(unit(n + "_plain_normalize")),
+        remember(unit(n + "_remember")),
+        remember_plain(unit(n + "_remember_plain")) {
+    for (MatrixUnitModule<T>* u : {&ahead, &plain, &ahead_normalize, &plain_normalize, &remember, &remember_plain})
       for (unsigned row = 0; row < 4; ++row) u->load_row(row, kRows[row], conversion_flags);
     ahead_normalize.set_mode({true, false});
     plain_normalize.set_mode({true, false});
@@ -136,8 +149,8 @@ TYPED_TEST(MatrixUnitModuleTest, LoadRowConvertsEachRowThroughTheInputConverters
       for (int j = 0; j < 4; ++j)
         EXPECT_EQ(pipeline::testing::bits_of(r->stage.matrix()[i][j]), pipeline::testing::bits_of(expected[i][j]))
             << r->stage.name() << " m[" << i << "][" << j << "]";
-  // Nine units loaded, four rows each: the flags of nine conversions of kRows.
-  EXPECT_EQ(rigs<T>().conversion_flags.total(), 9 * f.total());
+  // Eleven units loaded, four rows each: the flags of eleven conversions of kRows.
+  EXPECT_EQ(rigs<T>().conversion_flags.total(), 11 * f.total());
 }
 
 TYPED_TEST(MatrixUnitModuleTest, LoadRowFlagsOverflowAndSelectsTheRowModuloFour) {
@@ -247,10 +260,9 @@ TYPED_TEST(MatrixUnitModuleTest, ASlowNextStageStallsTheUnitAndNothingIsLost) {
 TYPED_TEST(MatrixUnitModuleTest, LookedAheadResultsAreThePerTokenResults) {
   using T = TypeParam;
   Rigs<T>& r = rigs<T>();
-  std::vector<Vertex<T>> in = vertices<T>();
   FloatFlags f;
-  in.push_back({vertex_from_float<T>(100.0f, 200.0f, -50000.0f, 1.0f, f), 99});  // z * 1.5: float18 overflows
-  in.push_back({vertex_from_float<T>(-0.0f, 0.0f, 0.0f, 0.0f, f), 98});           // w = 0
+  std::vector<Vertex<T>> in = vertices_with_overflow<T>();
+  in.push_back({vertex_from_float<T>(-0.0f, 0.0f, 0.0f, 0.0f, f), 98});  // w = 0
   const std::size_t n = in.size();
   struct Pair {
     MatrixUnitModule<T>& ahead;  // takes the batch prepared in the batch kernel
@@ -315,6 +327,46 @@ TYPED_TEST(MatrixUnitModuleTest, LookedAheadResultsAreThePerTokenResults) {
       m->load_row(0, kRows[0], f);
       m->set_mode({normalize, false});
     }
+  }
+}
+
+// A vertex looked ahead again is taken from what the unit remembers of it
+// (a mesh sends each vertex in several of its edges): the same bits and
+// stamps as computing it, and the same flags (one that raised a flag is
+// worked out again each time); a matrix row loaded forgets what was
+// remembered.
+TYPED_TEST(MatrixUnitModuleTest, RememberedResultsAreThePerTokenResults) {
+  using T = TypeParam;
+  Rigs<T>& r = rigs<T>();
+  FloatFlags f;
+  std::vector<Vertex<T>> in = vertices_with_overflow<T>();
+  in.push_back(in[2]);  // twice in one look-ahead
+  const std::size_t n = in.size();
+  r.remember.set_mode({true, false});
+  r.remember_plain.set_mode({true, false});
+  for (int round = 0; round < 3; ++round) {
+    if (round == 2)
+      for (MatrixUnitModule<T>* m : {&r.remember, &r.remember_plain})
+        m->load_row(1, {kRows[1][0], kRows[1][1], 2.5f, kRows[1][3]}, f);
+    std::vector<Vertex<T>> guess(n);
+    ASSERT_TRUE(r.remember.look_ahead(in.data(), n, guess.data()));
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::string what = "round " + std::to_string(round) + " vertex " + std::to_string(k);
+      pipeline::Token<Vertex<T>> t = pipeline::testing::item(in[k], ns(5));
+      t.seq = static_cast<std::uint32_t>(k);
+      pipeline::Batch<Vertex<T>> a, p;
+      EXPECT_EQ(r.remember.process(t, t.t, a), r.remember_plain.process(t, t.t, p)) << what;
+      ASSERT_EQ(a.size(), 1u) << what;
+      ASSERT_EQ(p.size(), 1u) << what;
+      EXPECT_TRUE(pipeline::testing::same_bits(a[0].item.v, p[0].item.v)) << what;
+      EXPECT_TRUE(pipeline::testing::same_bits(guess[k].v, p[0].item.v)) << what;
+      EXPECT_EQ(a[0].t, p[0].t) << what;
+    }
+    EXPECT_EQ(r.remember.stats().flags, r.remember_plain.stats().flags) << "round " << round;
+  }
+  EXPECT_GT(r.remember_plain.stats().flags.div_by_zero, 0u);  // the w = 0 vertex, each round
+  if (std::is_same_v<T, Float18>) {
+    EXPECT_GT(r.remember_plain.stats().flags.overflow, 0u);
   }
 }
 

@@ -2,7 +2,8 @@
 // LookAhead, the store of a stage's results prepared for a batch at
 // fidelity lt (look_ahead.h): an item is found by the index of the CPU
 // vertex it came from or the one before, only when the prepared input has
-// its bits, and then adds the flags prepared for it, once per find.
+// its bits, and then adds the flags prepared for it, once per find; and
+// ResultMemo, the results remembered by the bits of their input.
 #include <cstdint>
 
 #include <gtest/gtest.h>
@@ -110,6 +111,78 @@ TEST(LookAheadTest, DistinctItemsAreFoundThroughTheIndex) {
   EXPECT_EQ(flags.underflow, 1u);
   EXPECT_EQ(a.find(In{0.5f, 0}, 7, flags), nullptr) << "seq 7 and 6: past the index";
   EXPECT_EQ(a.find(In{2.5f, 2}, 0, flags), nullptr) << "seq 0 is item 0";
+}
+
+using Memo = ResultMemo<In, int>;
+
+// A result filled is found in later windows, only for the same bits; an
+// input that comes again in its own window is the earlier one's miss; a
+// miss not filled (a result that raised a flag) is a miss again later.
+TEST(ResultMemoTest, FilledResultsAreFoundByTheirBitsInLaterWindows) {
+  Memo memo(4);
+  memo.begin();
+  const In a{1.5f, 1}, b{2.5f, 2}, c{-0.0f, 3};
+  const Memo::Probe pa = memo.probe(a, 0);
+  EXPECT_EQ(pa.found, Memo::Found::miss);
+  EXPECT_EQ(memo.probe(b, 1).found, Memo::Found::miss);
+  Memo::Probe p = memo.probe(a, 2);  // again in its window: the result of miss 0
+  ASSERT_EQ(p.found, Memo::Found::same);
+  EXPECT_EQ(p.miss, 0u);
+  memo.fill(pa.slot, 0, 10);  // b's result raised a flag: not filled
+  memo.begin();
+  p = memo.probe(a, 0);
+  ASSERT_EQ(p.found, Memo::Found::hit);
+  EXPECT_EQ(*p.out, 10);
+  EXPECT_EQ(memo.probe(In{1.5f, 2}, 0).found, Memo::Found::miss);  // one field differs
+  EXPECT_EQ(memo.probe(b, 1).found, Memo::Found::miss);
+  const Memo::Probe pc = memo.probe(c, 2);
+  EXPECT_EQ(pc.found, Memo::Found::miss);
+  memo.fill(pc.slot, 2, 30);
+  memo.begin();
+  EXPECT_EQ(memo.probe(In{0.0f, 3}, 0).found, Memo::Found::miss) << "+0 is not -0's bits";
+  EXPECT_EQ(memo.probe(c, 0).found, Memo::Found::hit);
+}
+
+// clear() forgets every result (a matrix or mode changed).
+TEST(ResultMemoTest, ClearForgetsEveryResult) {
+  Memo memo(4);
+  memo.begin();
+  const In a{1.5f, 1};
+  memo.fill(memo.probe(a, 0).slot, 0, 10);
+  memo.clear();
+  memo.begin();
+  EXPECT_EQ(memo.probe(a, 0).found, Memo::Found::miss);
+}
+
+// Inputs that share a slot: the later claims it, and the earlier's result,
+// filled after that, is not kept (it would be found under the later's
+// claim); the later's is.
+TEST(ResultMemoTest, AResultWhoseSlotALaterInputClaimedIsNotKept) {
+  Memo memo(1);  // two slots
+  const In a{1.0f, 1};
+  // An input that takes a's slot: after it, a is a miss in its own window.
+  In x{};
+  bool found = false;
+  for (std::uint32_t tag = 2; tag < 100 && !found; ++tag) {
+    x = In{2.0f, tag};
+    memo.begin();
+    memo.probe(a, 0);
+    memo.probe(x, 1);
+    found = memo.probe(a, 2).found == Memo::Found::miss;
+  }
+  ASSERT_TRUE(found);
+  memo.begin();
+  const Memo::Probe pa = memo.probe(a, 0), px = memo.probe(x, 1);
+  EXPECT_EQ(pa.found, Memo::Found::miss);
+  EXPECT_EQ(px.found, Memo::Found::miss);
+  EXPECT_EQ(pa.slot, px.slot);
+  memo.fill(pa.slot, 0, 10);  // the slot is x's now
+  memo.fill(px.slot, 1, 20);
+  memo.begin();
+  const Memo::Probe p = memo.probe(x, 0);
+  ASSERT_EQ(p.found, Memo::Found::hit);
+  EXPECT_EQ(*p.out, 20);
+  EXPECT_EQ(memo.probe(a, 1).found, Memo::Found::miss);
 }
 
 }  // namespace

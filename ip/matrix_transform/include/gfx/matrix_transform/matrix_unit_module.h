@@ -82,26 +82,58 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
     }
     ahead_.reset(n, index);
     numeric::Vec4<T>* v = ahead_.inputs();
-    for (std::size_t k = 0; k < n; ++k) v[k] = in[k].v;
-    numeric::FloatFlags sum;
-    const BatchStage<T> stage{&batch_unit(), &sum};
-    cols_.resize(8 * n);
-    T* c = cols_.data();
-    const VertexColumns<T> a{c, c + n, c + 2 * n, c + 3 * n}, b{c + 4 * n, c + 5 * n, c + 6 * n, c + 7 * n};
-    for (std::size_t k = 0; k < n; ++k) {
-      a.x[k] = v[k].x;
-      a.y[k] = v[k].y;
-      a.z[k] = v[k].z;
-      a.w[k] = v[k].w;
-    }
-    flagged_.clear();
-    transform_batch(&stage, 1, ConstVertexColumns<T>(a), b, n, BatchPath::simd_skip, &flagged_);
     numeric::Vec4<T>* r = ahead_.outputs();
+    // A vertex worked out before (memo_) is taken from there, one that
+    // came earlier in these n from that one; the others go through the
+    // kernel.
+    using Memo = pipeline::ResultMemo<numeric::Vec4<T>, numeric::Vec4<T>>;
+    misses_.clear();
+    sames_.clear();
+    memo_.begin();
     for (std::size_t k = 0; k < n; ++k) {
-      r[k] = numeric::Vec4<T>{b.x[k], b.y[k], b.z[k], b.w[k]};
-      out[k] = pipeline::Vertex<T>{r[k], in[k].color};
+      v[k] = in[k].v;
+      const typename Memo::Probe p = memo_.probe(v[k], static_cast<std::uint32_t>(misses_.size()));
+      if (p.found == Memo::Found::hit) {
+        r[k] = *p.out;
+      } else if (p.found == Memo::Found::same) {
+        sames_.push_back({k, p.miss});
+      } else {
+        misses_.push_back({k, p.slot});
+      }
     }
-    for (const FlaggedVertex& f : flagged_) ahead_.set_flags(f.index, f.stage[0]);
+    const std::size_t m = misses_.size();
+    if (m > 0) {
+      numeric::FloatFlags sum;
+      const BatchStage<T> stage{&batch_unit(), &sum};
+      cols_.resize(8 * m);
+      T* c = cols_.data();
+      const VertexColumns<T> a{c, c + m, c + 2 * m, c + 3 * m}, b{c + 4 * m, c + 5 * m, c + 6 * m, c + 7 * m};
+      for (std::size_t j = 0; j < m; ++j) {
+        const numeric::Vec4<T>& x = v[misses_[j].k];
+        a.x[j] = x.x;
+        a.y[j] = x.y;
+        a.z[j] = x.z;
+        a.w[j] = x.w;
+      }
+      flagged_.clear();
+      transform_batch(&stage, 1, ConstVertexColumns<T>(a), b, m, BatchPath::simd_skip, &flagged_);
+      miss_flags_.assign(m, 0);
+      for (std::size_t f = 0; f < flagged_.size(); ++f) miss_flags_[flagged_[f].index] = static_cast<std::uint32_t>(f + 1);
+      for (std::size_t j = 0; j < m; ++j) {
+        const std::size_t k = misses_[j].k;
+        r[k] = numeric::Vec4<T>{b.x[j], b.y[j], b.z[j], b.w[j]};
+        if (miss_flags_[j]) {
+          ahead_.set_flags(k, flagged_[miss_flags_[j] - 1].stage[0]);
+        } else {
+          memo_.fill(misses_[j].slot, static_cast<std::uint32_t>(j), r[k]);
+        }
+      }
+      for (const Same& d : sames_) {
+        r[d.k] = r[misses_[d.miss].k];
+        if (miss_flags_[d.miss]) ahead_.set_flags(d.k, flagged_[miss_flags_[d.miss] - 1].stage[0]);
+      }
+    }
+    for (std::size_t k = 0; k < n; ++k) out[k] = pipeline::Vertex<T>{r[k], in[k].color};
     return true;
   }
 
@@ -146,6 +178,7 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
   void matrix_changed() {
     unit_ready_ = false;
     ahead_.reset(0);
+    memo_.clear();
   }
 
   const Params params_;
@@ -156,6 +189,18 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
   BatchUnit<T> unit_;  // matrix_ and mode_.normalize prepared for the kernel, if unit_ready_
   bool unit_ready_ = false;
   pipeline::LookAhead<numeric::Vec4<T>, numeric::Vec4<T>> ahead_;
+  pipeline::ResultMemo<numeric::Vec4<T>, numeric::Vec4<T>> memo_{11};  // results that raised no flag
+  struct Miss {
+    std::size_t k;     // item k of the look-ahead, not in memo_: to the kernel
+    std::size_t slot;  // its slot in memo_
+  };
+  std::vector<Miss> misses_;
+  struct Same {
+    std::size_t k;       // item k of the look-ahead ...
+    std::uint32_t miss;  // ... is the same vertex as item misses_[miss].k
+  };
+  std::vector<Same> sames_;
+  std::vector<std::uint32_t> miss_flags_;  // per miss: 0, or 1 + its index in flagged_
   std::vector<T> cols_;
   std::vector<FlaggedVertex> flagged_;
 };

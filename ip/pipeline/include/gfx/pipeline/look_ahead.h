@@ -23,6 +23,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 #include <vector>
 
 #include "gfx/numeric/float_flags.h"
@@ -78,6 +79,92 @@ class LookAhead {
   std::vector<Out> out_;
   std::vector<std::uint32_t> flag_slot_;  // 0: no flag; else index + 1 into flags_
   std::vector<numeric::FloatFlags> flags_;
+};
+
+// Results a stage worked out before, found by the bits of their input: a
+// direct-mapped table of 2^slot_bits slots, each the latest result whose
+// input hashed there. For a stage whose result is a pure function of its
+// input while its setup stands (clear() when the matrix or mode changes):
+// a mesh sends each vertex in several of its edges, a few tokens apart or
+// a ring of the mesh later, and it need not be worked out again.
+//
+// A batch of inputs is looked up in one window (begin()): probe() says for
+// each whether its result is known (hit), is the result of an earlier input
+// of the window still to be worked out (same: the index given then), or is
+// to be worked out (miss: the slot is claimed for it under the index
+// given); fill() keeps a missed result once worked out. Only results that
+// raised no flag are to be filled, so a result found raises none, as
+// working it out again would not.
+template <class In, class Out>
+class ResultMemo {
+  static_assert(std::is_trivially_copyable_v<In> && sizeof(In) % 4 == 0, "hashed as 32-bit words");
+
+ public:
+  explicit ResultMemo(unsigned slot_bits) : slots_(std::size_t{1} << slot_bits), shift_(64 - slot_bits) {}
+
+  enum class Found : std::uint8_t { hit, same, miss };
+  struct Probe {
+    Found found;
+    const Out* out;      // hit
+    std::uint32_t miss;  // same: the index the earlier input was given
+    std::size_t slot;    // miss: where to fill()
+  };
+
+  // Forgets every result.
+  void clear() { next_epoch(epoch_); }
+  // A new window of probes.
+  void begin() { next_epoch(window_); }
+  Probe probe(const In& in, std::uint32_t miss) {
+    const std::size_t k = slot(in);
+    Slot& s = slots_[k];
+    if (std::memcmp(&s.in, &in, sizeof(In)) == 0) {
+      if (s.epoch == epoch_) return Probe{Found::hit, &s.out, 0, k};
+      if (s.window == window_) return Probe{Found::same, nullptr, s.miss, k};
+    }
+    s.in = in;
+    s.epoch = 0;
+    s.window = window_;
+    s.miss = miss;
+    return Probe{Found::miss, nullptr, miss, k};
+  }
+  // The result of the input missed under `miss` in this window at `slot`
+  // (its probe's), unless a later miss took the slot.
+  void fill(std::size_t slot, std::uint32_t miss, const Out& out) {
+    Slot& s = slots_[slot];
+    if (s.window != window_ || s.miss != miss) return;
+    s.out = out;
+    s.epoch = epoch_;
+  }
+
+ private:
+  struct Slot {
+    In in{};
+    Out out{};
+    std::uint32_t epoch = 0;   // the slot's result is valid in this epoch (0: none)
+    std::uint32_t window = 0;  // claimed in this window ...
+    std::uint32_t miss = 0;    // ... under this index
+  };
+  std::size_t slot(const In& in) const {
+    std::uint64_t h = 0;
+    for (std::size_t k = 0; k < sizeof(In) / 4; ++k) {
+      std::uint32_t w;
+      std::memcpy(&w, reinterpret_cast<const unsigned char*>(&in) + 4 * k, 4);
+      h = (h ^ w) * 0x9E3779B97F4A7C15ull;
+    }
+    return static_cast<std::size_t>(h >> shift_);
+  }
+  // Counters start at 1 (0 marks none); after 2^32 - 1 steps the slots'
+  // marks are reset too.
+  void next_epoch(std::uint32_t& counter) {
+    if (++counter == 0) {
+      for (Slot& s : slots_) s.epoch = s.window = 0;
+      epoch_ = window_ = 1;
+    }
+  }
+
+  std::vector<Slot> slots_;
+  unsigned shift_;
+  std::uint32_t epoch_ = 1, window_ = 1;
 };
 
 }  // namespace gfx::pipeline
