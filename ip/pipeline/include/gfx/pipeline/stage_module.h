@@ -63,9 +63,9 @@ class StageModule : public sc_core::sc_module {
     return std::max(busy_until, start);
   }
 
-  // Fidelity lt: process() without handing the results over: they are the
-  // module's own buffer, valid until its next token. `busy_until` as
-  // process() returns it.
+  // Fidelity lt and at: process() without handing the results over: they
+  // are the module's own buffer, valid until its next token. `busy_until`
+  // as process() returns it.
   Batch<Out>& process_in_place(const Token<In>& token, const sc_core::sc_time& start, sc_core::sc_time& busy_until) {
     pending_.clear();
     const sc_core::sc_time until = token.kind == TokenKind::item ? item(token, start) : dispatch(token, start);

@@ -173,7 +173,7 @@ class StampStage {
     unsigned moved = 0;
     for (;;) {
       while (next_out_ < out_count_) {
-        Token<Out>& e = out_[next_out_];
+        Token<Out>& e = (*out_)[next_out_];
         if (next_link) {
           if (!next_link->room_known()) return moved;
           const sc_core::sc_time room = next_link->room();
@@ -230,10 +230,10 @@ class StampStage {
     if (started_ - oldest_ > window_ - 2) oldest_ = started_ - (window_ - 2);
     max_occupancy_ = std::max<std::uint64_t>(max_occupancy_, started_ - oldest_ + 1);
     starts_[started_++ & mask] = start;
-    out_.clear();
+    sc_core::sc_time until;
+    out_ = &module->process_in_place(tok, start, until);
     next_out_ = 0;
-    const sc_core::sc_time until = module->process(tok, start, out_);
-    out_count_ = out_.size();
+    out_count_ = out_->size();
     if (obs && until > start) obs->busy(index_, token_kind_name(tok.kind), start, until);
     busy_ += until - start;
     free_ = until;
@@ -246,8 +246,10 @@ class StampStage {
   std::uint64_t window_;                  // the latest starts that count (FIFO occupancy)
   std::vector<sc_core::sc_time> starts_;  // ring of them (a power of two slots)
   std::uint64_t started_ = 0, oldest_ = 0, max_occupancy_ = 0;
-  Batch<Out> out_;  // the results of the token taken last
-  std::size_t next_out_ = 0, out_count_ = 0;  // out_count_: out_.size()
+  // The results of the token taken last: the module's own buffer, which
+  // stays while they go out (the module gets no token before).
+  Batch<Out>* out_ = nullptr;
+  std::size_t next_out_ = 0, out_count_ = 0;  // out_count_: out_->size()
   std::vector<In> ahead_in_;        // the queue's items, to look ahead
   std::vector<Out> ahead_out_;      // what the module expects to emit for them
   std::size_t ahead_in_queue_ = 0;  // tokens at the queue's front looked ahead
