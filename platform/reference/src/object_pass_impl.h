@@ -159,6 +159,9 @@ void ObjectPass<T>::run(const matrix_transform::BatchUnit<T>& world, const Frame
   const std::ptrdiff_t stride = fb.width();
   auto plot = [&fb, color](std::size_t i) { fb.write_pixel_at(i, color); };
   used_.assign(n, 0);
+  // Local copies (a byte store could otherwise be any member, to be reread).
+  const float_to_int::ScreenPoint* const pix = pixel_.data();
+  std::uint8_t* const used = used_.data();
   std::uint64_t non_finite = 0, outside = 0, whole = 0, pixels = 0;
   // A line drawn whole: its endpoints marked, its pixels counted, and, if it
   // has an interior (most are one or two pixels long), queued, without a
@@ -168,16 +171,16 @@ void ObjectPass<T>::run(const matrix_transform::BatchUnit<T>& world, const Frame
   int queued = 0, seen = 0;
   auto draw_queue = [&] {
     for (int q = 0; q < queued; ++q) {
-      const float_to_int::ScreenPoint pa = pixel_[queue[q][0]], pb = pixel_[queue[q][1]];
+      const float_to_int::ScreenPoint pa = pix[queue[q][0]], pb = pix[queue[q][1]];
       rasterizer::draw_line_interior(pa.x, pa.y, pb.x, pb.y, stride, plot);
     }
     queued = seen = 0;
   };
   auto draw_whole = [&](std::uint32_t a, std::uint32_t b) {
     ++whole;
-    used_[a] = 1;
-    used_[b] = 1;
-    const float_to_int::ScreenPoint pa = pixel_[a], pb = pixel_[b];
+    used[a] = 1;
+    used[b] = 1;
+    const float_to_int::ScreenPoint pa = pix[a], pb = pix[b];
     const int dm = std::max(std::abs(pb.x - pa.x), std::abs(pb.y - pa.y));
     pixels += static_cast<std::uint64_t>(dm) + 1;  // draw_line's count
     queue[queued][0] = a;
@@ -199,8 +202,8 @@ void ObjectPass<T>::run(const matrix_transform::BatchUnit<T>& world, const Frame
   draw_queue();
   // The endpoints of the lines drawn whole, once each.
   for (std::size_t p = 0; p < n; ++p)
-    if (used_[p]) plot(static_cast<std::size_t>(pixel_[p].y) * static_cast<std::size_t>(stride) +
-                       static_cast<std::size_t>(pixel_[p].x));
+    if (used[p]) plot(static_cast<std::size_t>(pix[p].y) * static_cast<std::size_t>(stride) +
+                      static_cast<std::size_t>(pix[p].x));
   fb.add_pixels_written(pixels);
   stats.pixels_written += pixels;
   st.raster->items_out += pixels;
