@@ -9,6 +9,11 @@
 // to_pixel_draw/<format>/<mix> adds the float-to-integer stage in front of
 // it (screen coordinates in T, floor and saturate, then draw), which is what
 // differs by format. items/s is pixels/s; the lines/s counter is lines/s.
+// draw_line_interior/<mix> is the reference level's form: the pixels but the
+// endpoints, by index (the same lines and count). to_pixel/<format> and
+// to_pixel_inside/<format> time float to integer alone on the 2048
+// endpoints (items/s: endpoints/s), the second its inside-the-viewport path
+// the reference level tries first.
 //   gfx_rasterizer_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -20,6 +25,7 @@
 #include "gfx/float_to_int/float_to_int.h"
 #include "gfx/numeric/testing/formats.h"
 #include "gfx/rasterizer/draw_line.h"
+#include "gfx/rasterizer/line_interior.h"
 
 namespace {
 
@@ -27,6 +33,7 @@ namespace f2i = gfx::float_to_int;
 using gfx::numeric::FloatFlags;
 using gfx::numeric::NumberFormat;
 using gfx::rasterizer::draw_line;
+using gfx::rasterizer::draw_line_interior;
 
 constexpr int kCount = 1024;
 constexpr int kWidth = 320, kHeight = 240;
@@ -78,6 +85,49 @@ void BM_draw_line(benchmark::State& state) {
                                                  benchmark::Counter::kIsRate);
 }
 
+template <Mix mix>
+void BM_draw_line_interior(benchmark::State& state) {
+  std::vector<int> ends;
+  for (const auto& s : segments(mix))
+    for (double c : {s.x0, s.y0, s.x1, s.y1}) ends.push_back(static_cast<int>(c));
+  std::vector<std::uint32_t> frame(kWidth * kHeight);
+  std::size_t pixels = 0;
+  for (auto _ : state) {
+    for (int i = 0; i < kCount; ++i) {
+      const int* e = &ends[4 * i];
+      pixels += static_cast<std::size_t>(
+          draw_line_interior(e[0], e[1], e[2], e[3], kWidth, [&](std::size_t k) { frame[k] = 0x3FFFF; }));
+    }
+    benchmark::ClobberMemory();
+  }
+  benchmark::DoNotOptimize(frame.data());
+  state.SetItemsProcessed(static_cast<std::int64_t>(pixels));
+  state.counters["lines/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * kCount,
+                                                 benchmark::Counter::kIsRate);
+}
+
+template <class T, bool inside_first>
+void BM_float_to_int(benchmark::State& state) {
+  using N = NumberFormat<T>;
+  FloatFlags flags;
+  std::vector<T> ends;
+  for (const auto& s : segments(mixed))
+    for (double c : {s.x0, s.y0, s.x1, s.y1}) ends.push_back(N::from_double(c, flags));
+  const f2i::Resolution res{kWidth, kHeight};
+  f2i::SaturationCounts sat;
+  std::vector<f2i::ScreenPoint> out(ends.size() / 2);
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      if (inside_first && f2i::to_pixel_inside(ends[2 * i], ends[2 * i + 1], res, out[i])) continue;
+      out[i] = f2i::to_pixel(ends[2 * i], ends[2 * i + 1], res, sat, flags);
+    }
+    benchmark::ClobberMemory();
+  }
+  benchmark::DoNotOptimize(out.data());
+  benchmark::DoNotOptimize(flags);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(out.size()));
+}
+
 template <class T, Mix mix>
 void BM_to_pixel_draw(benchmark::State& state) {
   using N = NumberFormat<T>;
@@ -108,6 +158,9 @@ void BM_to_pixel_draw(benchmark::State& state) {
 BENCHMARK_TEMPLATE(BM_draw_line, short_lines)->Name("BM_draw_line/short");
 BENCHMARK_TEMPLATE(BM_draw_line, long_lines)->Name("BM_draw_line/long");
 BENCHMARK_TEMPLATE(BM_draw_line, mixed)->Name("BM_draw_line/mix");
+BENCHMARK_TEMPLATE(BM_draw_line_interior, short_lines)->Name("BM_draw_line_interior/short");
+BENCHMARK_TEMPLATE(BM_draw_line_interior, long_lines)->Name("BM_draw_line_interior/long");
+BENCHMARK_TEMPLATE(BM_draw_line_interior, mixed)->Name("BM_draw_line_interior/mix");
 
 #define GFX_MIXES(T, fmt)                                                                   \
   BENCHMARK_TEMPLATE(BM_to_pixel_draw, T, short_lines)->Name("BM_to_pixel_draw/" fmt "/short"); \
@@ -115,5 +168,11 @@ BENCHMARK_TEMPLATE(BM_draw_line, mixed)->Name("BM_draw_line/mix");
   BENCHMARK_TEMPLATE(BM_to_pixel_draw, T, mixed)->Name("BM_to_pixel_draw/" fmt "/mix");
 
 GFX_FOR_EACH_FORMAT(GFX_MIXES)
+
+#define GFX_F2I(T, fmt)                                                                  \
+  BENCHMARK_TEMPLATE(BM_float_to_int, T, false)->Name("BM_to_pixel/" fmt);        \
+  BENCHMARK_TEMPLATE(BM_float_to_int, T, true)->Name("BM_to_pixel_inside/" fmt);
+
+GFX_FOR_EACH_FORMAT(GFX_F2I)
 
 }  // namespace

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: Apache-2.0
+// The batch outcodes (outcode.h: outcodes(), float32 four at a time in
+// outcode_lanes.h) against outcode() vertex by vertex, per number format, on
+// 4096 seeded vertices around the canonical perspective volume (z_min =
+// -0.1), a third of them outside. items/s is vertices/s.
+//   gfx_outcodes_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "gfx/clipper/outcode.h"
+#include "gfx/numeric/testing/formats.h"
+
+namespace {
+
+namespace cl = gfx::clipper;
+using gfx::numeric::FloatFlags;
+using gfx::numeric::NumberFormat;
+using gfx::numeric::Vec4;
+
+constexpr int kCount = 4096;
+
+template <class T>
+struct Columns {
+  std::vector<T> c[4];
+  cl::ClipVolume<T> vol;
+  Columns() {
+    using N = NumberFormat<T>;
+    FloatFlags f;
+    vol = cl::perspective_volume(N::from_double(-0.1, f));
+    std::mt19937 rng(0x0C0DE);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), uz(-1.2, -0.05);
+    for (int i = 0; i < kCount; ++i) {
+      const double z = uz(rng);
+      c[0].push_back(N::from_double(-z * 1.3 * u(rng), f));
+      c[1].push_back(N::from_double(-z * 1.3 * u(rng), f));
+      c[2].push_back(N::from_double(z, f));
+      c[3].push_back(N::one());
+    }
+  }
+};
+
+template <class T>
+void BM_outcodes_batch(benchmark::State& state) {
+  const Columns<T> cols;
+  std::vector<std::uint8_t> code(kCount);
+  for (auto _ : state) {
+    cl::outcodes(cols.c[0].data(), cols.c[1].data(), cols.c[2].data(), cols.c[3].data(), kCount, cols.vol, code.data());
+    benchmark::ClobberMemory();
+  }
+  benchmark::DoNotOptimize(code.data());
+  state.SetItemsProcessed(state.iterations() * kCount);
+}
+
+template <class T>
+void BM_outcode_per_vertex(benchmark::State& state) {
+  const Columns<T> cols;
+  std::vector<std::uint8_t> code(kCount);
+  FloatFlags f;
+  for (auto _ : state) {
+    for (int i = 0; i < kCount; ++i)
+      code[i] = cl::outcode(Vec4<T>{cols.c[0][i], cols.c[1][i], cols.c[2][i], cols.c[3][i]}, cols.vol, f);
+    benchmark::ClobberMemory();
+  }
+  benchmark::DoNotOptimize(code.data());
+  benchmark::DoNotOptimize(f);
+  state.SetItemsProcessed(state.iterations() * kCount);
+}
+
+GFX_BENCHMARK_FORMATS(BM_outcodes_batch);
+GFX_BENCHMARK_FORMATS(BM_outcode_per_vertex);
+
+}  // namespace
