@@ -15,12 +15,10 @@
 
 namespace {
 
+constexpr int kCount = 4096;
 namespace cl = gfx::clipper;
 using gfx::numeric::FloatFlags;
 using gfx::numeric::NumberFormat;
-using gfx::numeric::Vec4;
-
-constexpr int kCount = 4096;
 
 template <class T>
 struct Columns {
@@ -61,7 +59,7 @@ void BM_outcode_per_vertex(benchmark::State& state) {
   FloatFlags f;
   for (auto _ : state) {
     for (int i = 0; i < kCount; ++i)
-      code[i] = cl::outcode(Vec4<T>{cols.c[0][i], cols.c[1][i], cols.c[2][i], cols.c[3][i]}, cols.vol, f);
+      code[i] = cl::outcode(gfx::numeric::Vec4<T>{cols.c[0][i], cols.c[1][i], cols.c[2][i], cols.c[3][i]}, cols.vol, f);
     benchmark::ClobberMemory();
   }
   benchmark::DoNotOptimize(code.data());
