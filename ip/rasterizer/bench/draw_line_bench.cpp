@@ -65,7 +65,8 @@ std::vector<ScreenSegment> segments(Mix mix) {
   return v;
 }
 
-template <Mix mix>
+// draw_line, or (interior) draw_line_interior by pixel index.
+template <Mix mix, bool interior = false>
 void BM_draw_line(benchmark::State& state) {
   std::vector<int> ends;
   for (const auto& s : segments(mix))
@@ -75,7 +76,11 @@ void BM_draw_line(benchmark::State& state) {
   for (auto _ : state) {
     for (int i = 0; i < kCount; ++i) {
       const int* e = &ends[4 * i];
-      pixels += draw_line(e[0], e[1], e[2], e[3], [&](int x, int y) { frame[y * kWidth + x] = 0x3FFFF; });
+      if constexpr (interior)
+        pixels += static_cast<std::size_t>(
+            draw_line_interior(e[0], e[1], e[2], e[3], kWidth, [&](std::size_t k) { frame[k] = 0x3FFFF; }));
+      else
+        pixels += draw_line(e[0], e[1], e[2], e[3], [&](int x, int y) { frame[y * kWidth + x] = 0x3FFFF; });
     }
     benchmark::ClobberMemory();
   }
@@ -85,38 +90,23 @@ void BM_draw_line(benchmark::State& state) {
                                                  benchmark::Counter::kIsRate);
 }
 
-template <Mix mix>
-void BM_draw_line_interior(benchmark::State& state) {
-  std::vector<int> ends;
+// The segments' endpoints x0, y0, x1, y1 in T.
+template <class T>
+std::vector<T> ends_in(Mix mix, FloatFlags& flags) {
+  std::vector<T> ends;
   for (const auto& s : segments(mix))
-    for (double c : {s.x0, s.y0, s.x1, s.y1}) ends.push_back(static_cast<int>(c));
-  std::vector<std::uint32_t> frame(kWidth * kHeight);
-  std::size_t pixels = 0;
-  for (auto _ : state) {
-    for (int i = 0; i < kCount; ++i) {
-      const int* e = &ends[4 * i];
-      pixels += static_cast<std::size_t>(
-          draw_line_interior(e[0], e[1], e[2], e[3], kWidth, [&](std::size_t k) { frame[k] = 0x3FFFF; }));
-    }
-    benchmark::ClobberMemory();
-  }
-  benchmark::DoNotOptimize(frame.data());
-  state.SetItemsProcessed(static_cast<std::int64_t>(pixels));
-  state.counters["lines/s"] = benchmark::Counter(static_cast<double>(state.iterations()) * kCount,
-                                                 benchmark::Counter::kIsRate);
+    for (double c : {s.x0, s.y0, s.x1, s.y1}) ends.push_back(NumberFormat<T>::from_double(c, flags));
+  return ends;
 }
 
 template <class T, bool inside_first>
 void BM_float_to_int(benchmark::State& state) {
-  using N = NumberFormat<T>;
   FloatFlags flags;
-  std::vector<T> ends;
-  for (const auto& s : segments(mixed))
-    for (double c : {s.x0, s.y0, s.x1, s.y1}) ends.push_back(N::from_double(c, flags));
-  const f2i::Resolution res{kWidth, kHeight};
   f2i::SaturationCounts sat;
-  std::vector<f2i::ScreenPoint> out(ends.size() / 2);
+  const std::vector<T> ends = ends_in<T>(mixed, flags);
+  std::vector<f2i::ScreenPoint> out(ends.size() / 2);  // one pixel a pair x, y
   for (auto _ : state) {
+    constexpr f2i::Resolution res{kWidth, kHeight};
     for (std::size_t i = 0; i < out.size(); ++i) {
       if (inside_first && f2i::to_pixel_inside(ends[2 * i], ends[2 * i + 1], res, out[i])) continue;
       out[i] = f2i::to_pixel(ends[2 * i], ends[2 * i + 1], res, sat, flags);
@@ -130,11 +120,8 @@ void BM_float_to_int(benchmark::State& state) {
 
 template <class T, Mix mix>
 void BM_to_pixel_draw(benchmark::State& state) {
-  using N = NumberFormat<T>;
   FloatFlags flags;
-  std::vector<T> ends;
-  for (const auto& s : segments(mix))
-    for (double c : {s.x0, s.y0, s.x1, s.y1}) ends.push_back(N::from_double(c, flags));
+  const std::vector<T> ends = ends_in<T>(mix, flags);
   const f2i::Resolution res{kWidth, kHeight};
   f2i::SaturationCounts sat;
   std::vector<std::uint32_t> frame(kWidth * kHeight);
@@ -158,9 +145,9 @@ void BM_to_pixel_draw(benchmark::State& state) {
 BENCHMARK_TEMPLATE(BM_draw_line, short_lines)->Name("BM_draw_line/short");
 BENCHMARK_TEMPLATE(BM_draw_line, long_lines)->Name("BM_draw_line/long");
 BENCHMARK_TEMPLATE(BM_draw_line, mixed)->Name("BM_draw_line/mix");
-BENCHMARK_TEMPLATE(BM_draw_line_interior, short_lines)->Name("BM_draw_line_interior/short");
-BENCHMARK_TEMPLATE(BM_draw_line_interior, long_lines)->Name("BM_draw_line_interior/long");
-BENCHMARK_TEMPLATE(BM_draw_line_interior, mixed)->Name("BM_draw_line_interior/mix");
+BENCHMARK_TEMPLATE(BM_draw_line, short_lines, true)->Name("BM_draw_line_interior/short");
+BENCHMARK_TEMPLATE(BM_draw_line, long_lines, true)->Name("BM_draw_line_interior/long");
+BENCHMARK_TEMPLATE(BM_draw_line, mixed, true)->Name("BM_draw_line_interior/mix");
 
 #define GFX_MIXES(T, fmt)                                                                   \
   BENCHMARK_TEMPLATE(BM_to_pixel_draw, T, short_lines)->Name("BM_to_pixel_draw/" fmt "/short"); \
