@@ -205,38 +205,4 @@ Float18 div(Float18 a, Float18 b, FloatFlags& flags) {
 
 Float18 neg(Float18 a) { return Float18::from_bits(a.bits() ^ Float18::kSignBit); }
 
-namespace {
-
-// The order of non-NaN encodings as an integer: the magnitude bits (0 for
-// every exponent-0 encoding, which reads as zero, so +0 == -0) with the sign
-// applied. Magnitude bits grow with the value, infinity above every finite.
-int order_key(Float18 x) {
-  const int mag = x.is_zero() ? 0 : static_cast<int>(x.bits() & (Float18::kExponentMask | Float18::kFractionMask));
-  return x.sign() ? -mag : mag;
-}
-
-}  // namespace
-
-Ordering compare(Float18 a, Float18 b) {
-  if (a.is_nan() || b.is_nan()) return Ordering::unordered;
-  const int x = order_key(a), y = order_key(b);
-  if (x < y) return Ordering::less;
-  if (x > y) return Ordering::greater;
-  return Ordering::equal;
-}
-
-bool less(Float18 a, Float18 b, FloatFlags& flags) {
-  const Ordering o = compare(a, b);
-  if (o == Ordering::unordered) ++flags.invalid;
-  return o == Ordering::less;
-}
-
-bool less_equal(Float18 a, Float18 b, FloatFlags& flags) {
-  const Ordering o = compare(a, b);
-  if (o == Ordering::unordered) ++flags.invalid;
-  return o == Ordering::less || o == Ordering::equal;
-}
-
-bool equal(Float18 a, Float18 b) { return compare(a, b) == Ordering::equal; }
-
 }  // namespace gfx::numeric

@@ -165,7 +165,9 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
     }
     return unit_;
   }
-  pipeline::Vertex<T> transform_one(const pipeline::Vertex<T>& item) {
+  // Out of line: the items found among the prepared ones (most, at lt) keep
+  // on_item's frame small.
+  __attribute__((noinline)) pipeline::Vertex<T> transform_one(const pipeline::Vertex<T>& item) {
     const BatchStage<T> stage{&batch_unit(), &stats_.flags};
     T x = item.v.x, y = item.v.y, z = item.v.z, w = item.v.w;
     const VertexColumns<T> c{&x, &y, &z, &w};

@@ -83,10 +83,34 @@ Float18 neg(Float18 a);  // sign flip, exact, no flags
 
 // IEEE comparison: false when unordered; an ordered comparison (<, <=, >, >=)
 // with a NaN operand raises `invalid`, equality does not. +0 == -0.
+// Inline: the clipper's outcodes compare every vertex against the volume.
 enum class Ordering { less, equal, greater, unordered };
-Ordering compare(Float18 a, Float18 b);
-bool less(Float18 a, Float18 b, FloatFlags& flags);
-bool less_equal(Float18 a, Float18 b, FloatFlags& flags);
-bool equal(Float18 a, Float18 b);
+namespace detail {
+// The order of non-NaN encodings as an integer: the magnitude bits (0 for
+// every exponent-0 encoding, which reads as zero, so +0 == -0) with the sign
+// applied. Magnitude bits grow with the value, infinity above every finite.
+constexpr int order_key(Float18 x) {
+  const int mag = x.is_zero() ? 0 : static_cast<int>(x.bits() & (Float18::kExponentMask | Float18::kFractionMask));
+  return x.sign() ? -mag : mag;
+}
+}  // namespace detail
+inline Ordering compare(Float18 a, Float18 b) {
+  if (a.is_nan() || b.is_nan()) return Ordering::unordered;
+  const int x = detail::order_key(a), y = detail::order_key(b);
+  if (x < y) return Ordering::less;
+  if (x > y) return Ordering::greater;
+  return Ordering::equal;
+}
+inline bool less(Float18 a, Float18 b, FloatFlags& flags) {
+  const Ordering o = compare(a, b);
+  if (o == Ordering::unordered) ++flags.invalid;
+  return o == Ordering::less;
+}
+inline bool less_equal(Float18 a, Float18 b, FloatFlags& flags) {
+  const Ordering o = compare(a, b);
+  if (o == Ordering::unordered) ++flags.invalid;
+  return o == Ordering::less || o == Ordering::equal;
+}
+inline bool equal(Float18 a, Float18 b) { return compare(a, b) == Ordering::equal; }
 
 }  // namespace gfx::numeric

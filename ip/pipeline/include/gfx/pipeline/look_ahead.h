@@ -63,17 +63,18 @@ class LookAhead {
   // before), adding its flags to `flags`; nullptr if none has its bits.
   const Out* find(const In& item, std::uint32_t seq, numeric::FloatFlags& flags) const {
     if (in_.empty()) return nullptr;
-    for (std::uint32_t s : {seq, seq - 1}) {
-      const std::uint32_t k = index_.slot == nullptr ? s : s < index_.seqs ? index_.slot[s] : UINT32_MAX;
-      if (k < in_.size() && std::memcmp(&in_[k], &item, sizeof(In)) == 0) {
-        if (flag_slot_[k]) flags += flags_[flag_slot_[k] - 1];
-        return &out_[k];
-      }
-    }
-    return nullptr;
+    const Out* r = find_at(item, seq, flags);
+    return r != nullptr ? r : find_at(item, seq - 1, flags);
   }
 
  private:
+  const Out* find_at(const In& item, std::uint32_t s, numeric::FloatFlags& flags) const {
+    const std::uint32_t k = index_.slot == nullptr ? s : s < index_.seqs ? index_.slot[s] : UINT32_MAX;
+    if (k >= in_.size() || std::memcmp(&in_[k], &item, sizeof(In)) != 0) return nullptr;
+    if (flag_slot_[k]) flags += flags_[flag_slot_[k] - 1];
+    return &out_[k];
+  }
+
   LookAheadIndex index_;
   std::vector<In> in_;
   std::vector<Out> out_;
