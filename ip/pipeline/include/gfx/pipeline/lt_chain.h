@@ -112,6 +112,7 @@ class LtChain {
       : input(chain.input), float_to_int(chain.float_to_int), rasterizer(chain.rasterizer) {
     units.reserve(chain.units.size());
     for (auto* u : chain.units) units.emplace_back(u);
+    n_units_ = units.size();
   }
 
   LtStage<HostVertex, Vtx> input;
@@ -137,14 +138,14 @@ class LtChain {
 
  private:
   // The room in the FIFO into units[k] (float to integer's after the last).
-  const sc_time& room_after(std::size_t k) const { return k < units.size() ? units[k].room() : float_to_int.room(); }
+  const sc_time& room_after(std::size_t k) const { return k < n_units_ ? units[k].room() : float_to_int.room(); }
 
   // Down the units from units[k]: a stage's one result goes on in the loop,
   // each of several (or none) down the rest of the chain in turn.
   void to_unit(std::size_t k, const Token<Vtx>& tok, const sc_time& put) {
     const Token<Vtx>* cur = &tok;
     sc_time p = put;
-    for (; k < units.size(); ++k) {
+    for (; k < n_units_; ++k) {
       LtStage<Vtx, Vtx>& u = units[k];
       Batch<Vtx>& out = u.work(*cur, p);
       if (out.size() != 1) {
@@ -166,6 +167,8 @@ class LtChain {
       rasterizer.work(e, p);  // its results (none but markers) go nowhere
     }
   }
+
+  std::size_t n_units_ = 0;  // units.size(), which divides by a stage's size
 };
 
 }  // namespace gfx::pipeline

@@ -62,7 +62,7 @@ class LtFabric final : public sc_core::sc_module, public Fabric<T> {
   }
 
   void cpu_write(Token<HostVertex> token, bool end_transfer, sc_time& delay) override {
-    token.t = sc_core::sc_time_stamp() + delay;
+    token.t = sc_core::sc_get_curr_simcontext()->time_stamp() + delay;  // inline: a write each
     batch_.push_back(std::move(token));
     if (end_transfer || batch_.size() >= batch_tokens_) settle(&delay);
   }
