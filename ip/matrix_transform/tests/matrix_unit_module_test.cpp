@@ -349,7 +349,8 @@ TYPED_TEST(MatrixUnitModuleTest, RememberedResultsAreThePerTokenResults) {
       for (MatrixUnitModule<T>* m : {&r.remember, &r.remember_plain})
         m->load_row(1, {kRows[1][0], kRows[1][1], 2.5f, kRows[1][3]}, f);
     std::vector<Vertex<T>> guess(n);
-    ASSERT_TRUE(r.remember.look_ahead(in.data(), n, guess.data()));
+    // Round 1 as at asks: no guess for the stages after (out null).
+    ASSERT_TRUE(r.remember.look_ahead(in.data(), n, round == 1 ? nullptr : guess.data()));
     for (std::size_t k = 0; k < n; ++k) {
       const std::string what = "round " + std::to_string(round) + " vertex " + std::to_string(k);
       pipeline::Token<Vertex<T>> t = pipeline::testing::item(in[k], ns(5));
@@ -359,7 +360,9 @@ TYPED_TEST(MatrixUnitModuleTest, RememberedResultsAreThePerTokenResults) {
       ASSERT_EQ(a.size(), 1u) << what;
       ASSERT_EQ(p.size(), 1u) << what;
       EXPECT_TRUE(pipeline::testing::same_bits(a[0].item.v, p[0].item.v)) << what;
-      EXPECT_TRUE(pipeline::testing::same_bits(guess[k].v, p[0].item.v)) << what;
+      if (round != 1) {
+        EXPECT_TRUE(pipeline::testing::same_bits(guess[k].v, p[0].item.v)) << what;
+      }
       EXPECT_EQ(a[0].t, p[0].t) << what;
     }
     EXPECT_EQ(r.remember.stats().flags, r.remember_plain.stats().flags) << "round " << round;

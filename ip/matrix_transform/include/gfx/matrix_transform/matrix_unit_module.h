@@ -7,6 +7,7 @@
 // unit is bypassed.
 #pragma once
 
+#include <algorithm>
 #include <array>
 
 #include "gfx/matrix_transform/matrix_batch.h"
@@ -117,23 +118,27 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
       }
       flagged_.clear();
       transform_batch(&stage, 1, ConstVertexColumns<T>(a), b, m, BatchPath::simd_skip, &flagged_);
-      miss_flags_.assign(m, 0);
-      for (std::size_t f = 0; f < flagged_.size(); ++f) miss_flags_[flagged_[f].index] = static_cast<std::uint32_t>(f + 1);
+      auto f = flagged_.begin();  // in index order
       for (std::size_t j = 0; j < m; ++j) {
         const std::size_t k = misses_[j].k;
         r[k] = numeric::Vec4<T>{b.x[j], b.y[j], b.z[j], b.w[j]};
-        if (miss_flags_[j]) {
-          ahead_.set_flags(k, flagged_[miss_flags_[j] - 1].stage[0]);
+        if (f != flagged_.end() && f->index == j) {
+          ahead_.set_flags(k, f->stage[0]);
+          ++f;
         } else {
           memo_.fill(misses_[j].slot, static_cast<std::uint32_t>(j), r[k]);
         }
       }
       for (const Same& d : sames_) {
         r[d.k] = r[misses_[d.miss].k];
-        if (miss_flags_[d.miss]) ahead_.set_flags(d.k, flagged_[miss_flags_[d.miss] - 1].stage[0]);
+        if (flagged_.empty()) continue;
+        const auto g = std::lower_bound(flagged_.begin(), flagged_.end(), std::size_t{d.miss},
+                                        [](const FlaggedVertex& v, std::size_t j) { return v.index < j; });
+        if (g != flagged_.end() && g->index == d.miss) ahead_.set_flags(d.k, g->stage[0]);
       }
     }
-    for (std::size_t k = 0; k < n; ++k) out[k] = pipeline::Vertex<T>{r[k], in[k].color};
+    if (out)
+      for (std::size_t k = 0; k < n; ++k) out[k] = pipeline::Vertex<T>{r[k], in[k].color};
     return true;
   }
 
@@ -202,7 +207,6 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
     std::uint32_t miss;  // ... is the same vertex as item misses_[miss].k
   };
   std::vector<Same> sames_;
-  std::vector<std::uint32_t> miss_flags_;  // per miss: 0, or 1 + its index in flagged_
   std::vector<T> cols_;
   std::vector<FlaggedVertex> flagged_;
 };

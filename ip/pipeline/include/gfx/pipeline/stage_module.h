@@ -84,11 +84,12 @@ class StageModule : public sc_core::sc_module {
   // unclipped) and returns false where In and Out differ (no guess: the
   // stages after it get none). n = 0 forgets what was prepared. `index`:
   // the in[k] are the batch's distinct items, and CPU vertex seq is
-  // in[index.slot[seq]] (look_ahead.h).
+  // in[index.slot[seq]] (look_ahead.h). `out` null: the stages after use
+  // no guess (at), nothing is written to it.
   virtual bool look_ahead(const In* in, std::size_t n, Out* out, const LookAheadIndex& index = {}) {
     (void)index;
     if constexpr (std::is_same_v<In, Out>) {
-      std::copy(in, in + n, out);
+      if (out) std::copy(in, in + n, out);
       return true;
     } else {
       (void)in, (void)n, (void)out;

@@ -214,8 +214,7 @@ class StampStage {
       tok.seq = static_cast<std::uint32_t>(ahead_in_.size());
       ahead_in_.push_back(tok.item);
     }
-    ahead_out_.resize(ahead_in_.size());
-    module->look_ahead(ahead_in_.data(), ahead_in_.size(), ahead_out_.data());
+    module->look_ahead(ahead_in_.data(), ahead_in_.size(), nullptr);  // no stage after uses a guess
     ahead_in_queue_ = queue.size();
   }
 
@@ -251,7 +250,6 @@ class StampStage {
   Batch<Out>* out_ = nullptr;
   std::size_t next_out_ = 0, out_count_ = 0;  // out_count_: out_->size()
   std::vector<In> ahead_in_;        // the queue's items, to look ahead
-  std::vector<Out> ahead_out_;      // what the module expects to emit for them
   std::size_t ahead_in_queue_ = 0;  // tokens at the queue's front looked ahead
 };
 
