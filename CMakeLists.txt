@@ -60,6 +60,9 @@ endif()
 find_package(hwy REQUIRED)
 pkg_check_modules(MPFR IMPORTED_TARGET mpfr)
 
+# Precompiled headers for the test executables (tests/support/CMakeLists.txt).
+option(GFX_PCH "Precompiled headers (GoogleTest, GoogleMock, SystemC, TLM) for the test executables" ON)
+
 enable_testing()
 include(GoogleTest)
 
@@ -76,6 +79,15 @@ function(gfx_add_test name)
   endif()
   # gfx_test_source_dir: the repository's path (gfx/testing/source_dir.h).
   target_link_libraries(${name} PRIVATE ${T_LIBS} ${main} GTest::gtest GTest::gmock gfx_test_source_dir)
+  if(GFX_PCH)
+    # The precompiled headers of tests/support: GoogleTest and GoogleMock,
+    # plus SystemC and TLM for a SystemC bench.
+    if(T_SYSTEMC)
+      target_precompile_headers(${name} REUSE_FROM gfx_sc_gtest_main)
+    else()
+      target_precompile_headers(${name} REUSE_FROM gfx_test_pch)
+    endif()
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "GFX_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()

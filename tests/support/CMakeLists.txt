@@ -8,3 +8,26 @@ target_link_libraries(gfx_sc_gtest_main PUBLIC GTest::gtest PkgConfig::SYSTEMC)
 add_library(gfx_test_source_dir STATIC source_dir.cpp)
 target_include_directories(gfx_test_source_dir PUBLIC include)
 target_compile_definitions(gfx_test_source_dir PRIVATE GFX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The precompiled headers every test executable reuses (gfx_add_test,
+# GFX_PCH): GoogleTest and GoogleMock in gfx_test_pch's, the same plus
+# SystemC and TLM in gfx_sc_gtest_main's for a SystemC bench. A reuser may
+# add definitions the headers do not test (FMT_SHARED, VP_BINARY, ...), but
+# none that they do: GCC refuses the header then (-Winvalid-pch, an error
+# with -Werror), and clang would use it as it was built. So a target
+# compiled with SC_INCLUDE_DYNAMIC_PROCESSES reuses gfx_test_pch, without
+# SystemC in it.
+# With clang, -fno-pch-timestamp keeps the file's modification times out of
+# the header, so the compiler cache can reuse it (ccache also needs the
+# sloppiness scripts/ccache-env sets).
+if(GFX_PCH)
+  add_library(gfx_test_pch OBJECT pch.cpp)
+  target_link_libraries(gfx_test_pch PUBLIC GTest::gtest GTest::gmock)
+  target_precompile_headers(gfx_test_pch PRIVATE <gtest/gtest.h> <gmock/gmock.h>)
+  target_link_libraries(gfx_sc_gtest_main PUBLIC GTest::gmock)
+  target_precompile_headers(gfx_sc_gtest_main PRIVATE <gtest/gtest.h> <gmock/gmock.h> <systemc> <tlm>)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    target_compile_options(gfx_test_pch PRIVATE "SHELL:-Xclang -fno-pch-timestamp")
+    target_compile_options(gfx_sc_gtest_main PRIVATE "SHELL:-Xclang -fno-pch-timestamp")
+  endif()
+endif()
