@@ -17,9 +17,10 @@ target_compile_definitions(gfx_test_source_dir PRIVATE GFX_SOURCE_DIR="${PROJECT
 # with -Werror), and clang would use it as it was built. So a target
 # compiled with SC_INCLUDE_DYNAMIC_PROCESSES reuses gfx_test_pch, without
 # SystemC in it.
-# With clang, -fno-pch-timestamp keeps the file's modification times out of
-# the header, so the compiler cache can reuse it (ccache also needs the
-# sloppiness scripts/ccache-env sets).
+# ccache caches them with the sloppiness scripts/ccache-env sets. With
+# clang, -fno-pch-timestamp keeps the headers' modification times out of the
+# file, but the build folder's path stays in it: the sanitizer build turns
+# GFX_PCH off (scripts/sanitize-env says why).
 if(GFX_PCH)
   add_library(gfx_test_pch OBJECT pch.cpp)
   target_link_libraries(gfx_test_pch PUBLIC GTest::gtest GTest::gmock)
