@@ -38,6 +38,15 @@ if(GFX_FUZZ)
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
+# gfx_no_fuzz_coverage(TARGET): the target's own files without libFuzzer's
+# coverage instrumentation. For what no fuzz target links (the test
+# executables, vp): the coverage only guides the fuzzer, and compiling it
+# costs about a tenth of a sanitized compile. The libraries keep it.
+function(gfx_no_fuzz_coverage target)
+  if(GFX_FUZZ)
+    target_compile_options(${target} PRIVATE -fno-sanitize=fuzzer-no-link)
+  endif()
+endfunction()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SYSTEMC REQUIRED IMPORTED_TARGET systemc)
@@ -88,6 +97,7 @@ function(gfx_add_test name)
       target_precompile_headers(${name} REUSE_FROM gfx_test_pch)
     endif()
   endif()
+  gfx_no_fuzz_coverage(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "GFX_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endfunction()

@@ -38,6 +38,7 @@ if(GFX_VP_UNITY)
 endif()
 add_executable(vp ${VP_SOURCES} build_info.cpp)
 target_include_directories(vp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gfx_no_fuzz_coverage(vp)
 target_link_libraries(vp PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json gfx_config gfx_scene gfx_program
                       gfx_reference gfx_output gfx_top)
 set_source_files_properties(build_info.cpp PROPERTIES COMPILE_DEFINITIONS
