@@ -61,15 +61,7 @@ void Peripheral::on_write_only_read(Register& reg) {
 void Peripheral::b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& delay) {
   const sc_core::sc_time issued = sc_core::sc_time_stamp() + delay;
   delay += access_delay_;
-  // in_access_ is cleared on every return below.
-  struct InAccess {
-    Peripheral& p;
-    InAccess(Peripheral& owner, const sc_core::sc_time& t) : p(owner) {
-      p.in_access_ = true;
-      p.access_issued_ = t;
-    }
-    ~InAccess() { p.in_access_ = false; }
-  } in_access(*this, issued);
+  const AccessScope scope(*this, issued);  // also for the error reports below
   const tlm::tlm_command cmd = tx.get_command();
   if (cmd == tlm::TLM_IGNORE_COMMAND) {
     tx.set_response_status(tlm::TLM_OK_RESPONSE);
@@ -111,32 +103,50 @@ void Peripheral::b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& del
   }
 
   unsigned char* data = tx.get_data_ptr();
-  std::uint32_t value = 0;
   const bool is_write = cmd == tlm::TLM_WRITE_COMMAND;
-  if (is_write) {
-    std::memcpy(&value, data, 4);
+  std::uint32_t value = 0;
+  if (is_write) std::memcpy(&value, data, 4);
+  value = reach(*reg, is_write, value, issued, delay);
+  if (!is_write) std::memcpy(data, &value, 4);
+  tx.set_response_status(tlm::TLM_OK_RESPONSE);
+}
+
+bool Peripheral::post_write(std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay) {
+  const std::uint64_t offset = addr - base_;  // wraps when addr < base
+  if (addr < base_ || offset >= span_ || offset % 4 != 0 || logger_.should_log(spdlog::level::debug)) return false;
+  Register* reg = by_word_[offset / 4];
+  if (reg == nullptr || reg->access() == Access::ro) return false;
+  const sc_core::sc_time issued = simcontext()->time_stamp() + delay;  // sc_time_stamp(), inline
+  delay += access_delay_;
+  const AccessScope scope(*this, issued);
+  reach(*reg, true, value, issued, delay);
+  return true;
+}
+
+std::uint32_t Peripheral::reach(Register& reg, bool write, std::uint32_t value, const sc_core::sc_time& issued,
+                                sc_core::sc_time& delay) {
+  PeripheralStats& stats = bus_stats();
+  if (write) {
     ++stats.writes;
-    if (reg->access() == Access::ro) {
+    if (reg.access() == Access::ro) {
       ++stats.ro_writes;
-      on_read_only_write(*reg, value);
+      on_read_only_write(reg, value);
     } else {
-      reg->write(value, delay);
+      reg.write(value, delay);
     }
   } else {
     ++stats.reads;
-    value = reg->read(delay);
-    std::memcpy(data, &value, 4);
-    if (reg->access() == Access::wo) {
+    value = reg.read(delay);
+    if (reg.access() == Access::wo) {
       ++stats.wo_reads;
-      on_write_only_read(*reg);
+      on_write_only_read(reg);
     }
   }
-  tx.set_response_status(tlm::TLM_OK_RESPONSE);
-
-  const AccessRecord record{issued, is_write, reg->offset(), reg->name(), value};
+  const AccessRecord record{issued, write, reg.offset(), reg.name(), value};
   if (observer_) observer_(record);
   count_access();
   if (logger_.should_log(spdlog::level::debug)) logger_.debug(access_line(record));
+  return value;
 }
 
 unsigned int Peripheral::transport_dbg(tlm::tlm_generic_payload& tx) {

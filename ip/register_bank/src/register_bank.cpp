@@ -35,7 +35,7 @@ const char* matrix_name(unsigned matrix) {
 RegisterBank::RegisterBank(const sc_core::sc_module_name& name, AcceleratorPort& port,
                            const BankOptions& options)
     : Peripheral(name, options.base, GFX3D_REG_SPAN, options.access_delay, regs_log()), irq("irq"),
-      port_(port) {
+      port_(port), vertex_addr_(options.base + GFX3D_REG_VERTEX_X) {
   bind_callbacks();
   SC_METHOD(drive_irq);
   sensitive << irq_changed_;
@@ -265,19 +265,22 @@ void RegisterBank::restart_strip(std::uint32_t value, sc_core::sc_time& delay) {
   port_.strip_restart(delay);
 }
 
-void RegisterBank::push_vertex(sc_core::sc_time& delay) {
-  const char* refused = nullptr;
+void RegisterBank::refuse_vertex() {
+  const char* refused = "outside a frame (after FRAME_END, the frame is drawing): vertex refused";
   if (!(control.value & GFX3D_CONTROL_ENABLE)) {
     refused = "CONTROL.ENABLE = 0: vertex refused";
   } else if (frame_state_ == FrameState::idle) {
     refused = "outside a frame (no FRAME_START): vertex refused";
-  } else if (frame_state_ == FrameState::drawing) {
-    refused = "outside a frame (after FRAME_END, the frame is drawing): vertex refused";
   }
-  if (refused != nullptr) {
-    ++stats_.vertices_refused;
-    ++stats_.sequence_errors;
-    misuse(vertex_w, true, vertex_w.value, GFX3D_ERR_SEQUENCE, refused);
+  ++stats_.vertices_refused;
+  ++stats_.sequence_errors;
+  misuse(vertex_w, true, vertex_w.value, GFX3D_ERR_SEQUENCE, refused);
+}
+
+// Inline: post_vertex_w pushes every vertex through it.
+inline void RegisterBank::push_vertex(sc_core::sc_time& delay) {
+  if (!(control.value & GFX3D_CONTROL_ENABLE) || frame_state_ != FrameState::open) {
+    refuse_vertex();
     return;
   }
   HostVertex v;
@@ -414,14 +417,36 @@ void RegisterBank::on_write_only_read(Register& reg) {
 }
 
 bool RegisterBank::post_vertex_write(std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay) {
-  static_assert(GFX3D_REG_VERTEX_W - GFX3D_REG_VERTEX_X == 12, "VERTEX_X.._W are four words in a row");
-  const std::uint64_t offset = addr - base();  // wraps when addr < base
-  if (addr < base() || offset < GFX3D_REG_VERTEX_X || offset > GFX3D_REG_VERTEX_W) return false;
-  return post_write(addr, value, delay);
+  return post_vertex_write(this, addr, value, delay);
 }
 
-bool RegisterBank::post_vertex_write(void* bank, std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay) {
-  return static_cast<RegisterBank*>(bank)->post_vertex_write(addr, value, delay);
+bool RegisterBank::post_vertex_write(void* target, std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay) {
+  static_assert(GFX3D_REG_VERTEX_Y - GFX3D_REG_VERTEX_X == 4 && GFX3D_REG_VERTEX_Z - GFX3D_REG_VERTEX_X == 8 &&
+                    GFX3D_REG_VERTEX_W - GFX3D_REG_VERTEX_X == 12,
+                "VERTEX_X.._W are four words in a row");
+  RegisterBank& bank = *static_cast<RegisterBank*>(target);
+  // The offset from VERTEX_X is 0, 4, 8 or 12 (it wraps when addr < VERTEX_X).
+  const std::uint64_t at = addr - bank.vertex_addr_;
+  if ((at & ~std::uint64_t{12}) != 0) return false;
+  if (bank.watched()) return bank.post_write(addr, value, delay);  // the observer's record, the debug line
+  if (at == 12) return bank.post_vertex_w(value, delay);
+  // VERTEX_X.._Z are plain storage: nothing to report, nothing to wait for.
+  delay += bank.access_delay();
+  ++bank.stats_.writes;
+  bank.vertex_xyz_[at / 4]->store(value);
+  bank.count_access();
+  return true;
+}
+
+bool RegisterBank::post_vertex_w(std::uint32_t value, sc_core::sc_time& delay) {
+  // As b_transport: a misuse the push reports is dated at the access's issue.
+  const AccessScope scope(*this, simcontext()->time_stamp() + delay);
+  delay += access_delay();
+  ++stats_.writes;
+  vertex_w.store(value);  // write_vertex_w's store, then its push
+  push_vertex(delay);
+  count_access();
+  return true;
 }
 
 }  // namespace gfx::register_bank

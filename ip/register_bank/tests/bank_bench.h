@@ -2,7 +2,8 @@
 // Test bench of the register bank: a fake accelerator behind the bank, a
 // scripted TLM initiator in front of it, the interrupt line, the bank's log;
 // and, on the same simulation, a second, minimal peripheral on the
-// Peripheral base with its own initiator (peripheral_test.cpp).
+// Peripheral base with its own initiator (peripheral_test.cpp) and a second
+// bank with an access delay (posted_write_test.cpp).
 // One elaboration per process (see sc_gtest_main.cpp); bench() builds it on
 // first use and each test calls bench().fresh() first.
 #pragma once
@@ -133,6 +134,13 @@ struct Bench {
   ScriptInitiator cpu{"cpu"};
   ScratchPeripheral scratch{"scratch"};
   ScriptInitiator cpu2{"cpu2"};  // scratch's
+  // A second bank with an access delay (3 ns), its own fake pipeline and
+  // initiator: posted_write_test.cpp.
+  static constexpr std::uint64_t delayed_base = 0x90000000u;
+  FakePort delayed_port;
+  sc_core::sc_signal<bool> delayed_irq{"delayed_irq"};
+  RegisterBank delayed_bank{"delayed_bank", delayed_port, BankOptions{delayed_base, sc_core::sc_time(3, sc_core::SC_NS)}};
+  ScriptInitiator cpu3{"cpu3"};  // delayed_bank's
   std::vector<std::string> log;
   gfx::log::Capture capture{[this](const std::string& line) { log.push_back(line); }};  // module regs and the rest
   std::vector<AccessRecord> accesses;
@@ -140,7 +148,9 @@ struct Bench {
   Bench() {
     cpu.socket.bind(bank.bus);
     cpu2.socket.bind(scratch.bus);
+    cpu3.socket.bind(delayed_bank.bus);
     bank.irq(irq);
+    delayed_bank.irq(delayed_irq);
     bank.set_access_observer([this](const AccessRecord& r) { accesses.push_back(r); });
   }
 

@@ -28,10 +28,6 @@ void hal_write32(void* context, std::uintptr_t addr, std::uint32_t value) {
 }
 void hal_wait_for_interrupt(void* context) { static_cast<Cpu*>(context)->wait_for_interrupt(); }
 
-// sc_time_stamp(), read inline (the kernel's call costs more than the read):
-// a posted write looks at it once or twice.
-const sc_core::sc_time& kernel_time() { return sc_core::sc_get_curr_simcontext()->time_stamp(); }
-
 }  // namespace
 
 const char* stop_reason_name(StopReason r) {
@@ -135,11 +131,8 @@ void Cpu::compute(sc_core::sc_time t) {
   if (pending_compute_ >= options_.quantum) wait_compute();
 }
 
-void Cpu::access(tlm::tlm_command cmd, std::uint64_t addr, std::uint32_t& data, unsigned length) {
-  if (halt_if_stopped()) {
-    if (cmd == tlm::TLM_READ_COMMAND) data = 0;
-    return;
-  }
+std::uint32_t Cpu::access(tlm::tlm_command cmd, std::uint64_t addr, std::uint32_t data, unsigned length) {
+  if (halt_if_stopped()) return cmd == tlm::TLM_READ_COMMAND ? 0 : data;
   if (options_.timing == Timing::strict) wait_compute();
   tx_.set_command(cmd);
   tx_.set_address(addr);
@@ -180,36 +173,47 @@ void Cpu::access(tlm::tlm_command cmd, std::uint64_t addr, std::uint32_t& data, 
     if (cmd == tlm::TLM_READ_COMMAND) data = 0;
   }
   if (cmd == tlm::TLM_READ_COMMAND) last_.value = data;
+  return data;
 }
 
 std::uint32_t Cpu::read(std::uint64_t addr, unsigned length) {
-  std::uint32_t data = 0;
   ++stats_.reads;
-  access(tlm::TLM_READ_COMMAND, addr, data, length);
-  return data;
+  return access(tlm::TLM_READ_COMMAND, addr, 0, length);
 }
 
 void Cpu::write(std::uint64_t addr, std::uint32_t value, unsigned length) {
   ++stats_.writes;
-  if (posted_write_ && length == 4 && !stopped() && post(addr, value)) return;
+  if (posted_write_ != nullptr && length == 4 && !stopped()) {
+    if (options_.timing == Timing::loosely_timed) {
+      post_loosely_timed(addr, value);
+    } else if (!post_strict(addr, value)) {
+      access(tlm::TLM_WRITE_COMMAND, addr, value, length);
+    }
+    return;
+  }
   access(tlm::TLM_WRITE_COMMAND, addr, value, length);
 }
 
-bool Cpu::post(std::uint64_t addr, std::uint32_t value) {
-  if (options_.timing == Timing::loosely_timed) {
-    // The target returns in zero simulated time (PostedWrite): one look at
-    // the kernel's time serves the whole access, and the thread was never
-    // suspended, so the HAL binding is still this CPU's (no rebind).
-    const sc_core::sc_time now = kernel_time();
-    const sc_core::sc_time local = qk_.get_local_time();
-    const sc_core::sc_time nominal = local + access_time_;
-    sc_core::sc_time delay = nominal;
-    if (!posted_write_(posted_target_, addr, value, delay)) return false;
-    last_ = LastAccess{true, true, addr, value, now + local};
-    qk_.set(delay);
-    if (delay > nominal) stats_.bus_wait_time += delay - nominal;
-    return true;
+void Cpu::post_loosely_timed(std::uint64_t addr, std::uint32_t value) {
+  // The target returns in zero simulated time (PostedWrite), so the kernel's
+  // time is the same before and after, and the thread was never suspended:
+  // the HAL binding is still this CPU's (no rebind). last_ is the access's
+  // before the call, as access() has it; the call leaves the CPU alone, so
+  // a refused write takes its address and value back from last_ (fewer
+  // values kept across the call: this is every vertex register write).
+  const sc_core::sc_time local = qk_.get_local_time();
+  last_ = LastAccess{true, true, addr, value, kernel_time() + local};
+  sc_core::sc_time delay = local + access_time_;
+  if (!posted_write_(posted_target_, addr, value, delay)) {
+    access(tlm::TLM_WRITE_COMMAND, last_.addr, last_.value, 4);
+    return;
   }
+  qk_.set(delay);
+  const sc_core::sc_time nominal = local + access_time_;
+  if (delay > nominal) stats_.bus_wait_time += delay - nominal;
+}
+
+bool Cpu::post_strict(std::uint64_t addr, std::uint32_t value) {
   const sc_core::sc_time issued = kernel_time() + pending_compute_;  // local_time(), strict
   sc_core::sc_time delay = pending_compute_ + access_time_;
   if (!posted_write_(posted_target_, addr, value, delay)) return false;

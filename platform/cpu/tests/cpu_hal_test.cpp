@@ -4,7 +4,8 @@
 // addresses, values and time per access; loosely-timed and strict CPUs give
 // the same sequence (running side by side, which also checks that two CPUs
 // keep their own HAL binding); wait-for-interrupt blocks until the line
-// rises and returns at once when it is high; bus errors are counted.
+// rises and returns at once when it is high; posted writes are the bus
+// writes at the same times; bus errors are counted.
 // One elaboration for the whole executable (see sc_gtest_main.cpp).
 #include <cstring>
 #include <vector>
@@ -275,6 +276,75 @@ TEST(CpuHal, ComputeTimeDelaysTheNextAccessAtBothTimings) {
     EXPECT_EQ(target->log[1].effective - target->log[0].effective, sc_time(147, SC_NS)) << c->name();
     EXPECT_EQ(c->last_access().addr, kBase + 4);
     EXPECT_TRUE(c->last_access().write);
+  }
+}
+
+// A posted-write target (Cpu::PostedWrite): takes writes to the first four
+// words at kBase, records them as RecordingTarget does and annotates its
+// 7 ns; refuses the rest (they go through b_transport).
+struct PostedTarget {
+  std::vector<Access> log;
+  static bool post(void* target, std::uint64_t addr, std::uint32_t value, sc_time& delay) {
+    PostedTarget& t = *static_cast<PostedTarget*>(target);
+    if (addr < kBase || addr >= kBase + 16) return false;
+    t.log.push_back({true, addr, value, sc_core::sc_time_stamp(), sc_core::sc_time_stamp() + delay});
+    delay += sc_time(7, SC_NS);
+    return true;
+  }
+};
+
+// What a CPU's run of the test program did: every access in order of its
+// effective time, the counts, the bus wait, the last access.
+struct ProgramRun {
+  std::vector<Access> accesses;
+  std::uint64_t reads = 0, writes = 0;
+  sc_time bus_wait;
+  LastAccess last;
+};
+
+ProgramRun run_program(Bench& b, Cpu& cpu, RecordingTarget& bus, PostedTarget* posted) {
+  b.fresh();
+  const CpuStats before = cpu.stats();
+  cpu.set_posted_write(posted ? &PostedTarget::post : nullptr, posted);
+  b.irq.set(true, sc_time(3, SC_US));
+  cpu.load_firmware([] { return hal_test_program(kBase); });
+  b.run_until_done({&cpu});
+  cpu.set_posted_write(nullptr, nullptr);
+  ProgramRun r;
+  r.accesses = bus.log;
+  if (posted) r.accesses.insert(r.accesses.begin(), posted->log.begin(), posted->log.end());
+  r.reads = cpu.stats().reads - before.reads;
+  r.writes = cpu.stats().writes - before.writes;
+  r.bus_wait = cpu.stats().bus_wait_time - before.bus_wait_time;
+  r.last = cpu.last_access();
+  return r;
+}
+
+// Posted writes are the same accesses at the same times as through
+// b_transport, at both timings: the first four words posted (in zero
+// simulated time, no sync, no wait of their own), the rest refused by the
+// posted target and transported; the same counts, bus wait, last access.
+TEST(CpuHal, PostedWritesAreTheBusWritesAtTheSameTimes) {
+  Bench& b = bench();
+  for (auto [cpu, bus] : {std::pair{&b.lt, &b.target_lt}, std::pair{&b.strict, &b.target_strict}}) {
+    const ProgramRun transported = run_program(b, *cpu, *bus, nullptr);
+    PostedTarget posted;
+    const ProgramRun run = run_program(b, *cpu, *bus, &posted);
+    EXPECT_EQ(posted.log.size(), 4u) << cpu->name();
+    EXPECT_EQ(bus->log.size(), 7u) << cpu->name() << ": the others transported";
+    expect_same_accesses(run.accesses, expected_program_accesses());
+    ASSERT_EQ(run.accesses.size(), transported.accesses.size()) << cpu->name();
+    const sc_time shift = run.accesses[0].effective - transported.accesses[0].effective;  // fresh() ran on
+    for (std::size_t i = 0; i < run.accesses.size(); ++i)
+      EXPECT_EQ(run.accesses[i].effective - shift, transported.accesses[i].effective) << cpu->name() << " access " << i;
+    EXPECT_EQ(run.reads, transported.reads) << cpu->name();
+    EXPECT_EQ(run.writes, transported.writes) << cpu->name();
+    EXPECT_EQ(run.bus_wait, transported.bus_wait) << cpu->name();
+    EXPECT_EQ(run.bus_wait, 11.0 * sc_time(7, SC_NS)) << cpu->name() << ": the targets' 7 ns at every access";
+    EXPECT_TRUE(run.last.valid && run.last.write) << cpu->name();
+    EXPECT_EQ(run.last.addr, transported.last.addr) << cpu->name();
+    EXPECT_EQ(run.last.value, transported.last.value) << cpu->name();
+    EXPECT_EQ(run.last.time - shift, transported.last.time) << cpu->name();
   }
 }
 

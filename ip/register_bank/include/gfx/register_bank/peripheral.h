@@ -81,25 +81,8 @@ class Peripheral : public sc_core::sc_module {
   // count, the register's callback, the observer's record), without
   // decoding a generic payload. False, and nothing done, for anything but a
   // write of a writable register, and while accesses are logged at debug:
-  // those go through b_transport. Inline: the CPU's vertex writes come this
-  // way.
-  bool post_write(std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay) {
-    const std::uint64_t offset = addr - base_;  // wraps when addr < base
-    if (addr < base_ || offset >= span_ || offset % 4 != 0 || logger_.should_log(spdlog::level::debug)) return false;
-    Register* reg = by_word_[offset / 4];
-    if (reg == nullptr || reg->access() == Access::ro) return false;
-    // As b_transport does for a valid write, the observer's record included.
-    const sc_core::sc_time issued = sc_core::sc_get_curr_simcontext()->time_stamp() + delay;
-    delay += access_delay_;
-    in_access_ = true;
-    access_issued_ = issued;
-    ++bus_stats().writes;
-    reg->write(value, delay);
-    in_access_ = false;
-    if (observer_) observer_(AccessRecord{issued, true, reg->offset(), reg->name(), value});
-    count_access();
-    return true;
-  }
+  // those go through b_transport.
+  bool post_write(std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay);
 
   const std::vector<Register*>& registers() const { return registers_; }  // declared order
   Register* find(std::uint32_t offset) const;
@@ -133,17 +116,48 @@ class Peripheral : public sc_core::sc_module {
   bool in_access() const { return in_access_; }
   const sc_core::sc_time& access_issued() const { return access_issued_; }
 
- private:
-  friend class Register;  // a register adds itself at its construction
-  void add_register(Register& reg);
+  // For a derived peripheral that decodes a few registers itself for a
+  // posted write (RegisterBank's vertex registers) and does what b_transport
+  // would: adds access_delay(), counts the write in bus_stats() and in the
+  // register (Register::store), carries out the register's behaviour (in an
+  // AccessScope if that can report a misuse or wait) and calls
+  // count_access(). Only while not watched(): while an observer takes a
+  // record of every access or the log a line, post_write does it all.
+  bool watched() const { return observer_ || logger_.should_log(spdlog::level::debug); }
+  const sc_core::sc_time& access_delay() const { return access_delay_; }
+  // in_access() and access_issued() for the scope's lifetime.
+  class AccessScope {
+   public:
+    AccessScope(Peripheral& p, const sc_core::sc_time& issued) : p_(p) {
+      p_.in_access_ = true;
+      p_.access_issued_ = issued;
+    }
+    ~AccessScope() { p_.in_access_ = false; }
+    AccessScope(const AccessScope&) = delete;
+    AccessScope& operator=(const AccessScope&) = delete;
 
-  void b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& delay);
+   private:
+    Peripheral& p_;
+  };
+  // The access counter's countdown (set_access_counter), once an access.
   void count_access() {
     if (counter_left_ != 0 && --counter_left_ == 0) {
       counter_left_ = counter_every_;
       counter_();
     }
   }
+
+ private:
+  friend class Register;  // a register adds itself at its construction
+  void add_register(Register& reg);
+
+  void b_transport(tlm::tlm_generic_payload& tx, sc_core::sc_time& delay);
+  // What b_transport and post_write do once a bus access has reached `reg`
+  // (inside its AccessScope): the count, the register's read or write (or
+  // the read-only / write-only report), the observer's record, the access
+  // counter, the debug line. Returns the value read (or written).
+  std::uint32_t reach(Register& reg, bool write, std::uint32_t value, const sc_core::sc_time& issued,
+                      sc_core::sc_time& delay);
   unsigned int transport_dbg(tlm::tlm_generic_payload& tx);
 
   std::uint64_t base_;

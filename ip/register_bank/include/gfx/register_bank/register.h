@@ -89,6 +89,14 @@ class Register {
     }
   }
 
+  // A counted write of the storage through the write mask, without the
+  // callback: for a peripheral's own write path to a read/write register
+  // whose behaviour it carries out itself (Peripheral::watched()).
+  void store(std::uint32_t data) {
+    ++writes_;
+    value = data & write_mask_;
+  }
+
   // Debug access: no callbacks, no side effects, not counted. poke stores
   // the masked value as is (also into w1c registers).
   std::uint32_t peek() const;

@@ -98,11 +98,15 @@ class RegisterBank : public Peripheral {
   void notify_accelerator_error(const std::string& reason);
 
   // The vertex registers' posted-write fast path (gfx::cpu::Cpu::PostedWrite):
-  // a write of VERTEX_X, _Y, _Z or _W at `addr` (Peripheral::post_write).
-  // False for any other address: that goes through b_transport.
+  // a write of VERTEX_X, _Y, _Z or _W at `addr` with the effects of a bus
+  // write (the access delay, the counts, the store, W's push, the access
+  // counter), decoded by the bank itself: the CPU writes these four words
+  // for every vertex. While watched() (an observer or the debug log),
+  // Peripheral::post_write. False for any other address: that goes through
+  // b_transport.
   bool post_vertex_write(std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay);
-  // The same for a plain function pointer (gfx::cpu::Cpu::set_posted_write): `bank` is the bank.
-  static bool post_vertex_write(void* bank, std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay);
+  // The same as a plain function (gfx::cpu::Cpu::set_posted_write): `target` is the bank.
+  static bool post_vertex_write(void* target, std::uint64_t addr, std::uint32_t value, sc_core::sc_time& delay);
 
   // Observation: set_access_observer, registers(), find() are the
   // Peripheral's; the log is module regs.
@@ -166,6 +170,9 @@ class RegisterBank : public Peripheral {
   std::uint32_t status_bits() const;
   void commit_matrix_row(std::uint32_t value);
   void push_vertex(sc_core::sc_time& delay);
+  void refuse_vertex();  // push_vertex outside an open frame or while disabled
+  // post_vertex_write of VERTEX_W (its push may report a misuse or stall).
+  bool post_vertex_w(std::uint32_t value, sc_core::sc_time& delay);
   void start_frame(std::uint32_t value);
   void end_frame(std::uint32_t value, sc_core::sc_time& delay);
   void restart_strip(std::uint32_t value, sc_core::sc_time& delay);
@@ -174,6 +181,8 @@ class RegisterBank : public Peripheral {
 
   AcceleratorPort& port_;
   BankStats stats_;
+  std::uint64_t vertex_addr_;  // VERTEX_X's bus address
+  Register* const vertex_xyz_[3] = {&vertex_x, &vertex_y, &vertex_z};
   FrameState frame_state_ = FrameState::idle;
   bool matrix_selected_ = true;      // MATRIX_SEL holds a valid selection
   bool frame_line_strip_ = false;    // latched at FRAME_START (or a drained mode change)

@@ -177,11 +177,19 @@ class Cpu : public sc_core::sc_module {
     sc_core::sc_time compute_local_quantum() override;
   };
 
+  // sc_time_stamp(), read inline through the module's own context (the
+  // kernel's call costs more than the read, and sc_get_curr_simcontext()'s
+  // first-use branch keeps registers busy): a posted write looks at it.
+  const sc_core::sc_time& kernel_time() const { return simcontext()->time_stamp(); }
   void run();  // SC_THREAD
-  void access(tlm::tlm_command cmd, std::uint64_t addr, std::uint32_t& data, unsigned length);
+  // A bus access through b_transport: the value read (a read) or `data`.
+  std::uint32_t access(tlm::tlm_command cmd, std::uint64_t addr, std::uint32_t data, unsigned length);
   void rebind() { bind_(&ops_); }
   void wait_compute();  // strict: the compute time and posted writes so far, in SystemC time
-  bool post(std::uint64_t addr, std::uint32_t value);  // the posted-write fast path; true if taken
+  // The posted-write fast path: loosely timed, the write through the
+  // target or, if it refuses, b_transport; strict, true if the target took it.
+  void post_loosely_timed(std::uint64_t addr, std::uint32_t value);
+  bool post_strict(std::uint64_t addr, std::uint32_t value);
   // After a stop: true if the caller is to return at once; parks otherwise.
   bool halt_if_stopped();
 
