@@ -183,15 +183,13 @@ std::uint32_t Cpu::read(std::uint64_t addr, unsigned length) {
 
 void Cpu::write(std::uint64_t addr, std::uint32_t value, unsigned length) {
   ++stats_.writes;
-  if (posted_write_ != nullptr && length == 4 && !stopped()) {
-    if (options_.timing == Timing::loosely_timed) {
-      post_loosely_timed(addr, value);
-    } else if (!post_strict(addr, value)) {
-      access(tlm::TLM_WRITE_COMMAND, addr, value, length);
-    }
-    return;
+  if (posted_write_ == nullptr || length != 4 || stopped()) {
+    access(tlm::TLM_WRITE_COMMAND, addr, value, length);
+  } else if (options_.timing == Timing::loosely_timed) {
+    post_loosely_timed(addr, value);
+  } else {
+    post_strict(addr, value);
   }
-  access(tlm::TLM_WRITE_COMMAND, addr, value, length);
 }
 
 void Cpu::post_loosely_timed(std::uint64_t addr, std::uint32_t value) {
@@ -213,17 +211,19 @@ void Cpu::post_loosely_timed(std::uint64_t addr, std::uint32_t value) {
   if (delay > nominal) stats_.bus_wait_time += delay - nominal;
 }
 
-bool Cpu::post_strict(std::uint64_t addr, std::uint32_t value) {
+void Cpu::post_strict(std::uint64_t addr, std::uint32_t value) {
   const sc_core::sc_time issued = kernel_time() + pending_compute_;  // local_time(), strict
   sc_core::sc_time delay = pending_compute_ + access_time_;
-  if (!posted_write_(posted_target_, addr, value, delay)) return false;
+  if (!posted_write_(posted_target_, addr, value, delay)) {
+    access(tlm::TLM_WRITE_COMMAND, addr, value, 4);
+    return;
+  }
   last_ = LastAccess{true, true, addr, value, issued};
   pending_compute_ = delay;
   const sc_core::sc_time end = kernel_time() + pending_compute_;
   const sc_core::sc_time nominal_end = issued + access_time_;
   if (end > nominal_end) stats_.bus_wait_time += end - nominal_end;
   rebind();
-  return true;
 }
 
 unsigned Cpu::debug_access(bool write, std::uint64_t addr, unsigned char* data, unsigned length) {

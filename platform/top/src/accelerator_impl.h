@@ -189,7 +189,7 @@ void Accelerator<T>::push_vertex(const register_bank::HostVertex& v, sc_core::sc
   ++vertices_in_;
   pipeline::Token<pipeline::HostVertex> tok;
   tok.item = pipeline::HostVertex{v.x, v.y, v.z, v.w, v.color};
-  cpu_write(std::move(tok), false, delay);
+  fabric_->cpu_write(std::move(tok), false, delay);  // cpu_write's, without its copy of the token: every vertex
 }
 
 template <class T>

@@ -186,10 +186,9 @@ class Cpu : public sc_core::sc_module {
   std::uint32_t access(tlm::tlm_command cmd, std::uint64_t addr, std::uint32_t data, unsigned length);
   void rebind() { bind_(&ops_); }
   void wait_compute();  // strict: the compute time and posted writes so far, in SystemC time
-  // The posted-write fast path: loosely timed, the write through the
-  // target or, if it refuses, b_transport; strict, true if the target took it.
+  // A write through the posted-write target or, if it refuses, b_transport.
   void post_loosely_timed(std::uint64_t addr, std::uint32_t value);
-  bool post_strict(std::uint64_t addr, std::uint32_t value);
+  void post_strict(std::uint64_t addr, std::uint32_t value);
   // After a stop: true if the caller is to return at once; parks otherwise.
   bool halt_if_stopped();
 
