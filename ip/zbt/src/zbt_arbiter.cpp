@@ -96,9 +96,9 @@ std::uint64_t ZbtArbiter::booked_count(std::uint64_t begin, std::uint64_t end) c
   return n;
 }
 
-void ZbtArbiter::make_room(std::uint64_t cycle) {
+void ZbtArbiter::slide_or_grow(std::uint64_t cycle) {
   const std::uint64_t h = config_.history_cycles;
-  if (cycle >= window_begin() + 2 * h + 4096) {
+  if (cycle >= slide_at()) {
     // Slide: keep h cycles behind the new latest booking; older ones are
     // forgotten (and count as booked from now on). The base moves in steps
     // of 64 words so that the summary of full words stays aligned.
@@ -115,8 +115,12 @@ void ZbtArbiter::make_room(std::uint64_t cycle) {
   }
   const std::uint64_t w = cycle / 64 - base_word_;
   if (w >= bits_.size()) {
-    bits_.resize(w + 1, 0);
-    full_.resize((bits_.size() + 63) / 64, 0);
+    // Grow by whole summary words' worth (64 x 64 cycles at least), not one
+    // word per call: the rasterizer's lines each reach a new calendar word.
+    // Words past the latest booking are free whether stored or not, so the
+    // size is invisible to every query.
+    bits_.resize(std::max<std::size_t>((w / kGrowWords + 1) * kGrowWords, bits_.size()), 0);
+    full_.resize(bits_.size() / 64, 0);
   }
 }
 
@@ -127,14 +131,38 @@ void ZbtArbiter::book_bits(std::uint64_t w, std::uint64_t mask) {
 
 // Books the first n free cycles >= cycle, in order; returns the last.
 std::uint64_t ZbtArbiter::take(std::uint64_t cycle, std::uint64_t n, std::uint64_t* cycles) {
+  // At or after the horizon every cycle is free, so the burst gets exactly
+  // cycle .. cycle + n - 1; when none of them would slide the window, the
+  // loop below would only book them word by word: do that directly.
+  const std::uint64_t end = cycle + n;  // n >= 1
+  if (cycle >= horizon_ && cycle >= window_begin() && end <= slide_at()) {
+    make_room(end - 1);
+    for (std::uint64_t c = cycle; c < end;) {
+      const unsigned lo = c % 64;
+      const std::uint64_t k = std::min<std::uint64_t>(64 - lo, end - c);
+      book_bits(c / 64 - base_word_, (k == 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << k) - 1)) << lo);
+      c += k;
+    }
+    if (cycles)
+      for (std::uint64_t c = cycle; c < end; ++c) *cycles++ = c;
+    horizon_ = end;
+    return end - 1;
+  }
   std::uint64_t last = cycle;
   while (n > 0) {
     cycle = first_free(cycle);
     make_room(cycle);
     const std::uint64_t w = cycle / 64 - base_word_;
-    const std::uint64_t free = ~bits_[w] & (~std::uint64_t{0} << (cycle % 64));
-    const std::uint64_t picked =
-        static_cast<std::uint64_t>(popcount(free)) > n ? lowest_bits(free, n) : free;
+    const unsigned lo = cycle % 64;
+    // The common case: the rest of the burst fits this word from `cycle` on
+    // and all of it is free, so it is those cycles, without counting bits.
+    const std::uint64_t run =
+        n <= 64 - lo ? (n == 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << n) - 1) << lo) : 0;
+    std::uint64_t picked = run;
+    if (run == 0 || (bits_[w] & run) != 0) {
+      const std::uint64_t free = ~bits_[w] & (~std::uint64_t{0} << lo);
+      picked = static_cast<std::uint64_t>(popcount(free)) > n ? lowest_bits(free, n) : free;
+    }
     book_bits(w, picked);
     const std::uint64_t word_cycle = (base_word_ + w) * 64;
     if (cycles) {
@@ -142,7 +170,7 @@ std::uint64_t ZbtArbiter::take(std::uint64_t cycle, std::uint64_t n, std::uint64
         *cycles++ = word_cycle + static_cast<std::uint64_t>(lowest_bit(x));
       }
     }
-    n -= static_cast<std::uint64_t>(popcount(picked));
+    n -= picked == run ? n : static_cast<std::uint64_t>(popcount(picked));
     last = word_cycle + static_cast<std::uint64_t>(highest_bit(picked));
     cycle = last + 1;
   }

@@ -122,9 +122,18 @@ class ZbtArbiter {
 
  private:
   std::uint64_t take(std::uint64_t cycle, std::uint64_t n, std::uint64_t* cycles);
-  void make_room(std::uint64_t cycle);
+  // Makes cycle's calendar word exist (sliding the window first when cycle
+  // is far enough ahead of it).
+  void make_room(std::uint64_t cycle) {
+    if (cycle >= slide_at() || cycle / 64 - base_word_ >= bits_.size()) slide_or_grow(cycle);
+  }
+  void slide_or_grow(std::uint64_t cycle);
+  // make_room(cycle) slides the window for cycles from here on.
+  std::uint64_t slide_at() const { return window_begin() + 2 * config_.history_cycles + 4096; }
   void book_bits(std::uint64_t w, std::uint64_t mask);
   void count(Port p, Access a, std::uint64_t n, std::uint64_t conflict, bool late);
+
+  static constexpr std::size_t kGrowWords = 4096;  // calendar growth step, a multiple of 64 words
 
   ArbiterConfig config_;
   std::array<int, kPortCount> rank_{};
