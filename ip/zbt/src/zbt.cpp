@@ -40,10 +40,7 @@ sc_time Zbt::write(Port p, const ZbtWrite* w, std::size_t n, sc_time at) {
 sc_time Zbt::write_pixels(Port p, const PixelWrite* px, std::size_t n, sc_time at) {
   if (n == 0) return at;
   const std::uint64_t last = arbiter_.grant_burst(p, cycle_at(at), n, Access::write);
-  for (std::size_t k = 0; k < n; ++k) {
-    const ZbtWrite w = to_word_write(px[k]);
-    storage_.write_word(w.addr, w.data, w.lanes);
-  }
+  storage_.write_pixels(px, n);
   return completion(last, Access::write);
 }
 

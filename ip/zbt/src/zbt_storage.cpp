@@ -17,12 +17,10 @@ ZbtStorage::ZbtStorage(std::size_t words, std::size_t page_words) : words_(words
   pages_.resize((words + page_words - 1) >> page_shift_);
 }
 
-std::uint64_t* ZbtStorage::page_for_write(std::uint64_t addr) {
+std::uint64_t* ZbtStorage::allocate_page(std::uint64_t addr) {
   auto& page = pages_[addr >> page_shift_];
-  if (!page) {
-    page = std::make_unique<std::uint64_t[]>(page_words());  // value-initialised: zeros
-    ++pages_allocated_;
-  }
+  page = std::make_unique<std::uint64_t[]>(page_words());  // value-initialised: zeros
+  ++pages_allocated_;
   return page.get();
 }
 
@@ -109,6 +107,31 @@ std::size_t ZbtStorage::fill(std::uint64_t addr, std::size_t n, std::uint64_t wo
     std::fill(page + offset, page + offset + run, word);
     k += run;
     inside += run;
+  }
+  return inside;
+}
+
+std::size_t ZbtStorage::write_pixels(const PixelWrite* px, std::size_t n) {
+  // A line's pixels mostly share a page: look it up once per page change
+  // rather than per pixel.
+  std::size_t inside = 0;
+  std::uint64_t* page = nullptr;
+  std::uint64_t page_index = ~std::uint64_t{0};
+  const std::uint64_t offset_mask = page_words() - 1;
+  for (std::size_t k = 0; k < n; ++k) {
+    const ZbtWrite w = to_word_write(px[k]);
+    if (!contains(w.addr)) {
+      ++out_of_range_writes_;
+      continue;
+    }
+    if ((w.addr >> page_shift_) != page_index) {
+      page_index = w.addr >> page_shift_;
+      page = page_for_write(w.addr);
+    }
+    const std::uint64_t bits = (w.lanes == kLanesHigh) ? lane_bits(kLanesHigh) : lane_bits(kLanesLow);
+    std::uint64_t& word = page[w.addr & offset_mask];
+    word = (word & ~bits) | (w.data & bits);
+    ++inside;
   }
   return inside;
 }

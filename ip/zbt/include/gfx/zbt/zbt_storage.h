@@ -47,6 +47,9 @@ class ZbtStorage {
                           unsigned lane_mask = kAllLanes);
   std::size_t read_words(std::uint64_t addr, std::uint64_t* out, std::size_t n) const;
   std::size_t fill(std::uint64_t addr, std::size_t n, std::uint64_t word);
+  // Pixel writes (to_word_write's word, lanes and data for each), as
+  // write_word would do them one by one.
+  std::size_t write_pixels(const PixelWrite* px, std::size_t n);
 
   std::size_t pages_allocated() const { return pages_allocated_; }
   std::size_t bytes_allocated() const { return pages_allocated_ * page_words() * sizeof(std::uint64_t); }
@@ -57,7 +60,12 @@ class ZbtStorage {
   void release();
 
  private:
-  std::uint64_t* page_for_write(std::uint64_t addr);
+  // The page of addr, allocated (zeros) on its first write.
+  std::uint64_t* page_for_write(std::uint64_t addr) {
+    std::uint64_t* page = pages_[addr >> page_shift_].get();
+    return page ? page : allocate_page(addr);
+  }
+  std::uint64_t* allocate_page(std::uint64_t addr);
   const std::uint64_t* page_for_read(std::uint64_t addr) const;
 
   std::size_t words_;
