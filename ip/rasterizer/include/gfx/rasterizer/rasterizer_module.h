@@ -8,12 +8,13 @@
 // frame done once its last pixel has landed.
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <vector>
 
 #include "gfx/pipeline/items.h"
 #include "gfx/pipeline/stage_module.h"
-#include "gfx/rasterizer/line_drawer.h"
+#include "gfx/rasterizer/line_indices.h"
 #include "gfx/zbt/zbt.h"
 
 namespace gfx::rasterizer {
@@ -59,22 +60,20 @@ class RasterizerModule : public pipeline::StageModule<pipeline::ScreenLine, int>
  protected:
   sc_core::sc_time on_item(const pipeline::Token<pipeline::ScreenLine>& token, const sc_core::sc_time& start) override {
     const pipeline::ScreenLine& l = token.item;
-    pixels_.clear();
-    LineDrawer d;
-    d.start(l.x0, l.y0, l.x1, l.y1);
-    for (; !d.done(); d.step()) {
-      const Pixel p = d.pixel();
-      const std::uint32_t index = static_cast<std::uint32_t>(p.y) * static_cast<std::uint32_t>(params_.width) +
-                                  static_cast<std::uint32_t>(p.x);
-      pixels_.push_back(zbt::PixelWrite{frame_base_word_ * 2 + index, l.color});
-    }
+    // The buffer only grows: a line is written over the previous one's
+    // pixels, with no allocation or per-pixel size check.
+    const std::size_t n = static_cast<std::size_t>(line_pixel_count(l.x0, l.y0, l.x1, l.y1));
+    if (pixels_.size() < n) pixels_.resize(n);
+    zbt::PixelWrite* out = pixels_.data();
+    draw_line_indices(l.x0, l.y0, l.x1, l.y1, frame_base_word_ * 2, static_cast<std::uint32_t>(params_.width),
+                      [&](std::uint32_t index) { *out++ = zbt::PixelWrite{index, l.color}; });
     ++stats_.lines_drawn;
-    stats_.pixels_written += pixels_.size();
-    this->timing().counters.items_out += pixels_.size();
+    stats_.pixels_written += n;
+    this->timing().counters.items_out += n;
     const sc_core::sc_time setup_done = this->ready_after_latency(start);
     const sc_core::sc_time drawn =
-        setup_done + this->timing().cycles(static_cast<std::uint64_t>(pixels_.size()) * params_.cycles_per_pixel);
-    const sc_core::sc_time landed = zbt_.write_pixels(zbt::Port::rasterizer, pixels_.data(), pixels_.size(), setup_done);
+        setup_done + this->timing().cycles(static_cast<std::uint64_t>(n) * params_.cycles_per_pixel);
+    const sc_core::sc_time landed = zbt_.write_pixels(zbt::Port::rasterizer, pixels_.data(), n, setup_done);
     return std::max(drawn, landed);
   }
   sc_core::sc_time on_frame_start(const pipeline::Token<pipeline::ScreenLine>& token,
