@@ -23,6 +23,15 @@ using gfx::numeric::Float18;
 using gfx::numeric::FloatFlags;
 using gfx::numeric::NumberFormat;
 
+// to_pixel without its inside fast path: the floor and saturation checks of
+// each axis, which the fast path must agree with.
+template <class T>
+ScreenPoint axis_by_axis(T x, T y, const Resolution& r, SaturationCounts& sat, FloatFlags& flags) {
+  using gfx::float_to_int::detail::axis_to_pixel;
+  return ScreenPoint{axis_to_pixel(x, r.width, sat.x_low, sat.x_high, sat.non_finite, flags),
+                     axis_to_pixel(y, r.height, sat.y_low, sat.y_high, sat.non_finite, flags)};
+}
+
 template <class T>
 class FloatToIntTest : public ::testing::Test {
  protected:
@@ -235,9 +244,10 @@ TEST(FloatToIntFloat18, EveryEncodingMatchesIntegerDecoding) {
   EXPECT_EQ(nans_and_infs, 2u * 4096u);
 }
 
-// The fast path against to_pixel: where it answers, the same pixel and
-// to_pixel raises no flag and counts nothing; it answers for every point
-// inside the viewport (random values across and on the edges, specials).
+// The fast path (which to_pixel takes first) against the axis-by-axis path:
+// where it answers, the same pixel, and that path raises no flag and counts
+// nothing; it answers for every point inside the viewport (random values
+// across and on the edges, specials).
 TYPED_TEST(FloatToIntTest, InsideFastPathIsToPixelWhereItAnswers) {
   using N = NumberFormat<TypeParam>;
   std::mt19937 rng(77);
@@ -251,7 +261,7 @@ TYPED_TEST(FloatToIntTest, InsideFastPathIsToPixelWhereItAnswers) {
     const TypeParam x = N::from_double(a, ignored), y = N::from_double(b, ignored);
     SaturationCounts sat;
     FloatFlags f;
-    const ScreenPoint want = to_pixel(x, y, this->res, sat, f);
+    const ScreenPoint want = axis_by_axis(x, y, this->res, sat, f);
     ScreenPoint got{-7, -7};
     const double xv = N::to_double(x), yv = N::to_double(y);
     const bool inside = xv >= 0 && xv < 320 && yv >= 0 && yv < 240;
@@ -275,13 +285,29 @@ TEST(FloatToIntFloat18, InsideFastPathOnEveryEncoding) {
     const Float18 x = Float18::from_bits(bits);
     SaturationCounts sat;
     FloatFlags f;
-    const ScreenPoint want = to_pixel(x, y, res, sat, f);
+    const ScreenPoint want = axis_by_axis(x, y, res, sat, f);
     ScreenPoint got{};
     if (to_pixel_inside(x, y, res, got)) {
       ASSERT_EQ(got, want) << std::hex << bits;
       ASSERT_TRUE(sat.total() == 0 && !f.any()) << std::hex << bits;
     } else {
       ASSERT_TRUE(x.to_double() < 0 || x.to_double() >= 320 || std::isnan(x.to_double())) << std::hex << bits;
+    }
+  }
+}
+
+// float18's inside test from the fields against the one on the exact double,
+// on every encoding and sizes around the format's powers of two and range.
+TEST(FloatToIntFloat18, InsideFromTheFieldsIsInsideOnTheDouble) {
+  using gfx::float_to_int::detail::axis_inside;
+  for (const int size : {-3, 0, 1, 2, 3, 240, 320, 4095, 4096, 4097, 8191, 8193, 65528, 65529, 1 << 20}) {
+    for (std::uint32_t bits = 0; bits < (1u << 18); ++bits) {
+      const Float18 v = Float18::from_bits(bits);
+      const double d = v.to_double();
+      const bool want = d >= 0.0 && d < size;
+      int got = -7;
+      ASSERT_EQ(axis_inside(v, size, got), want) << std::hex << bits << std::dec << " size " << size;
+      ASSERT_EQ(got, want ? static_cast<int>(d) : -7) << std::hex << bits << std::dec << " size " << size;
     }
   }
 }

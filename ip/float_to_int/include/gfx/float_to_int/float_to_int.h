@@ -109,28 +109,57 @@ int axis_to_pixel(T v, int size, std::uint64_t& low, std::uint64_t& high,
   return static_cast<int>(f);
 }
 
-}  // namespace detail
-
-// Screen coordinates (x right, y down) to the pixel that contains them.
+// One axis of to_pixel_inside: true, with the pixel, when 0 <= v < size.
 template <class T>
-ScreenPoint to_pixel(T x, T y, const Resolution& r, SaturationCounts& sat, FloatFlags& flags) {
-  ScreenPoint p{};
-  p.x = detail::axis_to_pixel(x, r.width, sat.x_low, sat.x_high, sat.non_finite, flags);
-  p.y = detail::axis_to_pixel(y, r.height, sat.y_low, sat.y_high, sat.non_finite, flags);
-  return p;
+bool axis_inside(T v, int size, int& pixel) {
+  const double d = NumberFormat<T>::to_double(v);
+  if (!((d >= 0.0) & (d < size))) return false;
+  pixel = static_cast<int>(d);
+  return true;
 }
+
+// The same for float18 from its fields (float18.h), without the double:
+// exponent 31 (infinity, NaN) and negative values but signed zero (exponent
+// 0) are not inside; else v = (4096 + fraction) * 2^(exponent - 27), whose
+// floor is ((4096 + fraction) << 3) >> (30 - exponent) (13 + 3 bits, so 0
+// for exponents below 15 and for 0), and which is below the integer size
+// exactly when its floor is.
+inline bool axis_inside(numeric::Float18 v, int size, int& pixel) {
+  const std::uint32_t e = v.exponent_field();
+  if (e == 31 || (v.sign() && e != 0)) return false;
+  const std::uint32_t m = v.fraction_field() | (std::uint32_t{1} << numeric::Float18::kFractionBits);
+  const int floor = static_cast<int>((m << 3) >> (30 - e));
+  if (floor >= size) return false;
+  pixel = floor;
+  return true;
+}
+
+}  // namespace detail
 
 // to_pixel's common case: a point inside the viewport, 0 <= x < width and
 // 0 <= y < height (finite, nothing to saturate), whose pixel is the
 // truncation of its exact double values (floor, as they are not negative;
 // -0 gives 0) and raises no flag. Returns false, leaving p alone, for any
-// other point (NaN compares false): to_pixel it.
+// other point (NaN compares false), which to_pixel then takes axis by axis.
 template <class T>
 bool to_pixel_inside(T x, T y, const Resolution& r, ScreenPoint& p) {
-  const double dx = NumberFormat<T>::to_double(x), dy = NumberFormat<T>::to_double(y);
-  if (!((dx >= 0.0) & (dx < r.width) & (dy >= 0.0) & (dy < r.height))) return false;
-  p = ScreenPoint{static_cast<int>(dx), static_cast<int>(dy)};
+  int px = 0, py = 0;
+  if (!(detail::axis_inside(x, r.width, px) && detail::axis_inside(y, r.height, py))) return false;
+  p = ScreenPoint{px, py};
   return true;
+}
+
+// Screen coordinates (x right, y down) to the pixel that contains them.
+template <class T>
+ScreenPoint to_pixel(T x, T y, const Resolution& r, SaturationCounts& sat, FloatFlags& flags) {
+  ScreenPoint p{};
+  // Nearly every endpoint is inside the viewport: two conversions to double
+  // and four compares then give its pixel, instead of the floor and the
+  // saturation checks of each axis.
+  if (to_pixel_inside(x, y, r, p)) return p;
+  p.x = detail::axis_to_pixel(x, r.width, sat.x_low, sat.x_high, sat.non_finite, flags);
+  p.y = detail::axis_to_pixel(y, r.height, sat.y_low, sat.y_high, sat.non_finite, flags);
+  return p;
 }
 
 }  // namespace gfx::float_to_int
