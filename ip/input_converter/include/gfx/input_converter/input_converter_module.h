@@ -30,6 +30,7 @@ class InputConverterModule : public pipeline::StageModule<pipeline::HostVertex, 
   bool look_ahead(const pipeline::HostVertex* in, std::size_t n, pipeline::Vertex<T>* out,
                   const pipeline::LookAheadIndex& index = {}) override {
     ahead_.reset(n, index);
+    this->set_prepared(&ahead_, &stats_.flags, this->timing().latency(), this->timing().ii());
     for (std::size_t k = 0; k < n; ++k) {
       numeric::FloatFlags f;
       ahead_.inputs()[k] = in[k];

@@ -82,8 +82,9 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
       return Base::look_ahead(in, n, out, index);
     }
     ahead_.reset(n, index);
-    numeric::Vec4<T>* v = ahead_.inputs();
-    numeric::Vec4<T>* r = ahead_.outputs();
+    this->set_prepared(&ahead_, &stats_.flags, ready_time(sc_core::SC_ZERO_TIME), this->timing().ii());
+    pipeline::Vertex<T>* v = ahead_.inputs();
+    pipeline::Vertex<T>* r = ahead_.outputs();
     // A vertex worked out before (memo_) is taken from there, one that
     // came earlier in these n from that one; the others go through the
     // kernel.
@@ -92,10 +93,11 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
     sames_.clear();
     memo_.begin();
     for (std::size_t k = 0; k < n; ++k) {
-      v[k] = in[k].v;
-      const typename Memo::Probe p = memo_.probe(v[k], static_cast<std::uint32_t>(misses_.size()));
+      v[k] = in[k];
+      r[k].color = in[k].color;
+      const typename Memo::Probe p = memo_.probe(v[k].v, static_cast<std::uint32_t>(misses_.size()));
       if (p.found == Memo::Found::hit) {
-        r[k] = *p.out;
+        r[k].v = *p.out;
       } else if (p.found == Memo::Found::same) {
         sames_.push_back({k, p.miss});
       } else {
@@ -110,7 +112,7 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
       T* c = cols_.data();
       const VertexColumns<T> a{c, c + m, c + 2 * m, c + 3 * m}, b{c + 4 * m, c + 5 * m, c + 6 * m, c + 7 * m};
       for (std::size_t j = 0; j < m; ++j) {
-        const numeric::Vec4<T>& x = v[misses_[j].k];
+        const numeric::Vec4<T>& x = v[misses_[j].k].v;
         a.x[j] = x.x;
         a.y[j] = x.y;
         a.z[j] = x.z;
@@ -121,24 +123,23 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
       auto f = flagged_.begin();  // in index order
       for (std::size_t j = 0; j < m; ++j) {
         const std::size_t k = misses_[j].k;
-        r[k] = numeric::Vec4<T>{b.x[j], b.y[j], b.z[j], b.w[j]};
+        r[k].v = numeric::Vec4<T>{b.x[j], b.y[j], b.z[j], b.w[j]};
         if (f != flagged_.end() && f->index == j) {
           ahead_.set_flags(k, f->stage[0]);
           ++f;
         } else {
-          memo_.fill(misses_[j].slot, static_cast<std::uint32_t>(j), r[k]);
+          memo_.fill(misses_[j].slot, static_cast<std::uint32_t>(j), r[k].v);
         }
       }
       for (const Same& d : sames_) {
-        r[d.k] = r[misses_[d.miss].k];
+        r[d.k].v = r[misses_[d.miss].k].v;
         if (flagged_.empty()) continue;
         const auto g = std::lower_bound(flagged_.begin(), flagged_.end(), std::size_t{d.miss},
                                         [](const FlaggedVertex& v, std::size_t j) { return v.index < j; });
         if (g != flagged_.end() && g->index == d.miss) ahead_.set_flags(d.k, g->stage[0]);
       }
     }
-    if (out)
-      for (std::size_t k = 0; k < n; ++k) out[k] = pipeline::Vertex<T>{r[k], in[k].color};
+    if (out) std::copy(r, r + n, out);
     return true;
   }
 
@@ -149,10 +150,9 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
       this->emit(token.item, next);
       return next;
     }
-    sc_core::sc_time ready = this->ready_after_latency(start);
-    if (mode_.normalize) ready += divide_time_;
-    if (const numeric::Vec4<T>* r = ahead_.find(token.item.v, token.seq, stats_.flags)) {
-      this->emit(pipeline::Vertex<T>{*r, token.item.color}, ready);
+    const sc_core::sc_time ready = ready_time(start);
+    if (const pipeline::Vertex<T>* r = ahead_.find(token.item, token.seq, stats_.flags)) {
+      this->emit(*r, ready);
     } else {
       this->emit(transform_one(token.item), ready);
     }
@@ -160,6 +160,14 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
   }
 
  private:
+  // When a vertex started at `start` leaves the unit: its latency, and the
+  // divider's when normalising by w.
+  sc_core::sc_time ready_time(const sc_core::sc_time& start) const {
+    sc_core::sc_time ready = this->ready_after_latency(start);
+    if (mode_.normalize) ready += divide_time_;
+    return ready;
+  }
+
   // One vertex in the batch kernel (matrix_batch.h: bit for bit and flag
   // for flag transform_vertex's result, at a fraction of its cost in
   // float18), through the unit prepared once a matrix or mode.
@@ -195,7 +203,7 @@ class MatrixUnitModule : public pipeline::StageModule<pipeline::Vertex<T>, pipel
   Mode mode_;
   BatchUnit<T> unit_;  // matrix_ and mode_.normalize prepared for the kernel, if unit_ready_
   bool unit_ready_ = false;
-  pipeline::LookAhead<numeric::Vec4<T>, numeric::Vec4<T>> ahead_;
+  pipeline::LookAhead<pipeline::Vertex<T>, pipeline::Vertex<T>> ahead_;  // what take_prepared() finds
   pipeline::ResultMemo<numeric::Vec4<T>, numeric::Vec4<T>> memo_{11};  // results that raised no flag
   struct Miss {
     std::size_t k;     // item k of the look-ahead, not in memo_: to the kernel

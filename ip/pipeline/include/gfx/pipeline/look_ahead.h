@@ -27,8 +27,20 @@
 #include <vector>
 
 #include "gfx/numeric/float_flags.h"
+#include "gfx/pipeline/items.h"
 
 namespace gfx::pipeline {
+
+// Whether two items have the same bits (of their members: a Vertex<double>
+// has padding, which is not compared).
+template <class X>
+bool same_bits(const X& a, const X& b) {
+  return std::memcmp(&a, &b, sizeof(X)) == 0;
+}
+template <class T>
+bool same_bits(const Vertex<T>& a, const Vertex<T>& b) {
+  return std::memcmp(&a.v, &b.v, sizeof(a.v)) == 0 && a.color == b.color;
+}
 
 // Which prepared item each CPU vertex of the batch is: slot[seq] for seq <
 // seqs. Without one (slot null) item k is CPU vertex k.
@@ -70,7 +82,7 @@ class LookAhead {
  private:
   const Out* find_at(const In& item, std::uint32_t s, numeric::FloatFlags& flags) const {
     const std::uint32_t k = index_.slot == nullptr ? s : s < index_.seqs ? index_.slot[s] : UINT32_MAX;
-    if (k >= in_.size() || std::memcmp(&in_[k], &item, sizeof(In)) != 0) return nullptr;
+    if (k >= in_.size() || !same_bits(in_[k], item)) return nullptr;
     if (flag_slot_[k]) flags += flags_[flag_slot_[k] - 1];
     return &out_[k];
   }

@@ -20,7 +20,9 @@
 // order, and what a stage does touches only its own state. So a FIFO here is
 // a ring of take times, not a queue of tokens, and a token is never copied
 // between stages: the results a stage emitted are handed down from its own
-// buffer.
+// buffer. An item whose result the stage prepared (the input converters and
+// the matrix units, from the batch's look-ahead) is taken without calling
+// the stage's work (StageModule::take_prepared).
 #pragma once
 
 #include <algorithm>
@@ -52,10 +54,20 @@ class LtStage {
   // `capacity` before it was taken (every earlier token was).
   const sc_time& room() const { return taken_ < cap_ ? sc_core::SC_ZERO_TIME : takes_[(taken_ - cap_) & mask_]; }
 
+  // The results of the token worked on last: the module's buffer, or the
+  // stage's own token for an item the module prepared (take_prepared);
+  // valid until the stage's next token.
+  struct Results {
+    Token<Out>* first;
+    std::size_t count;
+    Token<Out>* begin() const { return first; }
+    Token<Out>* end() const { return first + count; }
+  };
+
   // The stage takes `tok` (put into its FIFO at `put`) and works on it;
-  // returns its results (the module's buffer, valid until its next token). `free()` is then
-  // when it can put the first of them.
-  Batch<Out>& work(const Token<In>& tok, const sc_time& put) {
+  // returns its results. `free()` is then when it can put the first of
+  // them. Inline: every token at every stage comes through here.
+  __attribute__((always_inline)) Results work(const Token<In>& tok, const sc_time& put) {
     takes_[taken_++ & mask_] = std::max(free_, put);
     const sc_time start = std::max(tok.t, free_);
     if (start > free_) stall_in_ += start - free_;
@@ -70,7 +82,11 @@ class LtStage {
     starts_[started & mask] = start;
     started_ = started + 1;
     sc_time until;
-    Batch<Out>& out = module->process_in_place(tok, start, until);
+    Results out{&one_, 1};
+    if (tok.kind != TokenKind::item || !module->take_prepared(tok, start, one_, until)) {
+      Batch<Out>& b = module->process_in_place(tok, start, until);
+      out = Results{b.data(), b.size()};
+    }
     busy_ += until - start;
     free_ = until;
     return out;
@@ -91,6 +107,7 @@ class LtStage {
   void publish() { publish_stage_counters(module->timing(), busy_, stall_in_, stall_out_, max_occupancy_); }
 
  private:
+  Token<Out> one_;              // the result of a prepared item
   std::uint64_t cap_, mask_;    // mask_ + 1 slots
   std::vector<sc_time> takes_;  // ring of the latest take times
   std::uint64_t taken_ = 0;     // tokens taken so far
@@ -147,16 +164,16 @@ class LtChain {
     sc_time p = put;
     for (; k < n_units_; ++k) {
       LtStage<Vtx, Vtx>& u = units[k];
-      Batch<Vtx>& out = u.work(*cur, p);
-      if (out.size() != 1) {
+      const auto out = u.work(*cur, p);
+      if (out.count != 1) {
         for (Token<Vtx>& e : out) {
           const sc_time q = u.put(e, room_after(k + 1));
           to_unit(k + 1, e, q);
         }
         return;
       }
-      p = u.put(out.front(), room_after(k + 1));
-      cur = &out.front();
+      p = u.put(*out.first, room_after(k + 1));
+      cur = out.first;
     }
     to_float_to_int(*cur, p);
   }

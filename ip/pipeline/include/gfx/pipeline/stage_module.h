@@ -73,6 +73,27 @@ class StageModule : public sc_core::sc_module {
     return pending_;
   }
 
+  // Fidelity lt: an item whose result the stage prepared in look_ahead()
+  // (set_prepared), taken without calling the stage's work: the result,
+  // stamped, into `out` and the busy-until time, as process_in_place()
+  // gives them. False, and nothing done, for an item not prepared. Inline:
+  // the chain takes most of the matrix units' items this way.
+  bool take_prepared(const Token<In>& token, const sc_core::sc_time& start, Token<Out>& out,
+                     sc_core::sc_time& busy_until) {
+    const Out* r = prepared_ != nullptr ? prepared_->find(token.item, token.seq, *prepared_flags_) : nullptr;
+    if (r == nullptr) return false;
+    ++timing_->counters.items_in;
+    ++timing_->counters.items_out;
+    seq_ = token.seq;
+    out.kind = TokenKind::item;
+    out.item = *r;
+    out.t = start + prepared_ready_;
+    out.seq = token.seq;
+    if (out.t > last_ready_) last_ready_ = out.t;
+    busy_until = start + prepared_busy_;
+    return true;
+  }
+
   // Fidelity lt, before a batch of the CPU's vertices is carried (at, for
   // the items waiting in the stage's FIFO, when prepares_in_batch()): what
   // the stage expects to emit for each of the n items in[k] (the batch's
@@ -141,6 +162,19 @@ class StageModule : public sc_core::sc_module {
   virtual sc_core::sc_time on_strip_restart(const Token<In>& token, const sc_core::sc_time& start) {
     pending_.push_back(marker<Out>(token.kind, std::max(start, last_ready_)));
     return start;
+  }
+
+  // For take_prepared(), by a stage whose work on an item is one result
+  // and nothing else (the input converters, the matrix units): the results
+  // it prepared are found in `ahead` (their flags added to `flags`), one is
+  // ready `ready_after` after the item's start and the stage is busy for
+  // `busy_for` (>= 0). Valid until the next call; null: none.
+  void set_prepared(const LookAhead<In, Out>* ahead, numeric::FloatFlags* flags, const sc_core::sc_time& ready_after,
+                    const sc_core::sc_time& busy_for) {
+    prepared_ = ahead;
+    prepared_flags_ = flags;
+    prepared_ready_ = ready_after;
+    prepared_busy_ = busy_for;
   }
 
   sc_core::sc_time busy_ii(const sc_core::sc_time& start) const {
@@ -272,6 +306,9 @@ class StageModule : public sc_core::sc_module {
   bool shell_ = false;                      // run() moves the tokens (else process())
   sc_core::sc_time last_ready_ = sc_core::SC_ZERO_TIME;  // the latest stamp emit() gave
   std::uint32_t seq_ = 0;                                   // of the item being worked on
+  const LookAhead<In, Out>* prepared_ = nullptr;            // set_prepared()
+  numeric::FloatFlags* prepared_flags_ = nullptr;
+  sc_core::sc_time prepared_ready_, prepared_busy_;
   TraceRecorder* trace_ = nullptr;
   int trace_tid_ = 0;
 };
