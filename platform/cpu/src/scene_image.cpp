@@ -39,8 +39,19 @@ HostSceneImage::HostSceneImage(const program::SceneProgram& p) {
   for (std::size_t o = 0; o < p.objects.size(); ++o) {
     const program::SceneObject& so = p.objects[o];
     ObjectData& d = data_[o];
-    for (const auto& v : so.positions) d.positions.insert(d.positions.end(), {v.x, v.y, v.z});
-    for (const auto& e : so.edges) d.edges.insert(d.edges.end(), {e[0], e[1]});
+    // Written in place (an insert a vertex or an edge was most of the
+    // image's build: 105,000 edges in the sphere).
+    d.positions.resize(3 * so.positions.size());
+    for (std::size_t k = 0; k < so.positions.size(); ++k) {
+      d.positions[3 * k] = so.positions[k].x;
+      d.positions[3 * k + 1] = so.positions[k].y;
+      d.positions[3 * k + 2] = so.positions[k].z;
+    }
+    d.edges.resize(2 * so.edges.size());
+    for (std::size_t k = 0; k < so.edges.size(); ++k) {
+      d.edges[2 * k] = so.edges[k][0];
+      d.edges[2 * k + 1] = so.edges[k][1];
+    }
     d.strip_starts = strip_starts(so);
     for (const auto& strip : so.strips) d.strip_indices.insert(d.strip_indices.end(), strip.begin(), strip.end());
     gfx3d_object ob{};
