@@ -125,9 +125,14 @@ bool axis_inside(T v, int size, int& pixel) {
 // for exponents below 15 and for 0), and which is below the integer size
 // exactly when its floor is.
 inline bool axis_inside(numeric::Float18 v, int size, int& pixel) {
+  using numeric::Float18;
+  // Below infinity's bits: non-negative and finite; or a signed zero.
+  const std::uint32_t b = v.bits();
+  if (b >= Float18::kInfinity && (b >> Float18::kFractionBits) != (Float18::kSignBit >> Float18::kFractionBits)) {
+    return false;
+  }
   const std::uint32_t e = v.exponent_field();
-  if (e == 31 || (v.sign() && e != 0)) return false;
-  const std::uint32_t m = v.fraction_field() | (std::uint32_t{1} << numeric::Float18::kFractionBits);
+  const std::uint32_t m = v.fraction_field() | (std::uint32_t{1} << Float18::kFractionBits);
   const int floor = static_cast<int>((m << 3) >> (30 - e));
   if (floor >= size) return false;
   pixel = floor;
@@ -152,11 +157,12 @@ bool to_pixel_inside(T x, T y, const Resolution& r, ScreenPoint& p) {
 // Screen coordinates (x right, y down) to the pixel that contains them.
 template <class T>
 ScreenPoint to_pixel(T x, T y, const Resolution& r, SaturationCounts& sat, FloatFlags& flags) {
+  // Nearly every endpoint is inside the viewport: to_pixel_inside's test of
+  // each axis then gives its pixel, instead of the floor and the saturation
+  // checks (written out here so that it is inlined).
+  int px = 0, py = 0;
+  if (detail::axis_inside(x, r.width, px) && detail::axis_inside(y, r.height, py)) return ScreenPoint{px, py};
   ScreenPoint p{};
-  // Nearly every endpoint is inside the viewport: two conversions to double
-  // and four compares then give its pixel, instead of the floor and the
-  // saturation checks of each axis.
-  if (to_pixel_inside(x, y, r, p)) return p;
   p.x = detail::axis_to_pixel(x, r.width, sat.x_low, sat.x_high, sat.non_finite, flags);
   p.y = detail::axis_to_pixel(y, r.height, sat.y_low, sat.y_high, sat.non_finite, flags);
   return p;
