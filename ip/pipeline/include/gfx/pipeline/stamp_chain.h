@@ -230,7 +230,11 @@ class StampStage {
     max_occupancy_ = std::max<std::uint64_t>(max_occupancy_, started_ - oldest_ + 1);
     starts_[started_++ & mask] = start;
     sc_core::sc_time until;
-    out_ = &module->process_in_place(tok, start, until);
+    if (tok.kind == TokenKind::item && module->take_prepared(tok, start, one_.front(), until)) {
+      out_ = &one_;
+    } else {
+      out_ = &module->process_in_place(tok, start, until);
+    }
     next_out_ = 0;
     out_count_ = out_->size();
     if (obs && until > start) obs->busy(index_, token_kind_name(tok.kind), start, until);
@@ -246,8 +250,10 @@ class StampStage {
   std::vector<sc_core::sc_time> starts_;  // ring of them (a power of two slots)
   std::uint64_t started_ = 0, oldest_ = 0, max_occupancy_ = 0;
   // The results of the token taken last: the module's own buffer, which
-  // stays while they go out (the module gets no token before).
+  // stays while they go out (the module gets no token before), or one_ for
+  // an item the module prepared (StageModule::take_prepared).
   Batch<Out>* out_ = nullptr;
+  Batch<Out> one_ = Batch<Out>(1);
   std::size_t next_out_ = 0, out_count_ = 0;  // out_count_: out_->size()
   std::vector<In> ahead_in_;        // the queue's items, to look ahead
   std::size_t ahead_in_queue_ = 0;  // tokens at the queue's front looked ahead
