@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The batch outcodes (outcode.h: outcodes(), float32 four at a time in
-// outcode_lanes.h) against outcode() vertex by vertex, per number format, on
+// outcode_lanes.h) against outcode() vertex by vertex (float18: on order
+// keys, four lanes at once) and against the comparisons one by one
+// (outcode_by_compares), per number format, on
 // 4096 seeded vertices around the canonical perspective volume (z_min =
 // -0.1), a third of them outside. items/s is vertices/s.
 //   gfx_outcodes_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -23,6 +25,7 @@ using gfx::numeric::NumberFormat;
 template <class T>
 struct Columns {
   std::vector<T> c[4];
+  std::vector<gfx::numeric::Vec4<T>> p;  // the same vertices as the clipper's tokens hold them
   cl::ClipVolume<T> vol;
   Columns() {
     using N = NumberFormat<T>;
@@ -36,6 +39,7 @@ struct Columns {
       c[1].push_back(N::from_double(-z * 1.3 * u(rng), f));
       c[2].push_back(N::from_double(z, f));
       c[3].push_back(N::one());
+      p.push_back({c[0].back(), c[1].back(), c[2].back(), c[3].back()});
     }
   }
 };
@@ -59,7 +63,24 @@ void BM_outcode_per_vertex(benchmark::State& state) {
   FloatFlags f;
   for (auto _ : state) {
     for (int i = 0; i < kCount; ++i)
-      code[i] = cl::outcode(gfx::numeric::Vec4<T>{cols.c[0][i], cols.c[1][i], cols.c[2][i], cols.c[3][i]}, cols.vol, f);
+      code[i] = cl::outcode(cols.p[i], cols.vol, f);
+    benchmark::ClobberMemory();
+  }
+  benchmark::DoNotOptimize(code.data());
+  benchmark::DoNotOptimize(f);
+  state.SetItemsProcessed(state.iterations() * kCount);
+}
+
+// The six NumberFormat<T> comparisons one by one: outcode() in float32 and
+// double, and what float18's on order keys replaces.
+template <class T>
+void BM_outcode_by_compares(benchmark::State& state) {
+  const Columns<T> cols;
+  std::vector<std::uint8_t> code(kCount);
+  FloatFlags f;
+  for (auto _ : state) {
+    for (int i = 0; i < kCount; ++i)
+      code[i] = cl::detail::outcode_by_compares(cols.p[i], cols.vol, f);
     benchmark::ClobberMemory();
   }
   benchmark::DoNotOptimize(code.data());
@@ -69,5 +90,6 @@ void BM_outcode_per_vertex(benchmark::State& state) {
 
 GFX_BENCHMARK_FORMATS(BM_outcodes_batch);
 GFX_BENCHMARK_FORMATS(BM_outcode_per_vertex);
+GFX_BENCHMARK_FORMATS(BM_outcode_by_compares);
 
 }  // namespace

@@ -203,6 +203,4 @@ Float18 div(Float18 a, Float18 b, FloatFlags& flags) {
   return encode(decode(a.bits()) / decode(b.bits()), flags);
 }
 
-Float18 neg(Float18 a) { return Float18::from_bits(a.bits() ^ Float18::kSignBit); }
-
 }  // namespace gfx::numeric

@@ -2,11 +2,15 @@
 // All 2^18 float18 encodings: decode (to_double) gives the exact value MPFR
 // reads from the bits, and re-encoding (from_double, from_float) gives the
 // encoding back without a flag -- except the subnormal encodings, which read
-// as signed zero and so come back as signed zero. NaN payloads survive.
+// as signed zero and so come back as signed zero. NaN payloads survive. The
+// order keys compare() decides by sort as the values.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <utility>
+#include <vector>
 
 #include "gfx/numeric/number_format.h"
 #include "mpfr_reference.h"
@@ -82,6 +86,30 @@ TEST(Float18Encoding, DecodedValueIsExactlyTheEncodedValue) {
     ASSERT_EQ(mpfr_signbit(ref) != 0, mpfr_signbit(got) != 0) << std::hex << bits;
   }
   mpfr_clears(ref, got, static_cast<mpfr_ptr>(nullptr));
+}
+
+// detail::order_key, which compare() and the clipper's float18 outcodes
+// compare instead of the values: sorted by value, the 2^18 - 2 * 4095
+// non-NaN encodings have non-decreasing keys that step up exactly where the
+// value does, so a < b, a == b and a > b are the keys' relations for every
+// pair. The key of neg(a) is minus a's (the clipper's -z, -w), and a NaN is
+// exactly an encoding whose magnitude bits are above infinity's.
+TEST(Float18Encoding, OrderKeysSortAsTheValues) {
+  std::vector<std::pair<double, int>> keyed;
+  for (std::uint32_t bits = 0; bits <= Float18::kMask; ++bits) {
+    const Float18 x = Float18::from_bits(bits);
+    ASSERT_EQ(x.is_nan(), (bits & ~Float18::kSignBit) > Float18::kInfinity) << std::hex << bits;
+    if (x.is_nan()) continue;
+    ASSERT_EQ(detail::order_key(neg(x)), -detail::order_key(x)) << std::hex << bits;
+    keyed.emplace_back(x.to_double(), detail::order_key(x));
+  }
+  ASSERT_EQ(keyed.size(), (1u << 18) - 2u * 4095u);
+  std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (std::size_t i = 1; i < keyed.size(); ++i) {
+    const bool value_up = keyed[i - 1].first < keyed[i].first, key_up = keyed[i - 1].second < keyed[i].second;
+    ASSERT_EQ(value_up, key_up) << keyed[i - 1].first << " then " << keyed[i].first;
+    ASSERT_LE(keyed[i - 1].second, keyed[i].second) << keyed[i].first;
+  }
 }
 
 TEST(Float18Encoding, NamedConstants) {

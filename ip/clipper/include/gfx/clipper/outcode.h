@@ -28,9 +28,12 @@
 // NumberFormat<T>, so the flags count the same events in every run. A NaN
 // coordinate sets no bit (every ordered comparison with NaN is false, and
 // raises `invalid`); clip_line rejects non-finite vertices before this.
-// w is not looked at for the parallel and perspective volumes.
+// w is not looked at for the parallel and perspective volumes. In float18
+// the six comparisons are made on order keys (see outcode_float18 below):
+// the same bits and flags, at a fraction of the cost.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -104,8 +107,13 @@ bool is_valid(const ClipVolume<T>& v) {
   return N::gt(v.z_min, N::neg(N::one()), ignored) && N::le(v.z_min, N::zero(), ignored);
 }
 
+namespace detail {
+
+// The outcode as the tables write it, one NumberFormat<T> comparison a bit:
+// outcode() in float32 and double, and the reference its float18 form is
+// tested against.
 template <class T>
-std::uint8_t outcode(const Vec4<T>& p, const ClipVolume<T>& v, FloatFlags& f) {
+std::uint8_t outcode_by_compares(const Vec4<T>& p, const ClipVolume<T>& v, FloatFlags& f) {
   using N = NumberFormat<T>;
   const T one = N::one();
   const T minus_one = N::neg(one);
@@ -144,13 +152,75 @@ std::uint8_t outcode(const Vec4<T>& p, const ClipVolume<T>& v, FloatFlags& f) {
                                    (left ? kLeft : 0) | (behind ? kBehind : 0) | (front ? kFront : 0));
 }
 
+// The six comparisons of one volume on float18 order keys (numeric::detail::
+// order_key: integers in the order of the values, +0 and -0 and every
+// exponent-0 encoding 0), without a branch. The key of neg(a) is minus the
+// key of a, so -z and -w need no encoding; 1 is kOne's key.
+template <Volume K>
+std::uint8_t outcode_of_keys(int x, int y, int z, int w, int z_min) {
+  constexpr int one = static_cast<int>(numeric::Float18::kOne);
+  int top = one, bottom = -one;
+  if constexpr (K == Volume::perspective) top = -z, bottom = z;
+  if constexpr (K == Volume::homogeneous) top = w, bottom = -w;
+  unsigned c = (y > top ? kAbove : 0u) | (y < bottom ? kBelow : 0u) | (x > top ? kRight : 0u) |
+               (x < bottom ? kLeft : 0u);
+  if constexpr (K == Volume::homogeneous) c |= (z > w ? kBehind : 0u) | (z < -w ? kFront : 0u);
+  else c |= (z < -one ? kBehind : 0u) | (z > (K == Volume::parallel ? 0 : z_min) ? kFront : 0u);
+  return static_cast<std::uint8_t>(c);
+}
+
+// float18 outcode(): with no NaN among x, y, z, w and z_min, each of the six
+// comparisons is a comparison of order keys (numeric::compare) and none
+// raises a flag, so the keys give outcode_by_compares' bits and flags; four
+// lanes at once where there are vector extensions (outcode_lanes.h). A
+// vertex with a NaN (rare: clip_line rejects it before any outcode) takes
+// outcode_by_compares itself, which counts one `invalid` per comparison
+// with a NaN operand.
+inline std::uint8_t outcode_float18(const Vec4<numeric::Float18>& p, const ClipVolume<numeric::Float18>& v,
+                                    FloatFlags& f) {
+  using numeric::detail::order_key;
+  // A NaN's magnitude bits (exponent 31, fraction not 0) are above infinity's
+  // (0x1F000): adding 0xFFF to them carries into bit 17 exactly for a NaN.
+  const auto nan_bit = [](numeric::Float18 a) { return ((a.bits() & 0x1FFFFu) + 0xFFFu) & 0x20000u; };
+  if (nan_bit(v.z_min) == 0) {
+#ifdef GFX_CLIPPER_HAS_LANES
+    unsigned c = 0;
+    switch (v.kind) {
+      case Volume::parallel: c = outcode_float18_lanes<0>(p, 0); break;
+      case Volume::perspective: c = outcode_float18_lanes<1>(p, order_key(v.z_min)); break;
+      case Volume::homogeneous: c = outcode_float18_lanes<2>(p, 0); break;
+    }
+    if (c < 0x80) return static_cast<std::uint8_t>(c);
+#else
+    if ((nan_bit(p.x) | nan_bit(p.y) | nan_bit(p.z) | nan_bit(p.w)) == 0) {
+      const int x = order_key(p.x), y = order_key(p.y), z = order_key(p.z), w = order_key(p.w);
+      switch (v.kind) {
+        case Volume::parallel: return outcode_of_keys<Volume::parallel>(x, y, z, w, 0);
+        case Volume::perspective: return outcode_of_keys<Volume::perspective>(x, y, z, w, order_key(v.z_min));
+        case Volume::homogeneous: return outcode_of_keys<Volume::homogeneous>(x, y, z, w, 0);
+      }
+    }
+#endif
+  }
+  return outcode_by_compares(p, v, f);
+}
+
+}  // namespace detail
+
+template <class T>
+std::uint8_t outcode(const Vec4<T>& p, const ClipVolume<T>& v, FloatFlags& f) {
+  if constexpr (std::is_same_v<T, numeric::Float18>) return detail::outcode_float18(p, v, f);
+  else return detail::outcode_by_compares(p, v, f);
+}
+
 // Batch form: the outcodes of n vertices given as columns, into code[0 .. n).
 // A vertex with a NaN or infinite x, y, z or w gets kNonFiniteCode (bit 7,
 // beside the plane bits) instead: clip_line rejects such a line before it
 // compares anything. For the others, every comparison is done on the exact
 // double values (float18, float32 and double values are all doubles exactly,
-// -0 == +0, neg is exact), so the bits are outcode()'s; and as no NaN is
-// compared, outcode() would raise no flag for them either.
+// -0 == +0, neg is exact), or in float18 on the order keys outcode() itself
+// compares, so the bits are outcode()'s; and as no NaN is compared, outcode()
+// would raise no flag for them either.
 inline constexpr std::uint8_t kNonFiniteCode = 0x80;
 static_assert(kAbove == 1 && kBelow == 2 && kRight == 4 && kLeft == 8 && kBehind == 16 && kFront == 32 &&
                   kNonFiniteCode == 0x80,
@@ -180,6 +250,21 @@ void outcodes_of(const T* x, const T* y, const T* z, const T* w, std::size_t n, 
   }
 }
 
+// outcodes() in float18 on order keys (outcode_of_keys), z_min not a NaN:
+// an exponent of 31 (infinity or NaN) in x, y, z or w gives kNonFiniteCode.
+template <Volume K>
+void outcodes_of_float18(const numeric::Float18* x, const numeric::Float18* y, const numeric::Float18* z,
+                         const numeric::Float18* w, std::size_t n, int z_min, std::uint8_t* code) {
+  using numeric::detail::order_key;
+  constexpr std::uint32_t kE = numeric::Float18::kExponentMask;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint32_t e = std::max({x[i].bits() & kE, y[i].bits() & kE, z[i].bits() & kE, w[i].bits() & kE});
+    const std::uint8_t c =
+        outcode_of_keys<K>(order_key(x[i]), order_key(y[i]), order_key(z[i]), order_key(w[i]), z_min);
+    code[i] = e != kE ? c : kNonFiniteCode;
+  }
+}
+
 }  // namespace detail
 
 template <class T>
@@ -197,6 +282,18 @@ void outcodes(const T* x, const T* y, const T* z, const T* w, std::size_t n, con
     x += done, y += done, z += done, w += done, code += done, n -= done;
   }
 #endif
+  if constexpr (std::is_same_v<T, numeric::Float18>) {
+    if (!v.z_min.is_nan()) {  // (a NaN z_min compares false: the double loop below)
+      const int z_key = numeric::detail::order_key(v.z_min);
+      using detail::outcodes_of_float18;
+      switch (v.kind) {
+        case Volume::parallel: outcodes_of_float18<Volume::parallel>(x, y, z, w, n, z_key, code); break;
+        case Volume::perspective: outcodes_of_float18<Volume::perspective>(x, y, z, w, n, z_key, code); break;
+        case Volume::homogeneous: outcodes_of_float18<Volume::homogeneous>(x, y, z, w, n, z_key, code); break;
+      }
+      return;
+    }
+  }
   switch (v.kind) {
     case Volume::parallel: detail::outcodes_of<Volume::parallel>(x, y, z, w, n, z_min, code); break;
     case Volume::perspective: detail::outcodes_of<Volume::perspective>(x, y, z, w, n, z_min, code); break;

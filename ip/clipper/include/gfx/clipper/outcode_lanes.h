@@ -1,15 +1,22 @@
 // SPDX-License-Identifier: Apache-2.0
-// The float32 batch outcodes four vertices at a time, in GCC/Clang vector
+// The float32 batch outcodes four vertices at a time, and the float18
+// outcode of one vertex on its four coordinates at once, in GCC/Clang vector
 // extensions (SSE2 on every x86-64, NEON on AArch64, scalar code elsewhere;
 // no CPU dispatch). The same comparisons as outcode.h's scalar loop, on the
 // floats themselves: a float compares with a float exactly as their doubles
 // do, and -z, -w are exact, so every bit is the same (outcode_test checks
-// both against outcode()). kNonFiniteCode is outcode.h's.
+// both against outcode()). kNonFiniteCode is outcode.h's. float18: the
+// order keys of outcode.h's outcode_of_keys (outcode_float18_test checks it
+// against the comparisons of the tables).
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
+
+#include "gfx/numeric/float18.h"
+#include "gfx/numeric/vec4.h"
 
 namespace gfx::clipper::detail {
 
@@ -53,6 +60,55 @@ std::size_t outcodes_float4(const float* x, const float* y, const float* z, cons
   }
   return i;
 }
+
+#if defined(__clang__)
+#define GFX_CLIPPER_SHUFFLE(a, b, ...) __builtin_shufflevector(a, b, __VA_ARGS__)
+#else
+#define GFX_CLIPPER_SHUFFLE(a, b, ...) __builtin_shuffle(a, b, I4{__VA_ARGS__})
+#endif
+
+// The float18 outcode of p (K as above), the six comparisons in two vector
+// comparisons of order keys (numeric::detail::order_key: the magnitude bits,
+// 0 for exponent 0, negated for a negative sign; -a has key -key(a)):
+//   lanes        y       x       z
+//   lhs > top    above   right   front (z > z_min or 0) | behind (z > w)
+//   lhs < bottom below   left    behind (z < -1)       | front (z < -w)
+// z_min_key: the perspective volume's z_min's key (not a NaN). Bit 0x80 is
+// set when x, y, z or w is a NaN (magnitude bits above infinity's), whose
+// comparisons the keys do not give: the caller then compares one by one.
+template <int K>
+unsigned outcode_float18_lanes(const numeric::Vec4<numeric::Float18>& p, int z_min_key) {
+  using U4 = std::uint32_t __attribute__((vector_size(16)));
+  static_assert(sizeof p == sizeof(U4) && std::is_trivially_copyable_v<numeric::Vec4<numeric::Float18>>);
+  constexpr std::int32_t one = numeric::Float18::kOne;  // the key of 1
+  U4 b;
+  std::memcpy(&b, &p, sizeof b);
+  const I4 mag = reinterpret_cast<I4>(b & 0x1FFFFu);
+  const I4 sign = reinterpret_cast<I4>(b << 14) >> 31;  // bit 17 spread: 0 or -1
+  const I4 m = mag & reinterpret_cast<I4>((b & numeric::Float18::kExponentMask) != 0u);
+  const I4 key = (m ^ sign) - sign;  // x, y, z, w
+  const I4 nan = mag > static_cast<std::int32_t>(numeric::Float18::kInfinity);
+  const I4 lhs = GFX_CLIPPER_SHUFFLE(key, key, 1, 0, 2, 2);
+  I4 top, bottom, bits_top, bits_bottom;
+  if constexpr (K == 0) {
+    top = I4{one, one, 0, 0}, bottom = I4{-one, -one, -one, 0};
+  } else if constexpr (K == 1) {
+    const I4 front = {z_min_key, z_min_key, z_min_key, z_min_key}, behind = {-one, -one, -one, -one};
+    top = GFX_CLIPPER_SHUFFLE(-key, front, 2, 2, 4, 4);
+    bottom = GFX_CLIPPER_SHUFFLE(key, behind, 2, 2, 4, 4);
+  } else {
+    top = GFX_CLIPPER_SHUFFLE(key, key, 3, 3, 3, 3);
+    bottom = -top;
+  }
+  if constexpr (K == 2) bits_top = I4{1, 4, 16, 0}, bits_bottom = I4{2, 8, 32, 0};
+  else bits_top = I4{1, 4, 32, 0}, bits_bottom = I4{2, 8, 16, 0};
+  I4 c = ((lhs > top) & bits_top) | ((lhs < bottom) & bits_bottom) | (nan & 0x80);
+  c |= GFX_CLIPPER_SHUFFLE(c, c, 2, 3, 0, 1);
+  c |= GFX_CLIPPER_SHUFFLE(c, c, 1, 0, 3, 2);
+  return static_cast<unsigned>(c[0]);
+}
+
+#undef GFX_CLIPPER_SHUFFLE
 #endif
 
 }  // namespace gfx::clipper::detail

@@ -79,7 +79,9 @@ Float18 add(Float18 a, Float18 b, FloatFlags& flags);
 Float18 sub(Float18 a, Float18 b, FloatFlags& flags);
 Float18 mul(Float18 a, Float18 b, FloatFlags& flags);
 Float18 div(Float18 a, Float18 b, FloatFlags& flags);
-Float18 neg(Float18 a);  // sign flip, exact, no flags
+// Sign flip, exact, no flags. Inline: the clipper negates z or w for every
+// vertex's outcode and every plane it computes a distance to.
+constexpr Float18 neg(Float18 a) { return Float18::from_bits(a.bits() ^ Float18::kSignBit); }
 
 // IEEE comparison: false when unordered; an ordered comparison (<, <=, >, >=)
 // with a NaN operand raises `invalid`, equality does not. +0 == -0.
