@@ -5,7 +5,8 @@
 // every volume, for every one of the 2^18 encodings in each coordinate
 // (zero-exponent encodings, infinities and NaNs of both signs included),
 // each against bounds from every class of encoding, and for a million
-// seeded vertices whose coordinates lie on, next to and across the planes.
+// seeded vertices whose coordinates lie on, next to and across the planes;
+// and a line's two endpoints at once (outcodes_if_finite) likewise.
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -69,6 +70,31 @@ void check(const Vec4<Float18>& p, const ClipVolume<Float18>& vol, Mismatch& m) 
   }
 }
 
+// outcodes_if_finite (float18: both endpoints at once) against the finite
+// checks and outcode_by_compares on each endpoint.
+void check_line(const Vec4<Float18>& p0, const Vec4<Float18>& p1, const ClipVolume<Float18>& vol, Mismatch& m) {
+  const auto finite = [](const Vec4<Float18>& p) {
+    return p.x.is_finite() && p.y.is_finite() && p.z.is_finite() && p.w.is_finite();
+  };
+  FloatFlags want_f, got_f;
+  const bool want = finite(p0) && finite(p1);
+  std::uint8_t want_oc[2] = {0, 0}, got_oc[2] = {0, 0};
+  if (want) {
+    want_oc[0] = detail::outcode_by_compares(p0, vol, want_f);
+    want_oc[1] = detail::outcode_by_compares(p1, vol, want_f);
+  }
+  const bool got = outcodes_if_finite(p0, p1, vol, got_oc, got_f);
+  if (got == want && got_f == want_f && (!got || (got_oc[0] == want_oc[0] && got_oc[1] == want_oc[1]))) return;
+  if (m.count++ == 0) {
+    char s[200];
+    std::snprintf(s, sizeof s,
+                  "line (%05x %05x %05x %05x) (%05x %05x %05x %05x) kind %d: %d %02x %02x, want %d %02x %02x",
+                  p0.x.bits(), p0.y.bits(), p0.z.bits(), p0.w.bits(), p1.x.bits(), p1.y.bits(), p1.z.bits(),
+                  p1.w.bits(), static_cast<int>(vol.kind), got, got_oc[0], got_oc[1], want, want_oc[0], want_oc[1]);
+    m.first = s;
+  }
+}
+
 // Every encoding a in every place: as a coordinate against a bound b (x and
 // y against z in the perspective volume, against w in the homogeneous one)
 // and as the bound itself, b running through the edge values and a seeded
@@ -86,6 +112,8 @@ TEST(OutcodeFloat18, EveryEncodingMatchesTheComparisons) {
       check({b, b, a, a}, vol, m);  // a as the bound; z against w
       check({a, r, b, a}, vol, m);
       check({r, a, a, b}, vol, m);  // z against w
+      check_line({a, a, b, b}, {r, a, a, b}, vol, m);
+      check_line({b, b, a, a}, {a, r, b, a}, vol, m);
     }
     EXPECT_EQ(m.count, 0u) << m.first;
   }
@@ -117,7 +145,11 @@ TEST(OutcodeFloat18, RandomVerticesAroundThePlanesMatchTheComparisons) {
       check({near(bound), near(bound), bound, w}, vol, m);
       check({near(w), near(w), near(w), w}, vol, m);
       check({bits18(random_bits()), bits18(random_bits()), bits18(random_bits()), bits18(random_bits())}, vol, m);
-      check({near(v<Float18>(1)), near(v<Float18>(-1)), near(vol.z_min), near(v<Float18>(-1))}, vol, m);
+      const Vec4<Float18> p0{near(v<Float18>(1)), near(v<Float18>(-1)), near(vol.z_min), near(v<Float18>(-1))};
+      const Vec4<Float18> p1{near(bound), near(bound), bound, w};
+      check(p0, vol, m);
+      check_line(p0, p1, vol, m);
+      check_line(p1, p0, vol, m);
     }
     EXPECT_EQ(m.count, 0u) << m.first;
   }

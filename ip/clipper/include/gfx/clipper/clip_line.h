@@ -43,8 +43,8 @@ struct VolumeGeometry {
   using N = NumberFormat<T>;
   const ClipVolume<T>& v;
 
-  bool finite(const Vec4<T>& p) const {
-    return N::is_finite(p.x) && N::is_finite(p.y) && N::is_finite(p.z) && N::is_finite(p.w);
+  bool outcodes_if_finite(const Vec4<T>& p0, const Vec4<T>& p1, std::uint8_t oc[2], FloatFlags& f) const {
+    return clipper::outcodes_if_finite(p0, p1, v, oc, f);
   }
   std::uint8_t outcode(const Vec4<T>& p, FloatFlags& f) const { return clipper::outcode(p, v, f); }
   bool intersect(int plane, const Vec4<T>& clipped, const Vec4<T>& other, Vec4<T>& out, FloatFlags& f) const {

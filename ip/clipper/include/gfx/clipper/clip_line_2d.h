@@ -66,8 +66,14 @@ struct WindowGeometry {
   using N = NumberFormat<T>;
   const ClipWindow<T>& w;
 
-  bool finite(const Vec2<T>& p) const { return N::is_finite(p.x) && N::is_finite(p.y); }
   std::uint8_t outcode(const Vec2<T>& p, FloatFlags& f) const { return outcode_2d(p, w, f); }
+  bool outcodes_if_finite(const Vec2<T>& p0, const Vec2<T>& p1, std::uint8_t oc[2], FloatFlags& f) const {
+    const auto finite = [](const Vec2<T>& p) { return N::is_finite(p.x) && N::is_finite(p.y); };
+    if (!finite(p0) || !finite(p1)) return false;
+    oc[0] = outcode(p0, f);
+    oc[1] = outcode(p1, f);
+    return true;
+  }
 
   bool intersect(int plane, const Vec2<T>& clipped, const Vec2<T>& other, Vec2<T>& out, FloatFlags& f) const {
     const auto pl = static_cast<Plane>(plane);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // The Cohen-Sutherland loop shared by the 3D and 2D clippers, over a
 // geometry (outcodes, plane intersections, final snap) and a point type.
+// Steps 1 and 2 are the geometry's outcodes_if_finite (float18 in 3D does
+// both endpoints at once).
 //
 //   1. Non-finite coordinate: rejected_non_finite (no arithmetic done).
 //   2. Outcodes oc0, oc1. Both 0: accepted, inputs returned bit for bit.
@@ -63,11 +65,11 @@ template <class Point, class Geometry>
 ClipResultOf<Point> cohen_sutherland(const Geometry& g, const Point& p0, const Point& p1,
                                      numeric::FloatFlags& f) {
   ClipResultOf<Point> r{ClipStatus::accepted, p0, p1, 0, 0, 0};
-  if (!g.finite(p0) || !g.finite(p1)) {
+  std::uint8_t oc[2];
+  if (!g.outcodes_if_finite(p0, p1, oc, f)) {  // steps 1 and 2
     r.status = ClipStatus::rejected_non_finite;
     return r;
   }
-  const std::uint8_t oc[2] = {g.outcode(p0, f), g.outcode(p1, f)};
   r.outcode0 = oc[0];
   r.outcode1 = oc[1];
   if ((oc[0] | oc[1]) == 0) return r;

@@ -213,6 +213,42 @@ std::uint8_t outcode(const Vec4<T>& p, const ClipVolume<T>& v, FloatFlags& f) {
   else return detail::outcode_by_compares(p, v, f);
 }
 
+// clip_line's first step on a line's endpoints: false when a coordinate of
+// either is NaN or infinite (nothing compared, no flag), else true with
+// their outcode()s in oc. float18: both at once on order keys
+// (outcode_lanes.h), which for finite vertices give outcode()'s bits and,
+// as outcode() raises no flag for them, no flag.
+template <class T>
+bool outcodes_if_finite(const Vec4<T>& p0, const Vec4<T>& p1, const ClipVolume<T>& v, std::uint8_t oc[2],
+                        FloatFlags& f) {
+  using N = NumberFormat<T>;
+#ifdef GFX_CLIPPER_HAS_LANES
+  if constexpr (std::is_same_v<T, numeric::Float18>) {
+    if (!v.z_min.is_nan()) {
+      unsigned c = 0;
+      switch (v.kind) {
+        case Volume::parallel: c = detail::outcodes_float18_lanes<0>(p0, p1, 0); break;
+        case Volume::perspective:
+          c = detail::outcodes_float18_lanes<1>(p0, p1, numeric::detail::order_key(v.z_min));
+          break;
+        case Volume::homogeneous: c = detail::outcodes_float18_lanes<2>(p0, p1, 0); break;
+      }
+      if (c & 0x8080u) return false;
+      oc[0] = static_cast<std::uint8_t>(c);
+      oc[1] = static_cast<std::uint8_t>(c >> 8);
+      return true;
+    }
+  }
+#endif
+  const auto finite = [](const Vec4<T>& p) {
+    return N::is_finite(p.x) && N::is_finite(p.y) && N::is_finite(p.z) && N::is_finite(p.w);
+  };
+  if (!finite(p0) || !finite(p1)) return false;
+  oc[0] = outcode(p0, v, f);
+  oc[1] = outcode(p1, v, f);
+  return true;
+}
+
 // Batch form: the outcodes of n vertices given as columns, into code[0 .. n).
 // A vertex with a NaN or infinite x, y, z or w gets kNonFiniteCode (bit 7,
 // beside the plane bits) instead: clip_line rejects such a line before it

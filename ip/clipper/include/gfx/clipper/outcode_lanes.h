@@ -73,11 +73,13 @@ std::size_t outcodes_float4(const float* x, const float* y, const float* z, cons
 //   lanes        y       x       z
 //   lhs > top    above   right   front (z > z_min or 0) | behind (z > w)
 //   lhs < bottom below   left    behind (z < -1)       | front (z < -w)
-// z_min_key: the perspective volume's z_min's key (not a NaN). Bit 0x80 is
-// set when x, y, z or w is a NaN (magnitude bits above infinity's), whose
-// comparisons the keys do not give: the caller then compares one by one.
+// as bits spread over the lanes, with 0x80 in the lane of a coordinate whose
+// magnitude bits are above `marked` (kInfinity: a NaN, whose comparisons the
+// keys do not give; kInfinity - 1: NaN or infinite). z_min_key: the
+// perspective volume's z_min's key (not a NaN).
+// (Inline always: GCC otherwise calls it twice for a line's endpoints.)
 template <int K>
-unsigned outcode_float18_lanes(const numeric::Vec4<numeric::Float18>& p, int z_min_key) {
+__attribute__((always_inline)) inline I4 outcode_float18_spread(const numeric::Vec4<numeric::Float18>& p, int z_min_key, std::int32_t marked) {
   using U4 = std::uint32_t __attribute__((vector_size(16)));
   static_assert(sizeof p == sizeof(U4) && std::is_trivially_copyable_v<numeric::Vec4<numeric::Float18>>);
   constexpr std::int32_t one = numeric::Float18::kOne;  // the key of 1
@@ -87,7 +89,6 @@ unsigned outcode_float18_lanes(const numeric::Vec4<numeric::Float18>& p, int z_m
   const I4 sign = reinterpret_cast<I4>(b << 14) >> 31;  // bit 17 spread: 0 or -1
   const I4 m = mag & reinterpret_cast<I4>((b & numeric::Float18::kExponentMask) != 0u);
   const I4 key = (m ^ sign) - sign;  // x, y, z, w
-  const I4 nan = mag > static_cast<std::int32_t>(numeric::Float18::kInfinity);
   const I4 lhs = GFX_CLIPPER_SHUFFLE(key, key, 1, 0, 2, 2);
   I4 top, bottom, bits_top, bits_bottom;
   if constexpr (K == 0) {
@@ -102,10 +103,30 @@ unsigned outcode_float18_lanes(const numeric::Vec4<numeric::Float18>& p, int z_m
   }
   if constexpr (K == 2) bits_top = I4{1, 4, 16, 0}, bits_bottom = I4{2, 8, 32, 0};
   else bits_top = I4{1, 4, 32, 0}, bits_bottom = I4{2, 8, 16, 0};
-  I4 c = ((lhs > top) & bits_top) | ((lhs < bottom) & bits_bottom) | (nan & 0x80);
+  return ((lhs > top) & bits_top) | ((lhs < bottom) & bits_bottom) | ((mag > marked) & 0x80);
+}
+
+inline unsigned or_of_lanes(I4 c) {
   c |= GFX_CLIPPER_SHUFFLE(c, c, 2, 3, 0, 1);
   c |= GFX_CLIPPER_SHUFFLE(c, c, 1, 0, 3, 2);
   return static_cast<unsigned>(c[0]);
+}
+
+// p's outcode, or bit 0x80 set when x, y, z or w is a NaN (the caller then
+// compares one by one).
+template <int K>
+unsigned outcode_float18_lanes(const numeric::Vec4<numeric::Float18>& p, int z_min_key) {
+  return or_of_lanes(outcode_float18_spread<K>(p, z_min_key, numeric::Float18::kInfinity));
+}
+
+// The outcodes of a line's two endpoints in bits 0..5 and 8..13, or bit 0x80
+// or 0x8000 set when a coordinate of p0 or p1 is NaN or infinite.
+template <int K>
+unsigned outcodes_float18_lanes(const numeric::Vec4<numeric::Float18>& p0, const numeric::Vec4<numeric::Float18>& p1,
+                                int z_min_key) {
+  constexpr std::int32_t finite_max = numeric::Float18::kInfinity - 1;
+  return or_of_lanes(outcode_float18_spread<K>(p0, z_min_key, finite_max) |
+                     (outcode_float18_spread<K>(p1, z_min_key, finite_max) << 8));
 }
 
 #undef GFX_CLIPPER_SHUFFLE
