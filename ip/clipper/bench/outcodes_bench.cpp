@@ -56,14 +56,16 @@ void BM_outcodes_batch(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kCount);
 }
 
-template <class T>
-void BM_outcode_per_vertex(benchmark::State& state) {
+// One outcode a vertex, through `outcode_of` (the vertices as the clipper's
+// tokens hold them).
+template <class T, class OutcodeOf>
+void run_per_vertex(benchmark::State& state, OutcodeOf&& outcode_of) {
   const Columns<T> cols;
   std::vector<std::uint8_t> code(kCount);
   FloatFlags f;
   for (auto _ : state) {
     for (int i = 0; i < kCount; ++i)
-      code[i] = cl::outcode(cols.p[i], cols.vol, f);
+      code[i] = outcode_of(cols.p[i], cols.vol, f);
     benchmark::ClobberMemory();
   }
   benchmark::DoNotOptimize(code.data());
@@ -71,21 +73,17 @@ void BM_outcode_per_vertex(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kCount);
 }
 
+template <class T>
+void BM_outcode_per_vertex(benchmark::State& state) {
+  run_per_vertex<T>(state, [](const auto& p, const auto& v, FloatFlags& f) { return cl::outcode(p, v, f); });
+}
+
 // The six NumberFormat<T> comparisons one by one: outcode() in float32 and
 // double, and what float18's on order keys replaces.
 template <class T>
 void BM_outcode_by_compares(benchmark::State& state) {
-  const Columns<T> cols;
-  std::vector<std::uint8_t> code(kCount);
-  FloatFlags f;
-  for (auto _ : state) {
-    for (int i = 0; i < kCount; ++i)
-      code[i] = cl::detail::outcode_by_compares(cols.p[i], cols.vol, f);
-    benchmark::ClobberMemory();
-  }
-  benchmark::DoNotOptimize(code.data());
-  benchmark::DoNotOptimize(f);
-  state.SetItemsProcessed(state.iterations() * kCount);
+  run_per_vertex<T>(state,
+                    [](const auto& p, const auto& v, FloatFlags& f) { return cl::detail::outcode_by_compares(p, v, f); });
 }
 
 GFX_BENCHMARK_FORMATS(BM_outcodes_batch);

@@ -180,7 +180,8 @@ void Accelerator<T>::frame_start(const register_bank::FrameConfig& c) {
 }
 
 template <class T>
-void Accelerator<T>::cpu_write(pipeline::Token<pipeline::HostVertex> token, bool end_transfer, sc_core::sc_time& delay) {
+void Accelerator<T>::cpu_write(pipeline::Token<pipeline::HostVertex>&& token, bool end_transfer,
+                               sc_core::sc_time& delay) {
   fabric_->cpu_write(std::move(token), end_transfer, delay);
 }
 
@@ -189,7 +190,7 @@ void Accelerator<T>::push_vertex(const register_bank::HostVertex& v, sc_core::sc
   ++vertices_in_;
   pipeline::Token<pipeline::HostVertex> tok;
   tok.item = pipeline::HostVertex{v.x, v.y, v.z, v.w, v.color};
-  fabric_->cpu_write(std::move(tok), false, delay);  // cpu_write's, without its copy of the token: every vertex
+  cpu_write(std::move(tok), false, delay);
 }
 
 template <class T>

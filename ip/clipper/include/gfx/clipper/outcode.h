@@ -179,10 +179,7 @@ std::uint8_t outcode_of_keys(int x, int y, int z, int w, int z_min) {
 inline std::uint8_t outcode_float18(const Vec4<numeric::Float18>& p, const ClipVolume<numeric::Float18>& v,
                                     FloatFlags& f) {
   using numeric::detail::order_key;
-  // A NaN's magnitude bits (exponent 31, fraction not 0) are above infinity's
-  // (0x1F000): adding 0xFFF to them carries into bit 17 exactly for a NaN.
-  const auto nan_bit = [](numeric::Float18 a) { return ((a.bits() & 0x1FFFFu) + 0xFFFu) & 0x20000u; };
-  if (nan_bit(v.z_min) == 0) {
+  if (!v.z_min.is_nan()) {
 #ifdef GFX_CLIPPER_HAS_LANES
     unsigned c = 0;
     switch (v.kind) {
@@ -192,7 +189,7 @@ inline std::uint8_t outcode_float18(const Vec4<numeric::Float18>& p, const ClipV
     }
     if (c < 0x80) return static_cast<std::uint8_t>(c);
 #else
-    if ((nan_bit(p.x) | nan_bit(p.y) | nan_bit(p.z) | nan_bit(p.w)) == 0) {
+    if (!p.x.is_nan() && !p.y.is_nan() && !p.z.is_nan() && !p.w.is_nan()) {
       const int x = order_key(p.x), y = order_key(p.y), z = order_key(p.z), w = order_key(p.w);
       switch (v.kind) {
         case Volume::parallel: return outcode_of_keys<Volume::parallel>(x, y, z, w, 0);

@@ -56,7 +56,10 @@ class LtStage {
 
   // The results of the token worked on last: the module's buffer, or the
   // stage's own token for an item the module prepared (take_prepared);
-  // valid until the stage's next token.
+  // valid until the stage's next token. A pointer and a count rather than a
+  // one-token vector as StampStage has: a vector's size() divides by the
+  // token's size, and this is every token at every stage (8.8 M
+  // instructions of the sphere at lt in float18).
   struct Results {
     Token<Out>* first;
     std::size_t count;

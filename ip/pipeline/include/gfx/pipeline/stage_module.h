@@ -73,11 +73,12 @@ class StageModule : public sc_core::sc_module {
     return pending_;
   }
 
-  // Fidelity lt: an item whose result the stage prepared in look_ahead()
-  // (set_prepared), taken without calling the stage's work: the result,
-  // stamped, into `out` and the busy-until time, as process_in_place()
-  // gives them. False, and nothing done, for an item not prepared. Inline:
-  // the chain takes most of the matrix units' items this way.
+  // Fidelity lt and at: an item whose result the stage prepared in
+  // look_ahead() (set_prepared), taken without calling the stage's work:
+  // the result, stamped, into `out` and the busy-until time, as
+  // process_in_place() gives them. False, and nothing done, for an item not
+  // prepared. Inline: the chains take most of the matrix units' items this
+  // way.
   bool take_prepared(const Token<In>& token, const sc_core::sc_time& start, Token<Out>& out,
                      sc_core::sc_time& busy_until) {
     const Out* r = prepared_ != nullptr ? prepared_->find(token.item, token.seq, *prepared_flags_) : nullptr;

@@ -124,7 +124,8 @@ class Accelerator : public sc_core::sc_module, public register_bank::Accelerator
 
   std::unique_ptr<pipeline::StageTiming> timing(pipeline::TimingLevel level, const std::string& stage) const;
   // A token written by the CPU (a bus access that may wait for the FIFO).
-  void cpu_write(pipeline::Token<pipeline::HostVertex> token, bool end_transfer, sc_core::sc_time& delay);
+  // Moved, not copied: every vertex comes this way.
+  void cpu_write(pipeline::Token<pipeline::HostVertex>&& token, bool end_transfer, sc_core::sc_time& delay);
   void put_marker(pipeline::TokenKind kind, bool end_transfer, sc_core::sc_time& delay);
   void frame_finished();
   void setup_trace();
